@@ -1,0 +1,312 @@
+//! Loads on a cargo item in one field (`docs/model.md` §5), from its mass moments.
+//!
+//! With `F_i = m_i·f(r_i)`, `f(r) = f(G) + J·(r − G)` and `S = Σ m·ρρᵀ` (ρ = r − G), every sum
+//! the model needs is exact in closed form:
+//!
+//! ```text
+//! F = Σ F_i = M·f(G)                                  [P9]
+//! Σ F_a·(r_b − c) = M·f_a(G)·(G_b − c) + (J·S)_ab     (lever moments)
+//! M_G,i = ε_ijk·(J·S)_kj                              (moment about G)
+//! ```
+//!
+//! so one cargo × load case costs the same whatever its number of mass points. Only the twist
+//! friction capacity, which clips lifted mass, needs more when some mass lifts (see
+//! [`super::twist`]).
+
+use super::cargo::Cargo;
+use super::field::SpecificForceField;
+use super::{ShipMatrix, ShipPoint, ShipVector};
+
+/// Axis indices of ship axes.
+const X: usize = 0;
+const Y: usize = 1;
+const Z: usize = 2;
+
+/// The overturning and restoring moments about one tipping edge, in kN·m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EdgeMoments {
+    /// Moment of the horizontal forces about the edge that tips the cargo over it.
+    pub overturning: f64,
+    /// Moment of the vertical forces about the edge that holds the cargo down.
+    pub restoring: f64,
+}
+
+/// The loads on one cargo item in one field.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CargoLoads {
+    /// Total mass, in t.
+    pub mass: f64,
+    /// Centre of gravity, in m.
+    pub center_of_gravity: ShipPoint,
+    /// Specific force at the centre of gravity, in m/s².
+    pub specific_force_at_cog: ShipVector,
+    /// Resultant force `F = Σ F_i`, in kN.
+    pub force: ShipVector,
+    /// Moment of the forces about the centre of gravity, in kN·m.
+    pub moment_about_cog: ShipVector,
+    /// Normal force on the footprint `N = max(−F_z, 0)`, in kN.
+    pub normal_force: f64,
+    /// Sliding friction capacity `μ·N`, in kN.
+    pub friction_capacity: f64,
+    /// Twist moment about the vertical through the footprint centre, in kN·m
+    /// (positive counterclockwise seen from above).
+    pub twist_moment: f64,
+    /// Twist friction capacity `μ·Σ max(−F_zi, 0)·d_i`, in kN·m.
+    pub twist_friction_capacity: f64,
+    /// About the port edge (y = y_port).
+    pub tip_port: EdgeMoments,
+    /// About the starboard edge (y = y_stbd).
+    pub tip_starboard: EdgeMoments,
+    /// About the forward edge (x = x_fwd).
+    pub tip_forward: EdgeMoments,
+    /// About the aft edge (x = x_aft).
+    pub tip_aft: EdgeMoments,
+}
+
+/// The first moments of force of a mass distribution in an affine field.
+struct ForceMoments {
+    mass: f64,
+    center_of_gravity: ShipPoint,
+    specific_force_at_cog: ShipVector,
+    /// `J·S`: `Σ F_a·ρ_b` about the centre of gravity, in kN·m.
+    spread: ShipMatrix,
+}
+
+impl ForceMoments {
+    /// `Σ F_a·(r_b − about)`, in kN·m.
+    fn lever(&self, force_axis: usize, lever_axis: usize, about: f64) -> f64 {
+        self.mass
+            * self.specific_force_at_cog[force_axis]
+            * (self.center_of_gravity[lever_axis] - about)
+            + self.spread[(force_axis, lever_axis)]
+    }
+}
+
+impl CargoLoads {
+    /// Integrates `field` over `cargo`.
+    pub fn new(cargo: &Cargo, field: &SpecificForceField) -> Self {
+        let moments = cargo.moments();
+        let footprint = cargo.footprint();
+        let specific_force_at_cog = field.at(&moments.center_of_gravity);
+        let sums = ForceMoments {
+            mass: moments.mass,
+            center_of_gravity: moments.center_of_gravity,
+            specific_force_at_cog,
+            spread: field.gradient() * moments.central_second_moment,
+        };
+        let force = specific_force_at_cog * moments.mass;
+        let q = &sums.spread;
+        let moment_about_cog = ShipVector::new(
+            q[(Z, Y)] - q[(Y, Z)],
+            q[(X, Z)] - q[(Z, X)],
+            q[(Y, X)] - q[(X, Y)],
+        );
+        let center = footprint.center();
+        let base = footprint.contact_z();
+        let mu = cargo.friction().get();
+        let normal_force = (-force.z).max(0.0);
+        let edge = |sign: f64, force_axis: usize, lever_axis: usize, edge: f64| EdgeMoments {
+            overturning: sign * sums.lever(force_axis, Z, base),
+            restoring: sign * sums.lever(Z, lever_axis, edge),
+        };
+        Self {
+            mass: moments.mass,
+            center_of_gravity: moments.center_of_gravity,
+            specific_force_at_cog,
+            force,
+            moment_about_cog,
+            normal_force,
+            friction_capacity: mu * normal_force,
+            twist_moment: sums.lever(Y, X, center.x) - sums.lever(X, Y, center.y),
+            twist_friction_capacity: mu
+                * cargo
+                    .twist()
+                    .normal_force_moment(cargo.distribution(), field),
+            tip_port: edge(1.0, Y, Y, footprint.port_edge_y()),
+            tip_starboard: edge(-1.0, Y, Y, footprint.starboard_edge_y()),
+            tip_forward: edge(1.0, X, X, footprint.forward_edge_x()),
+            tip_aft: edge(-1.0, X, X, footprint.aft_edge_x()),
+        }
+    }
+}
+
+/// The load on one mass point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MassPointLoad {
+    /// Its position, in m.
+    pub position: ShipPoint,
+    /// Its mass, in t.
+    pub mass: f64,
+    /// The specific force at it, in m/s².
+    pub specific_force: ShipVector,
+    /// `m·f`, in kN.
+    pub force: ShipVector,
+}
+
+/// The load on every mass point of `cargo`, or `None` for a continuum.
+pub fn mass_point_loads(cargo: &Cargo, field: &SpecificForceField) -> Option<Vec<MassPointLoad>> {
+    let points = cargo.distribution().mass_points()?;
+    Some(
+        points
+            .map(|point| {
+                let specific_force = field.at(&point.position);
+                MassPointLoad {
+                    position: point.position,
+                    mass: point.mass,
+                    specific_force,
+                    force: specific_force * point.mass,
+                }
+            })
+            .collect(),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::distribution::MassDistribution;
+    use crate::engine::distribution::tests::block;
+    use crate::engine::instant::RigidBodyState;
+    use crate::engine::quantities::{FrictionCoefficient, Gravity, GridCounts, TiltAngle};
+    use approx::assert_relative_eq;
+
+    fn paper_cargo(
+        distribution: fn(Vec<crate::engine::distribution::UniformBox>) -> MassDistribution,
+    ) -> Cargo {
+        Cargo::new(
+            distribution(vec![block(300.0, [128.0, -19.5, 35.5], [86.0, 22.5, 4.0])]),
+            None,
+            FrictionCoefficient::new(0.3).unwrap(),
+        )
+        .unwrap()
+    }
+
+    fn continuum(parts: Vec<crate::engine::distribution::UniformBox>) -> MassDistribution {
+        MassDistribution::continuum(parts).unwrap()
+    }
+
+    fn gridded(parts: Vec<crate::engine::distribution::UniformBox>) -> MassDistribution {
+        MassDistribution::grid(parts, GridCounts::new(20, 6, 2).unwrap()).unwrap()
+    }
+
+    /// A general rigid-body state with every term non-zero, about R = (10, −3, 5).
+    fn lively_field() -> SpecificForceField {
+        RigidBodyState {
+            roll: TiltAngle::from_degrees(12.0).unwrap(),
+            pitch: TiltAngle::from_degrees(-4.0).unwrap(),
+            linear_acceleration: ShipVector::new(0.4, -1.1, 2.3),
+            angular_acceleration: ShipVector::new(0.05, -0.03, 0.01),
+            angular_velocity: ShipVector::new(0.1, 0.04, -0.02),
+        }
+        .field(ShipPoint::new(10.0, -3.0, 5.0), Gravity::STANDARD)
+    }
+
+    #[test]
+    fn level_ship_at_rest_carries_only_the_weight() {
+        // F = (0, 0, −300·9.81) = (0, 0, −2943) kN, N = 2943, μN = 882.9; no moments.
+        let cargo = paper_cargo(continuum);
+        let field = RigidBodyState::default().field(ShipPoint::origin(), Gravity::STANDARD);
+        let loads = CargoLoads::new(&cargo, &field);
+        assert_relative_eq!(
+            loads.force,
+            ShipVector::new(0.0, 0.0, -2943.0),
+            epsilon = 1e-9
+        );
+        assert_relative_eq!(loads.normal_force, 2943.0, epsilon = 1e-9);
+        assert_relative_eq!(loads.friction_capacity, 882.9, epsilon = 1e-9);
+        assert_relative_eq!(loads.moment_about_cog, ShipVector::zeros(), epsilon = 1e-9);
+        assert_relative_eq!(loads.twist_moment, 0.0, epsilon = 1e-9);
+        // Restoring about the port edge: weight 2943 kN at 11.25 m from it = 33 108.75 kN·m.
+        assert_relative_eq!(loads.tip_port.restoring, 33_108.75, epsilon = 1e-6);
+        assert_relative_eq!(loads.tip_port.overturning, 0.0, epsilon = 1e-9);
+        // Forward edge: 43 m lever → 126 549 kN·m.
+        assert_relative_eq!(loads.tip_forward.restoring, 126_549.0, epsilon = 1e-6);
+    }
+
+    #[test]
+    fn closed_form_sums_equal_the_explicit_sums_over_the_grid_points() {
+        // The defining sums of model §5–6 evaluated point by point must equal the moment
+        // formulas, for a field with every gradient term present.
+        let cargo = paper_cargo(gridded);
+        let field = lively_field();
+        let loads = CargoLoads::new(&cargo, &field);
+        let points = mass_point_loads(&cargo, &field).unwrap();
+        assert_eq!(points.len(), 240);
+        let footprint = cargo.footprint();
+        let (c, zb) = (footprint.center(), footprint.contact_z());
+        let mut force = ShipVector::zeros();
+        let mut moment = ShipVector::zeros();
+        let (mut twist, mut port_over, mut port_rest, mut aft_over, mut aft_rest) =
+            (0.0, 0.0, 0.0, 0.0, 0.0);
+        for point in &points {
+            let (r, f) = (point.position, point.force);
+            force += f;
+            moment += (r - loads.center_of_gravity).cross(&f);
+            twist += f.y * (r.x - c.x) - f.x * (r.y - c.y);
+            port_over += f.y * (r.z - zb);
+            port_rest += f.z * (r.y - footprint.port_edge_y());
+            aft_over -= f.x * (r.z - zb);
+            aft_rest -= f.z * (r.x - footprint.aft_edge_x());
+        }
+        assert_relative_eq!(loads.force, force, max_relative = 1e-10);
+        assert_relative_eq!(
+            loads.moment_about_cog,
+            moment,
+            epsilon = 1e-6,
+            max_relative = 1e-9
+        );
+        assert_relative_eq!(
+            loads.twist_moment,
+            twist,
+            epsilon = 1e-6,
+            max_relative = 1e-9
+        );
+        assert_relative_eq!(loads.tip_port.overturning, port_over, max_relative = 1e-9);
+        assert_relative_eq!(loads.tip_port.restoring, port_rest, max_relative = 1e-9);
+        assert_relative_eq!(loads.tip_aft.overturning, aft_over, max_relative = 1e-9);
+        assert_relative_eq!(loads.tip_aft.restoring, aft_rest, max_relative = 1e-9);
+    }
+
+    #[test]
+    fn resultant_depends_only_on_the_field_at_the_centre_of_gravity() {
+        // Model §7: F = M·f(r_G), for the continuum and for any grid.
+        let field = lively_field();
+        for cargo in [paper_cargo(continuum), paper_cargo(gridded)] {
+            let loads = CargoLoads::new(&cargo, &field);
+            assert_relative_eq!(
+                loads.force,
+                field.at(&ShipPoint::new(128.0, -19.5, 35.5)) * 300.0,
+                max_relative = 1e-12
+            );
+        }
+    }
+
+    #[test]
+    fn continuum_and_grid_converge_and_agree_on_forces_at_any_grid() {
+        // The grid's second moments differ from the continuum's by the factors (1 − 1/n²), so
+        // the moment differences shrink as 1/n²: doubling n divides them by about 4.
+        let field = lively_field();
+        let exact = CargoLoads::new(&paper_cargo(continuum), &field);
+        let difference = |n: u32| {
+            let cargo = Cargo::new(
+                MassDistribution::grid(
+                    vec![block(300.0, [128.0, -19.5, 35.5], [86.0, 22.5, 4.0])],
+                    GridCounts::new(n, n, n).unwrap(),
+                )
+                .unwrap(),
+                None,
+                FrictionCoefficient::new(0.3).unwrap(),
+            )
+            .unwrap();
+            let loads = CargoLoads::new(&cargo, &field);
+            assert_relative_eq!(loads.force, exact.force, max_relative = 1e-12);
+            (loads.moment_about_cog - exact.moment_about_cog).norm()
+                + (loads.twist_friction_capacity - exact.twist_friction_capacity).abs()
+        };
+        let (coarse, fine, finer) = (difference(4), difference(8), difference(16));
+        assert!(
+            fine < coarse / 3.0 && finer < fine / 3.0,
+            "{coarse} {fine} {finer}"
+        );
+    }
+}

@@ -1,0 +1,344 @@
+//! Motion trends (`docs/model.md` §6): each a demand against a capacity.
+//!
+//! | trend | demand | capacity |
+//! |---|---|---|
+//! | slide_longitudinal [P15] | abs(F_x) | μ·N |
+//! | slide_transverse [P16] | abs(F_y) | μ·N |
+//! | slide_horizontal | √(F_x² + F_y²) | μ·N |
+//! | lift [P17] | F_z + M·g | M·g |
+//! | tip_port … tip_aft [P18–P21] | overturning moment about the edge | restoring moment |
+//! | twist [P22–P24] | abs(M_z) | M_f |
+//!
+//! `utilization = demand / capacity` (none when capacity ≤ 0), `occurs = demand > capacity`.
+
+use super::loads::{CargoLoads, EdgeMoments};
+use super::quantities::Gravity;
+
+/// Which way a cargo item would move.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Direction {
+    /// Toward +x.
+    Forward,
+    /// Toward −x.
+    Aft,
+    /// Toward +y.
+    Port,
+    /// Toward −y.
+    Starboard,
+    /// Rotation about +z (counterclockwise seen from above).
+    Counterclockwise,
+    /// Rotation about −z.
+    Clockwise,
+}
+
+/// The unit of a trend's demand and capacity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TrendUnit {
+    /// Forces, kN.
+    Kilonewton,
+    /// Moments, kN·m.
+    KilonewtonMetre,
+}
+
+/// One motion trend: a demand against a capacity, in the unit of its kind.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Trend {
+    /// What the load asks of the contact (or of the weight), in kN or kN·m.
+    pub demand: f64,
+    /// What the contact (or the weight) can give, in kN or kN·m.
+    pub capacity: f64,
+    /// Which way it would move, for the slides along an axis and twist.
+    pub direction: Option<Direction>,
+}
+
+impl Trend {
+    fn new(demand: f64, capacity: f64) -> Self {
+        Self {
+            demand,
+            capacity,
+            direction: None,
+        }
+    }
+
+    fn toward(self, direction: Direction) -> Self {
+        Self {
+            direction: Some(direction),
+            ..self
+        }
+    }
+
+    fn tipping(edge: EdgeMoments) -> Self {
+        Self::new(edge.overturning, edge.restoring)
+    }
+
+    /// `demand / capacity`, or `None` when the capacity is not positive.
+    pub fn utilization(&self) -> Option<f64> {
+        (self.capacity > 0.0).then(|| self.demand / self.capacity)
+    }
+
+    /// Whether the demand exceeds the capacity.
+    pub fn occurs(&self) -> bool {
+        self.demand > self.capacity
+    }
+
+    /// Orders trends by severity: one that occurs without a utilisation (no capacity at all)
+    /// ranks highest, then by utilisation; one that neither occurs nor has a utilisation
+    /// ranks lowest.
+    pub fn severity(&self) -> (u8, f64) {
+        match self.utilization() {
+            None if self.occurs() => (2, f64::INFINITY),
+            None => (0, 0.0),
+            Some(utilization) => (1, utilization),
+        }
+    }
+
+    /// Whether `self` is strictly more severe than `other` (see [`Trend::severity`]).
+    pub fn more_severe_than(&self, other: &Trend) -> bool {
+        let (a, b) = (self.severity(), other.severity());
+        a.0 > b.0 || (a.0 == b.0 && a.1 > b.1)
+    }
+}
+
+/// The kinds of motion trend, in report order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum TrendKind {
+    /// Sliding along x.
+    SlideLongitudinal,
+    /// Sliding along y.
+    SlideTransverse,
+    /// Sliding in the deck plane, friction isotropic.
+    SlideHorizontal,
+    /// Lifting off the deck ("jump").
+    Lift,
+    /// Tipping over the port edge.
+    TipPort,
+    /// Tipping over the starboard edge.
+    TipStarboard,
+    /// Tipping over the forward edge.
+    TipForward,
+    /// Tipping over the aft edge.
+    TipAft,
+    /// Twisting about the vertical.
+    Twist,
+}
+
+impl TrendKind {
+    /// Every kind, in report order.
+    pub const ALL: [TrendKind; 9] = [
+        TrendKind::SlideLongitudinal,
+        TrendKind::SlideTransverse,
+        TrendKind::SlideHorizontal,
+        TrendKind::Lift,
+        TrendKind::TipPort,
+        TrendKind::TipStarboard,
+        TrendKind::TipForward,
+        TrendKind::TipAft,
+        TrendKind::Twist,
+    ];
+
+    /// The unit of its demand and capacity.
+    pub fn unit(self) -> TrendUnit {
+        match self {
+            TrendKind::SlideLongitudinal
+            | TrendKind::SlideTransverse
+            | TrendKind::SlideHorizontal
+            | TrendKind::Lift => TrendUnit::Kilonewton,
+            TrendKind::TipPort
+            | TrendKind::TipStarboard
+            | TrendKind::TipForward
+            | TrendKind::TipAft
+            | TrendKind::Twist => TrendUnit::KilonewtonMetre,
+        }
+    }
+}
+
+/// Every motion trend of one cargo item in one load case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trends([Trend; 9]);
+
+impl Trends {
+    /// Evaluates every trend from the loads; `gravity` gives the weight `M·g` of the lift check.
+    pub fn evaluate(loads: &CargoLoads, gravity: Gravity) -> Self {
+        let force = loads.force;
+        let friction = loads.friction_capacity;
+        let weight = loads.mass * gravity.get();
+        Self([
+            Trend::new(force.x.abs(), friction).toward(if force.x > 0.0 {
+                Direction::Forward
+            } else {
+                Direction::Aft
+            }),
+            Trend::new(force.y.abs(), friction).toward(if force.y > 0.0 {
+                Direction::Port
+            } else {
+                Direction::Starboard
+            }),
+            Trend::new(force.x.hypot(force.y), friction),
+            Trend::new(force.z + weight, weight),
+            Trend::tipping(loads.tip_port),
+            Trend::tipping(loads.tip_starboard),
+            Trend::tipping(loads.tip_forward),
+            Trend::tipping(loads.tip_aft),
+            Trend::new(loads.twist_moment.abs(), loads.twist_friction_capacity).toward(
+                if loads.twist_moment > 0.0 {
+                    Direction::Counterclockwise
+                } else {
+                    Direction::Clockwise
+                },
+            ),
+        ])
+    }
+
+    /// The trend of one kind.
+    pub fn get(&self, kind: TrendKind) -> &Trend {
+        &self.0[kind as usize]
+    }
+
+    /// Each kind with its trend, in report order.
+    pub fn iter(&self) -> impl Iterator<Item = (TrendKind, &Trend)> {
+        TrendKind::ALL.into_iter().zip(self.0.iter())
+    }
+
+    /// Whether any trend occurs.
+    pub fn any_occurs(&self) -> bool {
+        self.0.iter().any(Trend::occurs)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::cargo::Cargo;
+    use crate::engine::distribution::tests::block;
+    use crate::engine::distribution::{MassDistribution, UniformBox};
+    use crate::engine::instant::RigidBodyState;
+    use crate::engine::quantities::{FrictionCoefficient, GridCounts, TiltAngle};
+    use crate::engine::{ShipPoint, ShipVector};
+    use approx::assert_relative_eq;
+
+    fn cargo_of(part: UniformBox, mu: f64) -> Cargo {
+        Cargo::new(
+            MassDistribution::continuum(vec![part]).unwrap(),
+            None,
+            FrictionCoefficient::new(mu).unwrap(),
+        )
+        .unwrap()
+    }
+
+    fn trends_at(cargo: &Cargo, state: RigidBodyState) -> Trends {
+        let field = state.field(ShipPoint::origin(), Gravity::STANDARD);
+        Trends::evaluate(&CargoLoads::new(cargo, &field), Gravity::STANDARD)
+    }
+
+    fn heeled(degrees: f64) -> RigidBodyState {
+        RigidBodyState {
+            roll: TiltAngle::from_degrees(degrees).unwrap(),
+            ..RigidBodyState::default()
+        }
+    }
+
+    #[test]
+    fn nothing_occurs_on_a_level_ship_at_rest() {
+        let cargo = cargo_of(block(300.0, [0.0, 0.0, 35.5], [86.0, 22.5, 4.0]), 0.3);
+        let trends = trends_at(&cargo, RigidBodyState::default());
+        for (kind, trend) in trends.iter() {
+            assert!(
+                trend.demand.abs() < 1e-9,
+                "{kind:?} demand {}",
+                trend.demand
+            );
+            assert!(!trend.occurs(), "{kind:?}");
+        }
+        // Lift: demand 0, capacity M·g = 2943 kN ⇒ utilisation 0.
+        assert_relative_eq!(trends.get(TrendKind::Lift).capacity, 2943.0, epsilon = 1e-9);
+    }
+
+    #[test]
+    fn static_heel_slides_exactly_beyond_the_friction_angle() {
+        // Model §7: slides when tan φ > μ. μ = 0.3 ⇒ φ* = atan 0.3 = 16.699°.
+        // Utilisation = |F_y|/(μ·N) = tan φ / μ.
+        let cargo = cargo_of(block(10.0, [0.0, 0.0, 1.0], [4.0, 4.0, 2.0]), 0.3);
+        let below = trends_at(&cargo, heeled(16.6));
+        let above = trends_at(&cargo, heeled(16.8));
+        assert!(!below.get(TrendKind::SlideTransverse).occurs());
+        assert!(above.get(TrendKind::SlideTransverse).occurs());
+        assert_relative_eq!(
+            below.get(TrendKind::SlideTransverse).utilization().unwrap(),
+            16.6f64.to_radians().tan() / 0.3,
+            max_relative = 1e-12
+        );
+        // Positive roll (starboard down) pushes toward starboard.
+        assert_eq!(
+            above.get(TrendKind::SlideTransverse).direction,
+            Some(Direction::Starboard)
+        );
+    }
+
+    #[test]
+    fn static_heel_tips_to_starboard_exactly_beyond_the_geometric_angle() {
+        // Model §7: tips to starboard when tan φ > (b/2)/h. A 2 m wide, 6 m high box with its
+        // CoG h = 3 m above the footprint: φ* = atan(1/3) = 18.435°. μ = 1.5 keeps it from
+        // sliding first. Holds for the continuum and for a grid (the tipping sums are linear).
+        for distribution in [
+            MassDistribution::continuum(vec![block(10.0, [0.0, 5.0, 3.0], [2.0, 2.0, 6.0])])
+                .unwrap(),
+            MassDistribution::grid(
+                vec![block(10.0, [0.0, 5.0, 3.0], [2.0, 2.0, 6.0])],
+                GridCounts::new(3, 3, 3).unwrap(),
+            )
+            .unwrap(),
+        ] {
+            let cargo =
+                Cargo::new(distribution, None, FrictionCoefficient::new(1.5).unwrap()).unwrap();
+            let below = trends_at(&cargo, heeled(18.4));
+            let above = trends_at(&cargo, heeled(18.5));
+            assert!(!below.get(TrendKind::TipStarboard).occurs());
+            assert!(above.get(TrendKind::TipStarboard).occurs());
+            assert!(!above.get(TrendKind::TipPort).occurs());
+            // Utilisation tan φ·h/(b/2) = 3·tan φ.
+            assert_relative_eq!(
+                below.get(TrendKind::TipStarboard).utilization().unwrap(),
+                3.0 * 18.4f64.to_radians().tan(),
+                max_relative = 1e-12
+            );
+        }
+    }
+
+    #[test]
+    fn lift_occurs_exactly_when_the_vertical_force_points_up() {
+        // Heave acceleration a_z = −12 m/s² (ship falling faster than g): f_z = −9.81 + 12 > 0.
+        let cargo = cargo_of(block(5.0, [0.0, 0.0, 0.5], [1.0, 1.0, 1.0]), 0.3);
+        let falling = |heave| RigidBodyState {
+            linear_acceleration: ShipVector::new(0.0, 0.0, heave),
+            ..RigidBodyState::default()
+        };
+        let lifting = trends_at(&cargo, falling(-12.0));
+        let lift = lifting.get(TrendKind::Lift);
+        // Demand = F_z + M·g = 5·2.19 + 49.05 = 60, capacity 49.05.
+        assert_relative_eq!(lift.demand, 60.0, epsilon = 1e-9);
+        assert!(lift.occurs());
+        assert!(
+            !trends_at(&cargo, falling(-9.0))
+                .get(TrendKind::Lift)
+                .occurs()
+        );
+        // With no normal force there is no friction: slides have capacity 0, utilisation none,
+        // and do not occur while there is no horizontal force.
+        let slide = lifting.get(TrendKind::SlideLongitudinal);
+        assert_eq!(slide.capacity, 0.0);
+        assert_eq!(slide.utilization(), None);
+        assert!(!slide.occurs());
+    }
+
+    #[test]
+    fn severity_ranks_capacity_free_occurrence_first() {
+        let none_occurring = Trend::new(1.0, 0.0);
+        let high = Trend::new(3.0, 2.0);
+        let low = Trend::new(1.0, 2.0);
+        let empty = Trend::new(0.0, 0.0);
+        assert!(none_occurring.more_severe_than(&high));
+        assert!(high.more_severe_than(&low));
+        assert!(low.more_severe_than(&empty));
+        assert!(!low.more_severe_than(&low));
+    }
+}
