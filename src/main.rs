@@ -1,1 +1,5 @@
-fn main() {}
+//! `seafast`: see [`seafast::cli`].
+
+fn main() -> std::process::ExitCode {
+    seafast::cli::run()
+}

@@ -110,8 +110,15 @@ pub struct CargoSummary {
     pub cargo: usize,
     /// Whether any trend occurs in any field.
     pub any_occurs: bool,
-    /// The governing result of each trend kind, in [`TrendKind::ALL`] order.
-    pub governing: Vec<(TrendKind, Governing)>,
+    /// The governing result of each trend kind, indexed in [`TrendKind::ALL`] order.
+    pub governing: [Governing; TrendKind::ALL.len()],
+}
+
+impl CargoSummary {
+    /// The governing result of one trend kind.
+    pub fn governing(&self, kind: TrendKind) -> &Governing {
+        &self.governing[kind as usize]
+    }
 }
 
 /// Every result and the per-cargo summary.
@@ -119,7 +126,7 @@ pub struct CargoSummary {
 pub struct Analysis {
     /// One result per cargo × field, cargo-major.
     pub results: Vec<CargoResult>,
-    /// One summary per cargo item.
+    /// One summary per cargo item (none when there are no fields).
     pub summary: Vec<CargoSummary>,
 }
 
@@ -147,37 +154,35 @@ pub fn analyse(
                     .flatten(),
             });
         }
-        summary.push(summarise(cargo_index, &results[first..]));
+        summary.extend(summarise(cargo_index, &results[first..]));
     }
     Analysis { results, summary }
 }
 
-/// The governing field of each trend among one cargo item's results (the first wins a tie).
-fn summarise(cargo: usize, results: &[CargoResult]) -> CargoSummary {
-    let governing = TrendKind::ALL
-        .iter()
-        .filter_map(|&kind| {
-            results
-                .iter()
-                .map(|result| Governing {
+/// The governing field of each trend among one cargo item's results (the first wins a tie);
+/// `None` without results.
+fn summarise(cargo: usize, results: &[CargoResult]) -> Option<CargoSummary> {
+    let (first, rest) = results.split_first()?;
+    let mut governing = TrendKind::ALL.map(|kind| Governing {
+        field: first.field,
+        trend: *first.trends.get(kind),
+    });
+    for result in rest {
+        for (kind, best) in TrendKind::ALL.iter().zip(governing.iter_mut()) {
+            let candidate = result.trends.get(*kind);
+            if candidate.more_severe_than(&best.trend) {
+                *best = Governing {
                     field: result.field,
-                    trend: *result.trends.get(kind),
-                })
-                .reduce(|best, candidate| {
-                    if candidate.trend.more_severe_than(&best.trend) {
-                        candidate
-                    } else {
-                        best
-                    }
-                })
-                .map(|governing| (kind, governing))
-        })
-        .collect();
-    CargoSummary {
+                    trend: *candidate,
+                };
+            }
+        }
+    }
+    Some(CargoSummary {
         cargo,
         any_occurs: results.iter().any(|result| result.trends.any_occurs()),
         governing,
-    }
+    })
 }
 
 #[cfg(test)]
@@ -235,12 +240,12 @@ mod tests {
         assert_eq!(analysis.results.len(), 3);
         let summary = &analysis.summary[0];
         assert!(summary.any_occurs);
-        let (kind, governing) = summary.governing[1];
-        assert_eq!(kind, TrendKind::SlideTransverse);
+        let governing = summary.governing(TrendKind::SlideTransverse);
         assert_eq!(governing.field, 1);
         assert!(
             (governing.trend.utilization().unwrap() - 25f64.to_radians().tan() / 0.3).abs() < 1e-12
         );
-        assert_eq!(summary.governing.len(), TrendKind::ALL.len());
+        // Nothing lifts: every lift utilisation is 1 − cos φ, largest at 25° as well.
+        assert_eq!(summary.governing(TrendKind::Lift).field, 1);
     }
 }

@@ -1,0 +1,83 @@
+//! The request-body extractor (content type and size checked, bytes kept for the blocking
+//! pool) and the hand-over of calculations to tokio's blocking pool.
+
+use axum::body::Bytes;
+use axum::extract::{FromRequest, Request};
+use axum::http::{StatusCode, header};
+
+use super::AppState;
+use super::error::ApiError;
+
+/// The raw body of a request declared as JSON (`application/json` or `application/*+json`).
+pub struct JsonBody(pub Bytes);
+
+fn is_json(content_type: &str) -> bool {
+    let essence = content_type
+        .split(';')
+        .next()
+        .unwrap_or("")
+        .trim()
+        .to_ascii_lowercase();
+    essence == "application/json"
+        || (essence.starts_with("application/") && essence.ends_with("+json"))
+}
+
+impl FromRequest<AppState> for JsonBody {
+    type Rejection = ApiError;
+
+    async fn from_request(request: Request, state: &AppState) -> Result<Self, Self::Rejection> {
+        let content_type = request.headers().get(header::CONTENT_TYPE).map(|value| {
+            value
+                .to_str()
+                .unwrap_or("an unreadable content type")
+                .to_owned()
+        });
+        match content_type {
+            Some(content_type) if is_json(&content_type) => {}
+            Some(content_type) => return Err(ApiError::UnsupportedMediaType(content_type)),
+            None => {
+                return Err(ApiError::UnsupportedMediaType(
+                    "a body without a content type".to_owned(),
+                ));
+            }
+        }
+        let limit = state.body_limit_bytes;
+        Bytes::from_request(request, state)
+            .await
+            .map(JsonBody)
+            .map_err(|rejection| {
+                if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
+                    ApiError::PayloadTooLarge(limit)
+                } else {
+                    ApiError::UnreadableBody(rejection.body_text())
+                }
+            })
+    }
+}
+
+/// Runs `work` on tokio's blocking pool, so calculations never hold up the async workers; a
+/// panic in it becomes a 500 without details.
+pub async fn on_blocking_pool<T: Send + 'static>(
+    work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
+) -> Result<T, ApiError> {
+    tokio::task::spawn_blocking(work)
+        .await
+        .unwrap_or_else(|error| {
+            tracing::error!(%error, "calculation task failed");
+            Err(ApiError::Internal)
+        })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::is_json;
+
+    #[test]
+    fn json_media_types_with_and_without_parameters() {
+        assert!(is_json("application/json"));
+        assert!(is_json("Application/JSON; charset=utf-8"));
+        assert!(is_json("application/problem+json"));
+        assert!(!is_json("text/plain"));
+        assert!(!is_json("application/x-www-form-urlencoded"));
+    }
+}

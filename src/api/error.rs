@@ -1,0 +1,228 @@
+//! Every way a request can fail, rendered as an RFC 9457 problem document
+//! (`application/problem+json`) with a JSON pointer to each offending field.
+
+use axum::http::{HeaderValue, StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use serde::Serialize;
+use utoipa::ToSchema;
+
+/// The media type of problem documents.
+pub const PROBLEM_JSON: &str = "application/problem+json";
+
+/// One offending field of a request.
+#[derive(Debug, Clone, PartialEq, Serialize, ToSchema)]
+pub struct FieldError {
+    /// JSON Pointer (RFC 6901) to the field in the request body, e.g. `/cargo/0/geometry/mass_t`.
+    pub pointer: String,
+    /// What is wrong with it, e.g. `must be greater than 0`.
+    pub message: String,
+}
+
+/// An RFC 9457 problem document.
+#[derive(Debug, Clone, PartialEq, Serialize, ToSchema)]
+pub struct Problem {
+    /// A URI reference naming the kind of problem, e.g. `urn:seafast:problem:invalid-request`.
+    #[serde(rename = "type")]
+    pub problem_type: String,
+    /// A short summary of the kind of problem.
+    pub title: String,
+    /// The HTTP status code.
+    pub status: u16,
+    /// What went wrong with this request.
+    pub detail: String,
+    /// Each offending field, when the problem is about fields.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub errors: Vec<FieldError>,
+}
+
+/// Everything a request can fail with.
+#[derive(Debug, thiserror::Error)]
+pub enum ApiError {
+    /// The body is not JSON (400).
+    #[error("the body is not valid JSON: {message} at line {line}, column {column}")]
+    MalformedJson {
+        /// serde_json's description.
+        message: String,
+        /// 1-based line of the error.
+        line: usize,
+        /// 1-based column of the error.
+        column: usize,
+    },
+    /// The body could not be read (400).
+    #[error("the body could not be read: {0}")]
+    UnreadableBody(String),
+    /// The body is JSON of the wrong shape, or has invalid values (422).
+    #[error("the request has {} invalid field(s)", .0.len())]
+    InvalidRequest(Vec<FieldError>),
+    /// The body is not declared as JSON (415).
+    #[error("the body must be sent as application/json, not {0}")]
+    UnsupportedMediaType(String),
+    /// The body exceeds the configured limit (413).
+    #[error("the body exceeds the limit of {0} bytes")]
+    PayloadTooLarge(usize),
+    /// No route has this path (404).
+    #[error("there is no resource at this path")]
+    NotFound,
+    /// The route exists but not for this method (405).
+    #[error("this resource does not accept the method")]
+    MethodNotAllowed,
+    /// A bug: details are logged, not sent (500).
+    #[error("an internal error occurred")]
+    Internal,
+}
+
+impl ApiError {
+    /// The HTTP status of this error.
+    pub fn status(&self) -> StatusCode {
+        match self {
+            ApiError::MalformedJson { .. } | ApiError::UnreadableBody(_) => StatusCode::BAD_REQUEST,
+            ApiError::InvalidRequest(_) => StatusCode::UNPROCESSABLE_ENTITY,
+            ApiError::UnsupportedMediaType(_) => StatusCode::UNSUPPORTED_MEDIA_TYPE,
+            ApiError::PayloadTooLarge(_) => StatusCode::PAYLOAD_TOO_LARGE,
+            ApiError::NotFound => StatusCode::NOT_FOUND,
+            ApiError::MethodNotAllowed => StatusCode::METHOD_NOT_ALLOWED,
+            ApiError::Internal => StatusCode::INTERNAL_SERVER_ERROR,
+        }
+    }
+
+    fn slug_and_title(&self) -> (&'static str, &'static str) {
+        match self {
+            ApiError::MalformedJson { .. } => ("malformed-json", "Malformed JSON"),
+            ApiError::UnreadableBody(_) => ("unreadable-body", "Unreadable body"),
+            ApiError::InvalidRequest(_) => ("invalid-request", "Invalid request"),
+            ApiError::UnsupportedMediaType(_) => {
+                ("unsupported-media-type", "Unsupported media type")
+            }
+            ApiError::PayloadTooLarge(_) => ("payload-too-large", "Payload too large"),
+            ApiError::NotFound => ("not-found", "Not found"),
+            ApiError::MethodNotAllowed => ("method-not-allowed", "Method not allowed"),
+            ApiError::Internal => ("internal", "Internal server error"),
+        }
+    }
+
+    /// The problem document of this error.
+    pub fn problem(&self) -> Problem {
+        let (slug, title) = self.slug_and_title();
+        Problem {
+            problem_type: format!("urn:seafast:problem:{slug}"),
+            title: title.to_owned(),
+            status: self.status().as_u16(),
+            detail: self.to_string(),
+            errors: match self {
+                ApiError::InvalidRequest(errors) => errors.clone(),
+                _ => Vec::new(),
+            },
+        }
+    }
+
+    /// The problem document as pretty JSON text, for the command line.
+    pub fn problem_text(&self) -> String {
+        serde_json::to_string_pretty(&self.problem()).unwrap_or_else(|_| self.to_string())
+    }
+}
+
+impl IntoResponse for ApiError {
+    fn into_response(self) -> Response {
+        if self.status().is_server_error() {
+            tracing::error!(error = %self, "request failed");
+        }
+        let status = self.status();
+        let mut response = (status, axum::Json(self.problem())).into_response();
+        response
+            .headers_mut()
+            .insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
+        response
+    }
+}
+
+/// A JSON Pointer (RFC 6901) under construction.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Pointer(String);
+
+impl Pointer {
+    /// The whole document (`""`).
+    pub fn root() -> Self {
+        Self::default()
+    }
+
+    /// This pointer extended by an object member.
+    pub fn key(&self, key: &str) -> Self {
+        Self(format!(
+            "{}/{}",
+            self.0,
+            key.replace('~', "~0").replace('/', "~1")
+        ))
+    }
+
+    /// This pointer extended by an array index.
+    pub fn index(&self, index: usize) -> Self {
+        Self(format!("{}/{index}", self.0))
+    }
+
+    /// The pointer text.
+    pub fn as_str(&self) -> &str {
+        &self.0
+    }
+}
+
+/// Collects field errors while wire types are converted into engine types.
+#[derive(Debug, Default)]
+pub struct Errors(Vec<FieldError>);
+
+impl Errors {
+    /// Records a problem with the field at `pointer`.
+    pub fn push(&mut self, pointer: &Pointer, message: impl Into<String>) {
+        self.0.push(FieldError {
+            pointer: pointer.as_str().to_owned(),
+            message: message.into(),
+        });
+    }
+
+    /// The value of a validation, or `None` after recording its error at `pointer`.
+    pub fn check<T, E: std::fmt::Display>(
+        &mut self,
+        pointer: &Pointer,
+        result: Result<T, E>,
+    ) -> Option<T> {
+        result
+            .map_err(|error| self.push(pointer, error.to_string()))
+            .ok()
+    }
+
+    /// Whether no error was recorded.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// `value` if no error was recorded, else every error as a 422.
+    pub fn finish<T>(self, value: Option<T>) -> Result<T, ApiError> {
+        match value {
+            Some(value) if self.0.is_empty() => Ok(value),
+            _ => Err(ApiError::InvalidRequest(self.0)),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pointers_escape_tilde_and_slash() {
+        // RFC 6901 §3: '~' is written '~0' and '/' is written '~1'.
+        let pointer = Pointer::root().key("cargo").index(2).key("a/b~c");
+        assert_eq!(pointer.as_str(), "/cargo/2/a~1b~0c");
+    }
+
+    #[test]
+    fn problem_documents_carry_status_and_every_field_error() {
+        let error = ApiError::InvalidRequest(vec![FieldError {
+            pointer: "/cargo/0/geometry/mass_t".into(),
+            message: "must be greater than 0".into(),
+        }]);
+        let problem = error.problem();
+        assert_eq!(problem.status, 422);
+        assert_eq!(problem.problem_type, "urn:seafast:problem:invalid-request");
+        assert_eq!(problem.errors.len(), 1);
+    }
+}

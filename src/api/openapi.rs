@@ -1,0 +1,58 @@
+//! The OpenAPI 3.1 document, generated from the handlers and wire types, with the request
+//! examples of `openapi/examples/` attached.
+
+use serde_json::Value;
+use utoipa::OpenApi;
+
+use super::{accelerations, analyses, meta};
+
+#[derive(OpenApi)]
+#[openapi(
+    info(
+        title = "Seafast",
+        description = "Direct calculation of the inertial forces, moments and motion trends \
+            (sliding, tipping, lifting, twisting) of heavy cargo on ships, after Han et al. (2024). \
+            Ship axes: x forward, y to port, z up; units in every field name.",
+        license(name = "Proprietary")
+    ),
+    paths(analyses::create, accelerations::create, meta::health, meta::openapi_document),
+    tags(
+        (name = "analysis", description = "Calculations"),
+        (name = "service", description = "Health and API description")
+    )
+)]
+struct ApiDoc;
+
+/// The paper's worked case (Han et al. 2024): nine deck positions of a 300 t cargo item on a
+/// 21000 TEU ship, two motion cases and still water.
+pub const PAPER_EXAMPLE: &str = include_str!("../../openapi/examples/paper-21000teu.json");
+/// A small `/v1/accelerations` request.
+pub const ACCELERATIONS_EXAMPLE: &str = include_str!("../../openapi/examples/accelerations.json");
+
+/// The OpenAPI document as JSON.
+pub fn document() -> Value {
+    let mut document = serde_json::to_value(ApiDoc::openapi()).unwrap_or(Value::Null);
+    for (path, example) in [
+        ("/v1/analyses", PAPER_EXAMPLE),
+        ("/v1/accelerations", ACCELERATIONS_EXAMPLE),
+    ] {
+        let content = format!(
+            "/paths/{}/post/requestBody/content/application~1json",
+            path.replace('/', "~1")
+        );
+        if let (Some(Value::Object(media)), Ok(example)) = (
+            document.pointer_mut(&content),
+            serde_json::from_str::<Value>(example),
+        ) {
+            media.insert("example".to_owned(), example);
+        }
+    }
+    document
+}
+
+/// The document as the text committed at `openapi/openapi.json`.
+pub fn document_text() -> String {
+    let mut text = serde_json::to_string_pretty(&document()).unwrap_or_default();
+    text.push('\n');
+    text
+}

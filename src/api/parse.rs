@@ -1,0 +1,170 @@
+//! From request bytes to wire types, with every failure located by a JSON pointer.
+//!
+//! The body is parsed twice over: first into a JSON tree (a syntax error is a 400 with its line
+//! and column), then into the wire types with `serde_path_to_error` tracking the path (a wrong
+//! shape is a 422 at that path). serde buffers internally tagged unions (`geometry`,
+//! `load_cases/N`) and loses the path inside them, so an error there is located again by
+//! deserializing the tagged object's variant on its own.
+
+use serde::de::DeserializeOwned;
+use serde_json::Value;
+
+use super::error::{ApiError, FieldError, Pointer};
+use super::wire::{BoxInput, CompositeInput, InstantInput, MotionCaseInput, PointsInput};
+
+/// Parses a request body into `T`.
+pub fn parse<T: DeserializeOwned>(body: &[u8]) -> Result<T, ApiError> {
+    let tree: Value = serde_json::from_slice(body).map_err(|error| ApiError::MalformedJson {
+        message: strip_position(&error),
+        line: error.line(),
+        column: error.column(),
+    })?;
+    deserialize(&tree).map_err(|error| ApiError::InvalidRequest(vec![error]))
+}
+
+/// serde_json appends " at line L column C" to its messages; the problem states them apart.
+fn strip_position(error: &serde_json::Error) -> String {
+    let text = error.to_string();
+    match text.rfind(" at line ") {
+        Some(index) => text[..index].to_owned(),
+        None => text,
+    }
+}
+
+fn deserialize<T: DeserializeOwned>(tree: &Value) -> Result<T, FieldError> {
+    serde_path_to_error::deserialize(tree).map_err(|error| {
+        let pointer = pointer_of(error.path());
+        let message = error.inner().to_string();
+        relocate_in_union(tree, &pointer).unwrap_or_else(|| located(pointer, message))
+    })
+}
+
+fn pointer_of(path: &serde_path_to_error::Path) -> Pointer {
+    path.iter()
+        .fold(Pointer::root(), |pointer, segment| match segment {
+            serde_path_to_error::Segment::Seq { index } => pointer.index(*index),
+            serde_path_to_error::Segment::Map { key } => pointer.key(key),
+            serde_path_to_error::Segment::Enum { .. } | serde_path_to_error::Segment::Unknown => {
+                pointer
+            }
+        })
+}
+
+/// An error at `pointer`; "unknown field `f`" and "missing field `f`" are moved onto `f`
+/// itself, since serde reports them at the enclosing object.
+fn located(pointer: Pointer, message: String) -> FieldError {
+    let named = ["unknown field `", "missing field `"]
+        .iter()
+        .find_map(|prefix| message.strip_prefix(prefix))
+        .and_then(|rest| rest.split('`').next());
+    let pointer = match named {
+        Some(field) if !pointer.as_str().ends_with(&format!("/{field}")) => pointer.key(field),
+        _ => pointer,
+    };
+    FieldError {
+        pointer: pointer.as_str().to_owned(),
+        message,
+    }
+}
+
+/// Locates an error inside a tagged union at `pointer` by deserializing its variant alone.
+fn relocate_in_union(tree: &Value, pointer: &Pointer) -> Option<FieldError> {
+    let object = tree.pointer(pointer.as_str())?.as_object()?;
+    let tag = object.get("type")?.as_str()?;
+    let mut untagged = object.clone();
+    untagged.remove("type");
+    let variant = Value::Object(untagged);
+    let segments: Vec<&str> = pointer.as_str().split('/').skip(1).collect();
+    let inner = match (segments.as_slice(), tag) {
+        (["cargo", _, "geometry"], "box") => deserialize::<BoxInput>(&variant).err(),
+        (["cargo", _, "geometry"], "composite") => deserialize::<CompositeInput>(&variant).err(),
+        (["cargo", _, "geometry"], "points") => deserialize::<PointsInput>(&variant).err(),
+        (["load_cases", _], "motion_case") => deserialize::<MotionCaseInput>(&variant).err(),
+        (["load_cases", _], "instant") => deserialize::<InstantInput>(&variant).err(),
+        _ => None,
+    }?;
+    Some(FieldError {
+        pointer: format!("{}{}", pointer.as_str(), inner.pointer),
+        message: inner.message,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::api::wire::AnalysisRequest;
+
+    fn error_of(body: &str) -> ApiError {
+        parse::<AnalysisRequest>(body.as_bytes()).unwrap_err()
+    }
+
+    fn only_field_error(body: &str) -> FieldError {
+        match error_of(body) {
+            ApiError::InvalidRequest(errors) if errors.len() == 1 => errors[0].clone(),
+            other => panic!("expected one field error, got {other:?}"),
+        }
+    }
+
+    const SHIP: &str = r#""ship": {}, "load_cases": [{"id": "a", "type": "instant"}]"#;
+
+    #[test]
+    fn syntax_errors_give_line_and_column() {
+        match error_of("{\n  \"ship\": {,\n}") {
+            ApiError::MalformedJson { line, column, .. } => assert_eq!((line, column), (2, 12)),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_typo_inside_a_box_points_at_the_typo() {
+        let body = format!(
+            r#"{{{SHIP}, "cargo": [{{"id": "c", "friction_coefficient": 0.3, "geometry": {{"type": "box",
+            "mass_kg": 1, "center_m": {{"x": 0, "y": 0, "z": 0}}, "length_m": 1, "breadth_m": 1, "height_m": 1}}}}]}}"#
+        );
+        let error = only_field_error(&body);
+        assert_eq!(error.pointer, "/cargo/0/geometry/mass_kg");
+        assert!(
+            error.message.starts_with("unknown field `mass_kg`"),
+            "{}",
+            error.message
+        );
+    }
+
+    #[test]
+    fn a_wrong_type_deep_in_a_composite_points_at_the_value() {
+        let body = format!(
+            r#"{{{SHIP}, "cargo": [{{"id": "c", "friction_coefficient": 0.3, "geometry": {{"type": "composite",
+            "parts": [{{"mass_t": "heavy", "center_m": {{"x": 0, "y": 0, "z": 0}}, "length_m": 1, "breadth_m": 1, "height_m": 1}}]}}}}]}}"#
+        );
+        assert_eq!(
+            only_field_error(&body).pointer,
+            "/cargo/0/geometry/parts/0/mass_t"
+        );
+    }
+
+    #[test]
+    fn missing_and_unknown_fields_outside_unions() {
+        let error = only_field_error(r#"{"ship": {}, "load_cases": []}"#);
+        assert_eq!(error.pointer, "/cargo");
+        let error =
+            only_field_error(r#"{"ship": {"lenght_pp_m": 3}, "cargo": [], "load_cases": []}"#);
+        assert_eq!(error.pointer, "/ship/lenght_pp_m");
+    }
+
+    #[test]
+    fn unknown_union_tags_point_at_the_tag() {
+        let error = only_field_error(
+            r#"{"ship": {}, "cargo": [], "load_cases": [{"id": "a", "type": "wave"}]}"#,
+        );
+        assert!(
+            error.pointer.starts_with("/load_cases/0"),
+            "{}",
+            error.pointer
+        );
+        assert!(
+            error.message.contains("unknown variant `wave`"),
+            "{}",
+            error.message
+        );
+    }
+}

@@ -1,0 +1,241 @@
+//! The command line: `seafast serve`, `seafast analyze FILE|-`, `seafast openapi`.
+
+use std::io::Read;
+use std::net::SocketAddr;
+use std::process::ExitCode;
+
+use axum::http::HeaderValue;
+use clap::{Args, Parser, Subcommand};
+
+use crate::api::validate::Limits;
+use crate::api::{self, ApiConfig, CorsOrigins, analyses};
+
+/// Direct calculation of the inertial loads and motion trends of heavy cargo on ships.
+#[derive(Debug, Parser)]
+#[command(name = "seafast", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Serve the HTTP API.
+    Serve(ServeArgs),
+    /// Analyse a request (the body of POST /v1/analyses) and print the response.
+    ///
+    /// Exit status: 0 done, 1 a trend occurs (with --fail-on-trend), 2 invalid input (the
+    /// problem document goes to standard error).
+    Analyze(AnalyzeArgs),
+    /// Print the OpenAPI document.
+    Openapi,
+}
+
+#[derive(Debug, Args)]
+struct LimitArgs {
+    /// Most mass points in one request (and most per-point result rows).
+    #[arg(long, env = "SEAFAST_MAX_MASS_POINTS", default_value_t = Limits::default().max_mass_points)]
+    max_mass_points: u64,
+    /// Most cargo items × load cases in one request.
+    #[arg(long, env = "SEAFAST_MAX_EVALUATIONS", default_value_t = Limits::default().max_evaluations)]
+    max_evaluations: u64,
+}
+
+impl LimitArgs {
+    fn limits(&self) -> Limits {
+        Limits {
+            max_mass_points: self.max_mass_points,
+            max_evaluations: self.max_evaluations,
+        }
+    }
+}
+
+#[derive(Debug, Args)]
+struct ServeArgs {
+    /// Address and port to listen on.
+    #[arg(long, env = "SEAFAST_LISTEN", default_value = "127.0.0.1:8080")]
+    listen: SocketAddr,
+    /// Largest accepted request body, in bytes (larger: 413).
+    #[arg(long, env = "SEAFAST_BODY_LIMIT_BYTES", default_value_t = ApiConfig::default().body_limit_bytes)]
+    body_limit_bytes: usize,
+    /// Browser origins allowed to call the API, comma-separated; `*` allows any. Default none.
+    #[arg(long, env = "SEAFAST_CORS_ALLOWED_ORIGINS", value_delimiter = ',')]
+    cors_allowed_origins: Vec<String>,
+    #[command(flatten)]
+    limits: LimitArgs,
+}
+
+#[derive(Debug, Args)]
+struct AnalyzeArgs {
+    /// The request file, or `-` for standard input.
+    file: String,
+    /// Exit with status 1 when any trend occurs for any cargo item.
+    #[arg(long)]
+    fail_on_trend: bool,
+    #[command(flatten)]
+    limits: LimitArgs,
+}
+
+/// Parses the command line and runs it.
+pub fn run() -> ExitCode {
+    match Cli::parse().command {
+        Command::Serve(args) => serve(args),
+        Command::Analyze(args) => analyze(&args),
+        Command::Openapi => {
+            print!("{}", api::openapi::document_text());
+            ExitCode::SUCCESS
+        }
+    }
+}
+
+fn cors_origins(origins: &[String]) -> Result<CorsOrigins, String> {
+    let origins: Vec<&str> = origins
+        .iter()
+        .map(|origin| origin.trim())
+        .filter(|origin| !origin.is_empty())
+        .collect();
+    if origins.is_empty() {
+        return Ok(CorsOrigins::None);
+    }
+    if origins.contains(&"*") {
+        return Ok(CorsOrigins::Any);
+    }
+    origins
+        .iter()
+        .map(|origin| {
+            HeaderValue::from_str(origin).map_err(|_| format!("invalid CORS origin {origin:?}"))
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map(CorsOrigins::List)
+}
+
+fn serve(args: ServeArgs) -> ExitCode {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env()
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=info")),
+        )
+        .init();
+    let cors_origins = match cors_origins(&args.cors_allowed_origins) {
+        Ok(origins) => origins,
+        Err(message) => {
+            eprintln!("seafast: {message}");
+            return ExitCode::from(2);
+        }
+    };
+    let config = ApiConfig {
+        body_limit_bytes: args.body_limit_bytes,
+        limits: args.limits.limits(),
+        cors_origins,
+    };
+    let runtime = match tokio::runtime::Runtime::new() {
+        Ok(runtime) => runtime,
+        Err(error) => {
+            eprintln!("seafast: cannot start the runtime: {error}");
+            return ExitCode::FAILURE;
+        }
+    };
+    match runtime.block_on(listen(args.listen, &config)) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("seafast: {error}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+async fn listen(address: SocketAddr, config: &ApiConfig) -> std::io::Result<()> {
+    let listener = tokio::net::TcpListener::bind(address).await?;
+    tracing::info!(address = %listener.local_addr()?, "seafast listening");
+    axum::serve(listener, api::router(config))
+        .with_graceful_shutdown(shutdown_signal())
+        .await
+}
+
+/// Resolves on Ctrl-C or SIGTERM, so that requests in flight are finished before exit.
+async fn shutdown_signal() {
+    let interrupt = async {
+        let _ = tokio::signal::ctrl_c().await;
+    };
+    #[cfg(unix)]
+    let terminate = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut signal) => {
+                signal.recv().await;
+            }
+            Err(_) => std::future::pending::<()>().await,
+        }
+    };
+    #[cfg(not(unix))]
+    let terminate = std::future::pending::<()>();
+    tokio::select! {
+        () = interrupt => {},
+        () = terminate => {},
+    }
+    tracing::info!("shutting down: finishing requests in flight");
+}
+
+fn analyze(args: &AnalyzeArgs) -> ExitCode {
+    let body = match read_input(&args.file) {
+        Ok(body) => body,
+        Err(error) => {
+            eprintln!("seafast: cannot read {}: {error}", args.file);
+            return ExitCode::from(2);
+        }
+    };
+    match analyses::run(&body, &args.limits.limits()) {
+        Ok(response) => {
+            match serde_json::to_string_pretty(&response) {
+                Ok(text) => println!("{text}"),
+                Err(error) => {
+                    eprintln!("seafast: cannot write the response: {error}");
+                    return ExitCode::FAILURE;
+                }
+            }
+            let any_occurs = response.summary.iter().any(|summary| summary.any_occurs);
+            if args.fail_on_trend && any_occurs {
+                ExitCode::from(1)
+            } else {
+                ExitCode::SUCCESS
+            }
+        }
+        Err(error) => {
+            eprintln!("{}", error.problem_text());
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn read_input(file: &str) -> std::io::Result<Vec<u8>> {
+    if file == "-" {
+        let mut body = Vec::new();
+        std::io::stdin().read_to_end(&mut body)?;
+        Ok(body)
+    } else {
+        std::fs::read(file)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cors_origins_parse_to_none_any_or_a_list() {
+        assert_eq!(cors_origins(&[]), Ok(CorsOrigins::None));
+        assert_eq!(cors_origins(&["*".into()]), Ok(CorsOrigins::Any));
+        assert_eq!(
+            cors_origins(&["http://localhost:3000".into(), " ".into()]),
+            Ok(CorsOrigins::List(vec![HeaderValue::from_static(
+                "http://localhost:3000"
+            )]))
+        );
+        assert!(cors_origins(&["bad\norigin".into()]).is_err());
+    }
+
+    #[test]
+    fn command_line_parses() {
+        use clap::CommandFactory;
+        Cli::command().debug_assert();
+    }
+}
