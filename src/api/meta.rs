@@ -1,5 +1,7 @@
 //! Service endpoints: health and the API's own description.
 
+use std::sync::LazyLock;
+
 use axum::Json;
 
 use super::wire::Health;
@@ -25,6 +27,7 @@ pub async fn health() -> Json<Health> {
     tag = "service",
     responses((status = 200, description = "The OpenAPI document", content_type = "application/json"))
 )]
-pub async fn openapi_document() -> Json<serde_json::Value> {
-    Json(super::openapi::document())
+pub async fn openapi_document() -> Json<&'static serde_json::Value> {
+    static DOCUMENT: LazyLock<serde_json::Value> = LazyLock::new(super::openapi::document);
+    Json(&DOCUMENT)
 }

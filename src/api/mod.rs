@@ -74,21 +74,28 @@ pub struct AppState {
     pub limits: Limits,
 }
 
-/// The whole service.
+/// The whole service: its routes wrapped in [`with_layers`].
 pub fn router(config: &ApiConfig) -> Router {
     let state = AppState {
         body_limit_bytes: config.body_limit_bytes,
         limits: config.limits,
     };
-    let body_limit = config.body_limit_bytes;
     let api = Router::new()
         .route("/v1/analyses", post(analyses::create))
         .route("/v1/accelerations", post(accelerations::create))
         .route("/healthz", get(meta::health))
         .route("/openapi.json", get(meta::openapi_document))
         .with_state(state)
-        .merge(SwaggerUi::new("/docs").external_url_unchecked("/openapi.json", openapi::document()))
+        // The UI reads the document from our own route, so it is served once, as documented.
+        .merge(SwaggerUi::new("/docs").config(utoipa_swagger_ui::Config::from("/openapi.json")))
         .fallback(|| async { ApiError::NotFound });
+    with_layers(api, config)
+}
+
+/// Wraps routes in the service's layers: CORS, the body limit, gzip, problem documents for
+/// bare errors, panic recovery (a 500 problem without details) and request tracing.
+pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
+    let body_limit = config.body_limit_bytes;
     let api = match cors_layer(&config.cors_origins) {
         Some(cors) => api.layer(cors),
         None => api,

@@ -1,0 +1,107 @@
+//! Shared helpers: build the router, send a request, read the JSON answer.
+
+use axum::Router;
+use axum::body::Body;
+use axum::http::{Request, StatusCode, header};
+use http_body_util::BodyExt;
+use seafast::api::{ApiConfig, router};
+use serde_json::Value;
+use tower::ServiceExt;
+
+/// The paper example of `openapi/examples/`.
+pub fn paper_example() -> Value {
+    example("paper-21000teu.json")
+}
+
+/// A request from `openapi/examples/`.
+pub fn example(name: &str) -> Value {
+    let path = format!("{}/openapi/examples/{name}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{path}: {error}"));
+    serde_json::from_str(&text).unwrap()
+}
+
+/// The router with the default configuration.
+pub fn app() -> Router {
+    router(&ApiConfig::default())
+}
+
+/// A response: status, content type and JSON body (Null when the body is not JSON).
+pub struct Answer {
+    pub status: StatusCode,
+    pub content_type: String,
+    pub headers: axum::http::HeaderMap,
+    pub body: Value,
+}
+
+impl Answer {
+    /// The pointers of a problem document's field errors.
+    pub fn pointers(&self) -> Vec<String> {
+        self.body["errors"]
+            .as_array()
+            .map(|errors| {
+                errors
+                    .iter()
+                    .map(|error| error["pointer"].as_str().unwrap_or_default().to_owned())
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+}
+
+/// Sends `request` through `app`.
+pub async fn send_to(app: Router, request: Request<Body>) -> Answer {
+    let response = app.oneshot(request).await.unwrap();
+    let status = response.status();
+    let headers = response.headers().clone();
+    let content_type = headers
+        .get(header::CONTENT_TYPE)
+        .map(|value| value.to_str().unwrap().to_owned())
+        .unwrap_or_default();
+    let bytes = response.into_body().collect().await.unwrap().to_bytes();
+    let body = serde_json::from_slice(&bytes).unwrap_or(Value::Null);
+    Answer {
+        status,
+        content_type,
+        headers,
+        body,
+    }
+}
+
+/// POSTs raw bytes with a content type.
+pub async fn post_raw(path: &str, content_type: Option<&str>, body: impl Into<Body>) -> Answer {
+    let mut request = Request::post(path);
+    if let Some(content_type) = content_type {
+        request = request.header(header::CONTENT_TYPE, content_type);
+    }
+    send_to(app(), request.body(body.into()).unwrap()).await
+}
+
+/// POSTs a JSON value.
+pub async fn post_json(path: &str, body: &Value) -> Answer {
+    post_raw(
+        path,
+        Some("application/json"),
+        serde_json::to_vec(body).unwrap(),
+    )
+    .await
+}
+
+/// GETs a path.
+pub async fn get(path: &str) -> Answer {
+    send_to(app(), Request::get(path).body(Body::empty()).unwrap()).await
+}
+
+/// A minimal valid analysis request: one 10 t box of 2 × 2 × 2 m resting on the deck at the
+/// origin, μ = 0.3, with the given load cases.
+pub fn one_box(load_cases: Value) -> Value {
+    serde_json::json!({
+        "ship": {},
+        "cargo": [{
+            "id": "crate",
+            "friction_coefficient": 0.3,
+            "geometry": {"type": "box", "mass_t": 10.0, "center_m": {"x": 0.0, "y": 0.0, "z": 1.0},
+                         "length_m": 2.0, "breadth_m": 2.0, "height_m": 2.0}
+        }],
+        "load_cases": load_cases
+    })
+}

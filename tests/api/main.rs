@@ -1,0 +1,10 @@
+//! Integration tests of the HTTP API: the router built by the same function as in `main`,
+//! driven with `tower::ServiceExt::oneshot`; one test talks to a real port.
+
+mod helpers;
+
+mod accelerations;
+mod analyses;
+mod errors;
+mod meta;
+mod openapi;

@@ -1,0 +1,132 @@
+//! Health, documentation, layers, and one test over a real port.
+
+use axum::Router;
+use axum::body::Body;
+use axum::http::{HeaderValue, Request, StatusCode, header};
+use axum::routing::get;
+use seafast::api::{ApiConfig, CorsOrigins, router, with_layers};
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
+
+use crate::helpers::{self, paper_example, send_to};
+
+#[tokio::test]
+async fn health_reports_status_and_version() {
+    let answer = helpers::get("/healthz").await;
+    assert_eq!(answer.status, StatusCode::OK);
+    assert_eq!(answer.body["status"], "ok");
+    assert_eq!(answer.body["version"], env!("CARGO_PKG_VERSION"));
+}
+
+#[tokio::test]
+async fn swagger_ui_is_served_from_the_binary() {
+    let response = send_to(
+        helpers::app(),
+        Request::get("/docs/").body(Body::empty()).unwrap(),
+    )
+    .await;
+    assert_eq!(response.status, StatusCode::OK);
+    assert!(
+        response.content_type.starts_with("text/html"),
+        "{}",
+        response.content_type
+    );
+}
+
+#[tokio::test]
+async fn a_panicking_handler_becomes_a_bare_500_problem_and_the_service_goes_on() {
+    async fn bug() -> &'static str {
+        panic!("a bug")
+    }
+    let app = with_layers(
+        Router::new()
+            .route("/bug", get(bug))
+            .route("/fine", get(|| async { "ok" })),
+        &ApiConfig::default(),
+    );
+    let answer = send_to(
+        app.clone(),
+        Request::get("/bug").body(Body::empty()).unwrap(),
+    )
+    .await;
+    assert_eq!(answer.status, StatusCode::INTERNAL_SERVER_ERROR);
+    assert_eq!(answer.content_type, "application/problem+json");
+    assert_eq!(answer.body["title"], "Internal server error");
+    assert!(!answer.body.to_string().contains("a bug"));
+    let after = send_to(app, Request::get("/fine").body(Body::empty()).unwrap()).await;
+    assert_eq!(after.status, StatusCode::OK);
+}
+
+#[tokio::test]
+async fn responses_are_gzipped_when_the_client_accepts_it() {
+    let request = Request::post("/v1/analyses")
+        .header(header::CONTENT_TYPE, "application/json")
+        .header(header::ACCEPT_ENCODING, "gzip")
+        .body(Body::from(serde_json::to_vec(&paper_example()).unwrap()))
+        .unwrap();
+    let response = tower::ServiceExt::oneshot(helpers::app(), request)
+        .await
+        .unwrap();
+    assert_eq!(response.status(), StatusCode::OK);
+    assert_eq!(
+        response.headers().get(header::CONTENT_ENCODING).unwrap(),
+        "gzip"
+    );
+}
+
+#[tokio::test]
+async fn cors_allows_only_the_configured_origins() {
+    let config = ApiConfig {
+        cors_origins: CorsOrigins::List(vec![HeaderValue::from_static("http://planner.example")]),
+        ..ApiConfig::default()
+    };
+    let preflight = |origin: &'static str| {
+        Request::builder()
+            .method("OPTIONS")
+            .uri("/v1/analyses")
+            .header(header::ORIGIN, origin)
+            .header(header::ACCESS_CONTROL_REQUEST_METHOD, "POST")
+            .body(Body::empty())
+            .unwrap()
+    };
+    let allowed = send_to(router(&config), preflight("http://planner.example")).await;
+    assert_eq!(
+        allowed
+            .headers
+            .get(header::ACCESS_CONTROL_ALLOW_ORIGIN)
+            .unwrap(),
+        "http://planner.example"
+    );
+    let other = send_to(router(&config), preflight("http://elsewhere.example")).await;
+    assert!(
+        other
+            .headers
+            .get(header::ACCESS_CONTROL_ALLOW_ORIGIN)
+            .is_none()
+    );
+}
+
+#[tokio::test]
+async fn serves_the_paper_example_over_a_real_port() {
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let address = listener.local_addr().unwrap();
+    let server =
+        tokio::spawn(async move { axum::serve(listener, router(&ApiConfig::default())).await });
+    let body = serde_json::to_vec(&paper_example()).unwrap();
+    let mut stream = tokio::net::TcpStream::connect(address).await.unwrap();
+    let head = format!(
+        "POST /v1/analyses HTTP/1.1\r\nHost: {address}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        body.len()
+    );
+    stream.write_all(head.as_bytes()).await.unwrap();
+    stream.write_all(&body).await.unwrap();
+    let mut response = Vec::new();
+    stream.read_to_end(&mut response).await.unwrap();
+    let text = String::from_utf8_lossy(&response);
+    assert!(
+        text.starts_with("HTTP/1.1 200 OK"),
+        "{}",
+        &text[..text.len().min(200)]
+    );
+    assert!(text.contains("\"label\":\"head-sea-vertical_1\""));
+    server.abort();
+}
