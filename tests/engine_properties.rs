@@ -40,7 +40,13 @@ fn trends(cargo: &Cargo, field: &SpecificForceField) -> (CargoLoads, Trends) {
     (loads, trends)
 }
 
-fn instant(roll: f64, pitch: f64, linear: [f64; 3], angular: [f64; 3], rates: [f64; 3]) -> RigidBodyState {
+fn instant(
+    roll: f64,
+    pitch: f64,
+    linear: [f64; 3],
+    angular: [f64; 3],
+    rates: [f64; 3],
+) -> RigidBodyState {
     RigidBodyState {
         roll: TiltAngle::from_degrees(roll).unwrap(),
         pitch: TiltAngle::from_degrees(pitch).unwrap(),
@@ -65,12 +71,22 @@ fn mirrored(state: &RigidBodyState) -> RigidBodyState {
 }
 
 /// Checks that `(a, b)` are mirror images: port ↔ starboard, F_y and M_z reversed.
-fn assert_mirrored(a: &(CargoLoads, Trends), b: &(CargoLoads, Trends)) -> Result<(), TestCaseError> {
+fn assert_mirrored(
+    a: &(CargoLoads, Trends),
+    b: &(CargoLoads, Trends),
+) -> Result<(), TestCaseError> {
     let tolerance = |x: f64| 1e-9 * (1.0 + x.abs());
     let close = |x: f64, y: f64| (x - y).abs() <= tolerance(x).max(tolerance(y));
-    prop_assert!(close(a.0.force.x, b.0.force.x) && close(a.0.force.y, -b.0.force.y) && close(a.0.force.z, b.0.force.z));
+    prop_assert!(
+        close(a.0.force.x, b.0.force.x)
+            && close(a.0.force.y, -b.0.force.y)
+            && close(a.0.force.z, b.0.force.z)
+    );
     prop_assert!(close(a.0.twist_moment, -b.0.twist_moment));
-    prop_assert!(close(a.0.twist_friction_capacity, b.0.twist_friction_capacity));
+    prop_assert!(close(
+        a.0.twist_friction_capacity,
+        b.0.twist_friction_capacity
+    ));
     for (left, right) in [
         (TrendKind::TipPort, TrendKind::TipStarboard),
         (TrendKind::TipStarboard, TrendKind::TipPort),
@@ -79,8 +95,18 @@ fn assert_mirrored(a: &(CargoLoads, Trends), b: &(CargoLoads, Trends)) -> Result
         (TrendKind::Lift, TrendKind::Lift),
     ] {
         let (x, y) = (a.1.get(left), b.1.get(right));
-        prop_assert!(close(x.demand, y.demand), "{left:?} demand {} vs {}", x.demand, y.demand);
-        prop_assert!(close(x.capacity, y.capacity), "{left:?} capacity {} vs {}", x.capacity, y.capacity);
+        prop_assert!(
+            close(x.demand, y.demand),
+            "{left:?} demand {} vs {}",
+            x.demand,
+            y.demand
+        );
+        prop_assert!(
+            close(x.capacity, y.capacity),
+            "{left:?} capacity {} vs {}",
+            x.capacity,
+            y.capacity
+        );
         prop_assert_eq!(x.occurs(), y.occurs());
     }
     Ok(())
@@ -219,13 +245,21 @@ fn grid_twist_capacity_converges_to_the_continuum() {
     // With no lift-off the grid's twist capacity is a midpoint sum of the continuum integral:
     // second order, so its error shrinks toward fourfold each time the grid is doubled (a
     // little less on coarse grids, where the distance's cone at the footprint centre is felt).
-    let field = instant(8.0, 3.0, [0.3, -0.5, 1.0], [0.02, -0.01, 0.005], [0.0; 3]).field(ShipPoint::origin(), Gravity::STANDARD);
+    let field = instant(8.0, 3.0, [0.3, -0.5, 1.0], [0.02, -0.01, 0.005], [0.0; 3])
+        .field(ShipPoint::origin(), Gravity::STANDARD);
     let part = || block(300.0, [128.0, -19.5, 35.5], [86.0, 22.5, 4.0]);
-    let exact = CargoLoads::new(&cargo(MassDistribution::continuum(vec![part()]).unwrap(), 0.3), &field).twist_friction_capacity;
+    let exact = CargoLoads::new(
+        &cargo(MassDistribution::continuum(vec![part()]).unwrap(), 0.3),
+        &field,
+    )
+    .twist_friction_capacity;
     let errors: Vec<f64> = [4, 8, 16, 32]
         .iter()
         .map(|&n| {
-            let item = cargo(MassDistribution::grid(vec![part()], GridCounts::new(n, n, 2).unwrap()).unwrap(), 0.3);
+            let item = cargo(
+                MassDistribution::grid(vec![part()], GridCounts::new(n, n, 2).unwrap()).unwrap(),
+                0.3,
+            );
             (CargoLoads::new(&item, &field).twist_friction_capacity - exact).abs() / exact
         })
         .collect();

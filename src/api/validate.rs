@@ -83,7 +83,7 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
         &mut errors,
         &root.key("load_cases"),
         &request.load_cases,
-        statistics.as_ref(),
+        &statistics,
     );
     let gravity = errors.check(
         &root.key("options").key("gravity_m_s2"),
@@ -98,20 +98,6 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
         &cargo_pointer,
         request.cargo.iter().map(|item| item.id.as_str()),
     );
-    let cargo: Vec<Option<Cargo>> = request
-        .cargo
-        .iter()
-        .enumerate()
-        .map(|(index, item)| {
-            cargo_item(
-                &mut errors,
-                &cargo_pointer.index(index),
-                item,
-                include_mass_points,
-            )
-        })
-        .collect();
-
     let evaluations = request.cargo.len() as u64 * request.load_cases.len() as u64;
     if evaluations > limits.max_evaluations {
         errors.push(
@@ -124,12 +110,15 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
             ),
         );
     }
-    let mass_points: u64 = cargo
+    // Counted from the request, before any point is built: a few bytes can ask for 10¹⁸.
+    let mass_points = request
+        .cargo
         .iter()
-        .flatten()
-        .map(|item| item.distribution().mass_point_count())
-        .sum();
+        .map(requested_mass_points)
+        .fold(0, u64::saturating_add);
+    let mut within_caps = evaluations <= limits.max_evaluations;
     if mass_points > limits.max_mass_points {
+        within_caps = false;
         errors.push(
             &cargo_pointer,
             format!(
@@ -138,8 +127,9 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
             ),
         );
     } else if include_mass_points {
-        let rows = mass_points * field_count(&request.load_cases);
+        let rows = mass_points.saturating_mul(field_count(&request.load_cases));
         if rows > limits.max_mass_points {
+            within_caps = false;
             errors.push(
                 &root.key("options").key("include_mass_points"),
                 format!(
@@ -149,6 +139,23 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
             );
         }
     }
+    let cargo: Vec<Option<Cargo>> = if within_caps {
+        request
+            .cargo
+            .iter()
+            .enumerate()
+            .map(|(index, item)| {
+                cargo_item(
+                    &mut errors,
+                    &cargo_pointer.index(index),
+                    item,
+                    include_mass_points,
+                )
+            })
+            .collect()
+    } else {
+        vec![None]
+    };
 
     let valid = (|| {
         Some(Analysis {
@@ -175,7 +182,7 @@ pub fn accelerations(
         &mut errors,
         &root.key("load_cases"),
         &request.load_cases,
-        statistics.as_ref(),
+        &statistics,
     );
     let gravity = errors.check(
         &root.key("options").key("gravity_m_s2"),
@@ -224,6 +231,21 @@ pub fn accelerations(
     errors.finish(valid)
 }
 
+/// The mass points a cargo item asks for (0 for a continuum), saturating.
+fn requested_mass_points(item: &CargoInput) -> u64 {
+    let parts = match &item.geometry {
+        GeometryInput::Points(points) => return points.points.len() as u64,
+        GeometryInput::Box(_) => 1,
+        GeometryInput::Composite(composite) => composite.parts.len() as u64,
+    };
+    item.grid.as_ref().map_or(0, |grid| {
+        [grid.nx, grid.ny, grid.nz]
+            .into_iter()
+            .map(u64::from)
+            .fold(parts, u64::saturating_mul)
+    })
+}
+
 fn field_count(load_cases: &[LoadCaseInput]) -> u64 {
     load_cases
         .iter()
@@ -270,11 +292,21 @@ fn coordinates(errors: &mut Errors, pointer: &Pointer, value: &Coordinates) -> O
     Some(quantities::position(x?, y?, z?))
 }
 
+/// What the request says of the ship's motion statistics.
+enum Statistics {
+    /// Not given: motion cases cannot be evaluated.
+    Absent,
+    /// Given with errors, already reported.
+    Invalid,
+    /// Given and valid.
+    Valid(MotionStatistics),
+}
+
 fn ship(
     errors: &mut Errors,
     pointer: &Pointer,
     ship: &ShipInput,
-) -> (Option<ShipPoint>, Option<MotionStatistics>) {
+) -> (Option<ShipPoint>, Statistics) {
     for (name, value) in [
         ("length_pp_m", ship.length_pp_m),
         ("breadth_m", ship.breadth_m),
@@ -295,9 +327,13 @@ fn ship(
         Some(reference) => coordinates(errors, &pointer.key("motion_reference_m"), reference),
         None => Some(ShipPoint::origin()),
     };
-    let statistics = ship.motion_statistics.as_ref().and_then(|statistics| {
-        motion_statistics(errors, &pointer.key("motion_statistics"), statistics)
-    });
+    let statistics = match &ship.motion_statistics {
+        None => Statistics::Absent,
+        Some(given) => match motion_statistics(errors, &pointer.key("motion_statistics"), given) {
+            Some(valid) => Statistics::Valid(valid),
+            None => Statistics::Invalid,
+        },
+    };
     (reference, statistics)
 }
 
@@ -381,7 +417,7 @@ fn load_cases(
     errors: &mut Errors,
     pointer: &Pointer,
     cases: &[LoadCaseInput],
-    statistics: Option<&MotionStatistics>,
+    statistics: &Statistics,
 ) -> Option<Vec<LoadCase>> {
     non_empty(errors, pointer, cases);
     unique_ids(errors, pointer, cases.iter().map(LoadCaseInput::id));
@@ -425,7 +461,7 @@ fn load_case(
     errors: &mut Errors,
     pointer: &Pointer,
     case: &LoadCaseInput,
-    statistics: Option<&MotionStatistics>,
+    statistics: &Statistics,
 ) -> Option<LoadCase> {
     let source = match case {
         LoadCaseInput::Instant(instant) => {
@@ -510,8 +546,9 @@ fn load_case(
                 factor("z", "pitch", f.z.pitch),
             );
             let statistics = match statistics {
-                Some(statistics) => Some(statistics.clone()),
-                None => {
+                Statistics::Valid(statistics) => Some(statistics.clone()),
+                Statistics::Invalid => None,
+                Statistics::Absent => {
                     errors.push(pointer, "a motion case needs ship.motion_statistics, which the request does not give");
                     None
                 }
@@ -624,7 +661,6 @@ fn cargo_item(
                 );
             }
             let points_pointer = geometry.key("points");
-            non_empty(errors, &points_pointer, &points.points);
             let converted: Vec<Option<MassPoint>> = points
                 .points
                 .iter()

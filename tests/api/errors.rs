@@ -1,1 +1,823 @@
+//! Rejections: a catalogue of invalid requests, each answered with a problem document whose
+//! `errors` point at exactly the offending fields; and the transport-level failures (400, 404,
+//! 405, 413, 415).
+//!
+//! Every expected pointer is the one the contract names: the field whose value (or name) is
+//! wrong, or the list or object whose content is wrong as a whole. Pointers are compared as
+//! sets: the contract does not order them.
 
+use axum::http::{StatusCode, header};
+use serde_json::{Value, json};
+
+use crate::helpers::*;
+
+const PROBLEM_JSON: &str = "application/problem+json";
+const ANALYSES: &str = "/v1/analyses";
+const ACCELERATIONS: &str = "/v1/accelerations";
+
+/// One invalid request and the pointers its problem document must name.
+struct Case {
+    name: &'static str,
+    body: Value,
+    pointers: &'static [&'static str],
+}
+
+// ----------------------------------------------------------------------------------------------
+// Editing bodies
+// ----------------------------------------------------------------------------------------------
+
+/// `body` with the member or element at `pointer` set to `value` (a member is added if absent).
+fn set(mut body: Value, pointer: &str, value: Value) -> Value {
+    let (parent, last) = pointer
+        .rsplit_once('/')
+        .unwrap_or_else(|| panic!("`{pointer}` is not a pointer"));
+    match body.pointer_mut(parent) {
+        Some(Value::Object(members)) => {
+            members.insert(last.to_owned(), value);
+        }
+        Some(Value::Array(items)) => {
+            let index: usize = last.parse().unwrap();
+            items[index] = value;
+        }
+        _ => panic!("no object or array at `{parent}`"),
+    }
+    body
+}
+
+/// `body` without the member at `pointer`.
+fn remove(mut body: Value, pointer: &str) -> Value {
+    let (parent, last) = pointer
+        .rsplit_once('/')
+        .unwrap_or_else(|| panic!("`{pointer}` is not a pointer"));
+    let removed = body
+        .pointer_mut(parent)
+        .and_then(Value::as_object_mut)
+        .and_then(|members| members.remove(last));
+    assert!(removed.is_some(), "no member at `{pointer}`");
+    body
+}
+
+/// `body` with a JSON array appended at `pointer`.
+fn push(mut body: Value, pointer: &str, value: Value) -> Value {
+    body.pointer_mut(pointer)
+        .and_then(Value::as_array_mut)
+        .unwrap_or_else(|| panic!("no array at `{pointer}`"))
+        .push(value);
+    body
+}
+
+// ----------------------------------------------------------------------------------------------
+// Valid bases
+// ----------------------------------------------------------------------------------------------
+
+/// The 10 t box of `one_box` in one still-water instant.
+fn boxed() -> Value {
+    one_box(json!([{"id": "still-water", "type": "instant"}]))
+}
+
+/// A 2 × 2 × 2 m box part of `mass_t` centred at height `z`.
+fn part(mass_t: f64, z: f64) -> Value {
+    json!({"mass_t": mass_t, "center_m": {"x": 0.0, "y": 0.0, "z": z},
+           "length_m": 2.0, "breadth_m": 2.0, "height_m": 2.0})
+}
+
+/// `boxed` with its cargo a transformer-like composite: 8 t on a 2 t base.
+fn composite() -> Value {
+    set(
+        boxed(),
+        "/cargo/0/geometry",
+        json!({"type": "composite", "parts": [part(2.0, 1.0), part(8.0, 3.0)]}),
+    )
+}
+
+/// `boxed` with its cargo two 5 t mass points standing on a 2 × 2 m footprint.
+fn points() -> Value {
+    let geometry = json!({"type": "points", "points": [
+        {"mass_t": 5.0, "position_m": {"x": -0.5, "y": 0.0, "z": 1.0}},
+        {"mass_t": 5.0, "position_m": {"x": 0.5, "y": 0.0, "z": 1.0}}
+    ]});
+    let footprint = json!({"center_m": {"x": 0.0, "y": 0.0, "z": 0.0},
+                           "length_m": 2.0, "breadth_m": 2.0});
+    set(
+        set(boxed(), "/cargo/0/geometry", geometry),
+        "/cargo/0/footprint",
+        footprint,
+    )
+}
+
+/// The paper's ship with the given load cases and the box of `one_box`.
+fn paper_ship(load_cases: Value) -> Value {
+    set(
+        one_box(load_cases),
+        "/ship",
+        paper_example()["ship"].clone(),
+    )
+}
+
+/// `cargo` cargo items (copies of the box, ids `c0`, `c1`, …) in `instants` instants.
+fn many(cargo: usize, instants: usize) -> Value {
+    let item = boxed()["cargo"][0].clone();
+    let cargo: Vec<Value> = (0..cargo)
+        .map(|index| set(item.clone(), "/id", json!(format!("c{index}"))))
+        .collect();
+    let load_cases: Vec<Value> = (0..instants)
+        .map(|index| json!({"id": format!("i{index}"), "type": "instant"}))
+        .collect();
+    set(
+        set(boxed(), "/cargo", Value::Array(cargo)),
+        "/load_cases",
+        Value::Array(load_cases),
+    )
+}
+
+// ----------------------------------------------------------------------------------------------
+// The catalogue
+// ----------------------------------------------------------------------------------------------
+
+fn analysis_cases() -> Vec<Case> {
+    let case = |name, body, pointers| Case {
+        name,
+        body,
+        pointers,
+    };
+    vec![
+        // Shape: names, types, tags.
+        case(
+            "typo mass_kg instead of mass_t",
+            set(
+                remove(boxed(), "/cargo/0/geometry/mass_t"),
+                "/cargo/0/geometry/mass_kg",
+                json!(10.0),
+            ),
+            &["/cargo/0/geometry/mass_kg"],
+        ),
+        case(
+            "unknown field next to the ship's particulars",
+            set(boxed(), "/ship/lenght_pp_m", json!(386.0)),
+            &["/ship/lenght_pp_m"],
+        ),
+        case(
+            "unknown top-level member",
+            set(boxed(), "/optoins", json!({})),
+            &["/optoins"],
+        ),
+        case(
+            "string mass in a box",
+            set(boxed(), "/cargo/0/geometry/mass_t", json!("heavy")),
+            &["/cargo/0/geometry/mass_t"],
+        ),
+        case(
+            "string mass deep in the second composite part",
+            set(
+                composite(),
+                "/cargo/0/geometry/parts/1/mass_t",
+                json!("heavy"),
+            ),
+            &["/cargo/0/geometry/parts/1/mass_t"],
+        ),
+        case(
+            "string coordinate in a composite part's centre",
+            set(
+                composite(),
+                "/cargo/0/geometry/parts/0/center_m/y",
+                json!("0"),
+            ),
+            &["/cargo/0/geometry/parts/0/center_m/y"],
+        ),
+        case(
+            "unknown geometry type",
+            set(boxed(), "/cargo/0/geometry/type", json!("sphere")),
+            &["/cargo/0/geometry/type"],
+        ),
+        case(
+            "missing geometry",
+            remove(boxed(), "/cargo/0/geometry"),
+            &["/cargo/0/geometry"],
+        ),
+        case(
+            "unknown load-case type",
+            set(boxed(), "/load_cases/0/type", json!("wave")),
+            &["/load_cases/0/type"],
+        ),
+        case(
+            "missing load-case type",
+            remove(boxed(), "/load_cases/0/type"),
+            &["/load_cases/0/type"],
+        ),
+        case(
+            "missing load-case id",
+            remove(boxed(), "/load_cases/0/id"),
+            &["/load_cases/0/id"],
+        ),
+        case(
+            "string roll in an instant",
+            set(boxed(), "/load_cases/0/roll_deg", json!("20")),
+            &["/load_cases/0/roll_deg"],
+        ),
+        case(
+            "unknown axis in a motion case's factors",
+            set(paper_example(), "/load_cases/0/factors/w", json!({})),
+            &["/load_cases/0/factors/w"],
+        ),
+        case(
+            "negative grid count",
+            set(
+                boxed(),
+                "/cargo/0/grid",
+                json!({"nx": -1, "ny": 1, "nz": 1}),
+            ),
+            &["/cargo/0/grid/nx"],
+        ),
+        case(
+            "cargo that is not a list",
+            set(boxed(), "/cargo", json!({})),
+            &["/cargo"],
+        ),
+        case("body that is not an object", json!([]), &[""]),
+        // Masses and dimensions.
+        case(
+            "mass 0",
+            set(boxed(), "/cargo/0/geometry/mass_t", json!(0.0)),
+            &["/cargo/0/geometry/mass_t"],
+        ),
+        case(
+            "negative mass",
+            set(boxed(), "/cargo/0/geometry/mass_t", json!(-10.0)),
+            &["/cargo/0/geometry/mass_t"],
+        ),
+        case(
+            "mass 0 of a mass point",
+            set(points(), "/cargo/0/geometry/points/1/mass_t", json!(0.0)),
+            &["/cargo/0/geometry/points/1/mass_t"],
+        ),
+        case(
+            "negative length",
+            set(boxed(), "/cargo/0/geometry/length_m", json!(-2.0)),
+            &["/cargo/0/geometry/length_m"],
+        ),
+        case(
+            "zero height",
+            set(boxed(), "/cargo/0/geometry/height_m", json!(0.0)),
+            &["/cargo/0/geometry/height_m"],
+        ),
+        case(
+            "zero breadth of a composite part",
+            set(
+                composite(),
+                "/cargo/0/geometry/parts/1/breadth_m",
+                json!(0.0),
+            ),
+            &["/cargo/0/geometry/parts/1/breadth_m"],
+        ),
+        case(
+            "composite without parts",
+            set(composite(), "/cargo/0/geometry/parts", json!([])),
+            &["/cargo/0/geometry/parts"],
+        ),
+        case(
+            "points geometry without points",
+            set(points(), "/cargo/0/geometry/points", json!([])),
+            &["/cargo/0/geometry/points"],
+        ),
+        case(
+            "zero ship breadth",
+            set(boxed(), "/ship/breadth_m", json!(0.0)),
+            &["/ship/breadth_m"],
+        ),
+        // Coordinates.
+        case(
+            "box centre at x = 1e5 m",
+            set(boxed(), "/cargo/0/geometry/center_m/x", json!(1.0e5)),
+            &["/cargo/0/geometry/center_m/x"],
+        ),
+        case(
+            "motion reference at z = -1e5 m",
+            set(
+                boxed(),
+                "/ship/motion_reference_m",
+                json!({"x": 0.0, "y": 0.0, "z": -1.0e5}),
+            ),
+            &["/ship/motion_reference_m/z"],
+        ),
+        // Friction.
+        case(
+            "friction 1.6",
+            set(boxed(), "/cargo/0/friction_coefficient", json!(1.6)),
+            &["/cargo/0/friction_coefficient"],
+        ),
+        case(
+            "friction -0.1",
+            set(boxed(), "/cargo/0/friction_coefficient", json!(-0.1)),
+            &["/cargo/0/friction_coefficient"],
+        ),
+        // Instants.
+        case(
+            "instant roll 90°",
+            set(boxed(), "/load_cases/0/roll_deg", json!(90.0)),
+            &["/load_cases/0/roll_deg"],
+        ),
+        case(
+            "instant pitch -95°",
+            set(boxed(), "/load_cases/0/pitch_deg", json!(-95.0)),
+            &["/load_cases/0/pitch_deg"],
+        ),
+        case(
+            "instant surge acceleration 2000 m/s²",
+            set(
+                boxed(),
+                "/load_cases/0/acceleration",
+                json!({"surge_m_s2": 2000.0}),
+            ),
+            &["/load_cases/0/acceleration/surge_m_s2"],
+        ),
+        case(
+            "instant yaw rate 11 rad/s",
+            set(
+                boxed(),
+                "/load_cases/0/angular_velocity",
+                json!({"yaw_rad_s": 11.0}),
+            ),
+            &["/load_cases/0/angular_velocity/yaw_rad_s"],
+        ),
+        // Grids and mass points.
+        case(
+            "grid nx = 0",
+            set(boxed(), "/cargo/0/grid", json!({"nx": 0, "ny": 2, "nz": 2})),
+            &["/cargo/0/grid/nx"],
+        ),
+        case(
+            "grid 0 × 0 × 0",
+            set(boxed(), "/cargo/0/grid", json!({"nx": 0, "ny": 0, "nz": 0})),
+            &["/cargo/0/grid/nx", "/cargo/0/grid/ny", "/cargo/0/grid/nz"],
+        ),
+        case(
+            "grid nz above 1 000 000",
+            set(
+                boxed(),
+                "/cargo/0/grid",
+                json!({"nx": 1, "ny": 1, "nz": 1_000_001}),
+            ),
+            &["/cargo/0/grid/nz"],
+        ),
+        case(
+            "include_mass_points with a continuum box",
+            set(boxed(), "/options", json!({"include_mass_points": true})),
+            &["/cargo/0/grid"],
+        ),
+        case(
+            "grid on a points geometry",
+            set(
+                points(),
+                "/cargo/0/grid",
+                json!({"nx": 2, "ny": 2, "nz": 2}),
+            ),
+            &["/cargo/0/grid"],
+        ),
+        case(
+            "points geometry without footprint",
+            remove(points(), "/cargo/0/footprint"),
+            &["/cargo/0/footprint"],
+        ),
+        case(
+            "footprint of zero length",
+            set(points(), "/cargo/0/footprint/length_m", json!(0.0)),
+            &["/cargo/0/footprint/length_m"],
+        ),
+        case(
+            "footprint centre at z = 1e5 m",
+            set(points(), "/cargo/0/footprint/center_m/z", json!(1.0e5)),
+            &["/cargo/0/footprint/center_m/z"],
+        ),
+        case(
+            "4 000 000 mass points (cap 2 000 000)",
+            set(
+                boxed(),
+                "/cargo/0/grid",
+                json!({"nx": 2000, "ny": 1000, "nz": 2}),
+            ),
+            &["/cargo"],
+        ),
+        case(
+            // 10¹⁸ points from a few bytes: rejected from the counts, before any is built.
+            "a grid of 10^6 cells per axis",
+            set(
+                boxed(),
+                "/cargo/0/grid",
+                json!({"nx": 1_000_000, "ny": 1_000_000, "nz": 1_000_000}),
+            ),
+            &["/cargo"],
+        ),
+        // Ids and labels.
+        case(
+            "duplicate cargo ids",
+            set(paper_example(), "/cargo/1/id", json!("position-1")),
+            &["/cargo/1/id"],
+        ),
+        case(
+            "empty cargo id",
+            set(boxed(), "/cargo/0/id", json!("")),
+            &["/cargo/0/id"],
+        ),
+        case(
+            "blank cargo id",
+            set(boxed(), "/cargo/0/id", json!("   ")),
+            &["/cargo/0/id"],
+        ),
+        case(
+            "cargo id of 257 characters",
+            set(boxed(), "/cargo/0/id", json!("c".repeat(257))),
+            &["/cargo/0/id"],
+        ),
+        case(
+            "duplicate instant ids",
+            push(
+                boxed(),
+                "/load_cases",
+                json!({"id": "still-water", "type": "instant", "roll_deg": 10.0}),
+            ),
+            &["/load_cases/1/id"],
+        ),
+        case(
+            "duplicate motion-case ids",
+            set(
+                paper_example(),
+                "/load_cases/1/id",
+                json!("head-sea-vertical"),
+            ),
+            &["/load_cases/1/id"],
+        ),
+        case(
+            "empty load-case id",
+            set(boxed(), "/load_cases/0/id", json!("")),
+            &["/load_cases/0/id"],
+        ),
+        case(
+            "instant A_1 after motion case A",
+            paper_ship(json!([
+                {"id": "A", "type": "motion_case", "factors": {"z": {"heave": 1.0}}},
+                {"id": "A_1", "type": "instant"}
+            ])),
+            &["/load_cases/1/id"],
+        ),
+        case(
+            "motion case B after instant B_2",
+            paper_ship(json!([
+                {"id": "B_2", "type": "instant"},
+                {"id": "B", "type": "motion_case", "factors": {"z": {"heave": 1.0}}}
+            ])),
+            &["/load_cases/1/id"],
+        ),
+        // Lists.
+        case(
+            "empty cargo list",
+            set(boxed(), "/cargo", json!([])),
+            &["/cargo"],
+        ),
+        case(
+            "empty load-case list",
+            set(boxed(), "/load_cases", json!([])),
+            &["/load_cases"],
+        ),
+        // Motion cases and statistics.
+        case(
+            "motion case without ship.motion_statistics",
+            push(
+                boxed(),
+                "/load_cases",
+                json!({"id": "heave", "type": "motion_case", "factors": {"z": {"heave": 1.0}}}),
+            ),
+            &["/load_cases/1"],
+        ),
+        case(
+            "combination factor 11",
+            set(
+                paper_example(),
+                "/load_cases/0/factors/x/surge",
+                json!(11.0),
+            ),
+            &["/load_cases/0/factors/x/surge"],
+        ),
+        case(
+            "combination factor -10.5",
+            set(
+                paper_example(),
+                "/load_cases/1/factors/y/gravity",
+                json!(-10.5),
+            ),
+            &["/load_cases/1/factors/y/gravity"],
+        ),
+        case(
+            "negative roll amplitude",
+            set(
+                paper_example(),
+                "/ship/motion_statistics/amplitudes/roll_deg",
+                json!(-27.5),
+            ),
+            &["/ship/motion_statistics/amplitudes/roll_deg"],
+        ),
+        case(
+            "pitch amplitude 90°",
+            set(
+                paper_example(),
+                "/ship/motion_statistics/amplitudes/pitch_deg",
+                json!(90.0),
+            ),
+            &["/ship/motion_statistics/amplitudes/pitch_deg"],
+        ),
+        case(
+            "negative heave acceleration amplitude",
+            set(
+                paper_example(),
+                "/ship/motion_statistics/accelerations/heave_m_s2",
+                json!(-3.33),
+            ),
+            &["/ship/motion_statistics/accelerations/heave_m_s2"],
+        ),
+        case(
+            "motion statistics without roll amplitude",
+            remove(
+                paper_example(),
+                "/ship/motion_statistics/amplitudes/roll_deg",
+            ),
+            &["/ship/motion_statistics/amplitudes/roll_deg"],
+        ),
+        // Options.
+        case(
+            "gravity 0",
+            set(boxed(), "/options", json!({"gravity_m_s2": 0.0})),
+            &["/options/gravity_m_s2"],
+        ),
+        case(
+            "gravity 101 m/s²",
+            set(boxed(), "/options", json!({"gravity_m_s2": 101.0})),
+            &["/options/gravity_m_s2"],
+        ),
+        // Several at once.
+        case(
+            "four value errors in one body",
+            set(
+                set(
+                    set(
+                        set(paper_example(), "/cargo/2/geometry/mass_t", json!(0.0)),
+                        "/cargo/5/friction_coefficient",
+                        json!(2.0),
+                    ),
+                    "/load_cases/2/roll_deg",
+                    json!(90.0),
+                ),
+                "/options/gravity_m_s2",
+                json!(0.0),
+            ),
+            &[
+                "/cargo/2/geometry/mass_t",
+                "/cargo/5/friction_coefficient",
+                "/load_cases/2/roll_deg",
+                "/options/gravity_m_s2",
+            ],
+        ),
+        case(
+            "the same error in three cargo items",
+            set(
+                set(
+                    set(paper_example(), "/cargo/0/geometry/height_m", json!(0.0)),
+                    "/cargo/4/geometry/height_m",
+                    json!(0.0),
+                ),
+                "/cargo/8/geometry/height_m",
+                json!(0.0),
+            ),
+            &[
+                "/cargo/0/geometry/height_m",
+                "/cargo/4/geometry/height_m",
+                "/cargo/8/geometry/height_m",
+            ],
+        ),
+        // Work caps.
+        case(
+            "400 cargo × 251 instants = 100 400 evaluations (cap 100 000)",
+            many(400, 251),
+            &["/load_cases"],
+        ),
+    ]
+}
+
+fn acceleration_cases() -> Vec<Case> {
+    let base = || example("accelerations.json");
+    vec![
+        Case {
+            name: "duplicate point id",
+            body: set(base(), "/points/1/id", json!("bow-starboard-deck")),
+            pointers: &["/points/1/id"],
+        },
+        Case {
+            name: "empty points list",
+            body: set(base(), "/points", json!([])),
+            pointers: &["/points"],
+        },
+        Case {
+            name: "empty point id",
+            body: set(base(), "/points/0/id", json!("")),
+            pointers: &["/points/0/id"],
+        },
+        Case {
+            name: "point at y = 1e5 m",
+            body: set(base(), "/points/1/position_m/y", json!(1.0e5)),
+            pointers: &["/points/1/position_m/y"],
+        },
+        Case {
+            name: "typo in a point",
+            body: set(
+                remove(base(), "/points/0/position_m"),
+                "/points/0/position",
+                json!({"x": 0.0, "y": 0.0, "z": 0.0}),
+            ),
+            pointers: &["/points/0/position"],
+        },
+        Case {
+            name: "motion case without ship.motion_statistics",
+            body: remove(base(), "/ship/motion_statistics"),
+            pointers: &["/load_cases/0"],
+        },
+        Case {
+            name: "empty load-case list",
+            body: set(base(), "/load_cases", json!([])),
+            pointers: &["/load_cases"],
+        },
+        Case {
+            name: "gravity 0",
+            body: set(base(), "/options/gravity_m_s2", json!(0.0)),
+            pointers: &["/options/gravity_m_s2"],
+        },
+    ]
+}
+
+/// What is wrong with the answer to `case` at `path`, if anything.
+async fn check(path: &str, case: &Case) -> Option<String> {
+    let answer = post_json(path, &case.body).await;
+    let mut expected: Vec<&str> = case.pointers.to_vec();
+    expected.sort_unstable();
+    let mut actual = answer.pointers();
+    actual.sort_unstable();
+    let mut wrong = Vec::new();
+    if answer.status != StatusCode::UNPROCESSABLE_ENTITY {
+        wrong.push(format!("status {} (expected 422)", answer.status));
+    }
+    if answer.content_type != PROBLEM_JSON {
+        wrong.push(format!("content type `{}`", answer.content_type));
+    }
+    if answer.body["status"] != json!(422) {
+        wrong.push(format!("problem status {}", answer.body["status"]));
+    }
+    if actual != expected {
+        let messages: Vec<String> = answer.body["errors"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(|error| format!("{} {}", error["pointer"], error["message"]))
+            .collect();
+        wrong.push(format!(
+            "pointers {actual:?} (expected {expected:?}); errors: [{}]",
+            messages.join("; ")
+        ));
+    }
+    (!wrong.is_empty()).then(|| format!("{path} `{}`: {}", case.name, wrong.join(", ")))
+}
+
+#[tokio::test]
+async fn every_invalid_request_is_a_422_pointing_at_its_fields() {
+    let catalogue = [
+        (ANALYSES, analysis_cases()),
+        (ACCELERATIONS, acceleration_cases()),
+    ];
+    let mut failures = Vec::new();
+    let mut count = 0;
+    for (path, cases) in &catalogue {
+        for case in cases {
+            count += 1;
+            if let Some(failure) = check(path, case).await {
+                failures.push(failure);
+            }
+        }
+    }
+    assert!(count >= 30, "only {count} cases");
+    assert!(
+        failures.is_empty(),
+        "{} of {count} cases failed:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+#[tokio::test]
+async fn the_bases_of_the_catalogue_are_valid() {
+    for (path, name, body) in [
+        (ANALYSES, "boxed", boxed()),
+        (ANALYSES, "composite", composite()),
+        (ANALYSES, "points", points()),
+        (
+            ANALYSES,
+            "paper ship",
+            paper_ship(json!([
+                {"id": "A", "type": "motion_case", "factors": {"z": {"heave": 1.0}}},
+                {"id": "A_3", "type": "instant"}
+            ])),
+        ),
+        (ANALYSES, "paper example", paper_example()),
+        (ANALYSES, "40 cargo × 25 instants", many(40, 25)),
+        (
+            ACCELERATIONS,
+            "accelerations example",
+            example("accelerations.json"),
+        ),
+    ] {
+        let answer = post_json(path, &body).await;
+        assert_eq!(answer.status, StatusCode::OK, "{name}: {}", answer.body);
+    }
+}
+
+// ----------------------------------------------------------------------------------------------
+// Transport-level failures
+// ----------------------------------------------------------------------------------------------
+
+/// Asserts that `answer` is a problem document of `status` and returns its `detail`.
+fn problem_detail(answer: &Answer, status: StatusCode) -> String {
+    assert_eq!(answer.status, status, "{}", answer.body);
+    assert_eq!(answer.content_type, PROBLEM_JSON);
+    assert_eq!(
+        answer.body["status"],
+        json!(status.as_u16()),
+        "{}",
+        answer.body
+    );
+    assert!(answer.body["type"].is_string(), "{}", answer.body);
+    assert!(answer.body["title"].is_string(), "{}", answer.body);
+    answer.body["detail"]
+        .as_str()
+        .unwrap_or_else(|| panic!("no detail in {}", answer.body))
+        .to_owned()
+}
+
+#[tokio::test]
+async fn malformed_json_is_a_400_with_line_and_column() {
+    let answer = post_raw(ANALYSES, Some("application/json"), r#"{"ship": {,}"#).await;
+    let detail = problem_detail(&answer, StatusCode::BAD_REQUEST);
+    assert!(
+        detail.contains("line 1") && detail.contains("column 11"),
+        "{detail}"
+    );
+    assert!(answer.pointers().is_empty(), "{}", answer.body);
+}
+
+#[tokio::test]
+async fn malformed_json_on_a_later_line_names_that_line() {
+    let body = "{\n  \"ship\": {},\n  \"cargo\": [1 2]\n}";
+    let answer = post_raw(ACCELERATIONS, Some("application/json"), body).await;
+    let detail = problem_detail(&answer, StatusCode::BAD_REQUEST);
+    assert!(
+        detail.contains("line 3") && detail.contains("column 15"),
+        "{detail}"
+    );
+}
+
+#[tokio::test]
+async fn a_body_without_content_type_is_a_415() {
+    let body = serde_json::to_vec(&boxed()).unwrap();
+    let answer = post_raw(ANALYSES, None, body).await;
+    problem_detail(&answer, StatusCode::UNSUPPORTED_MEDIA_TYPE);
+}
+
+#[tokio::test]
+async fn a_text_plain_body_is_a_415() {
+    let body = serde_json::to_vec(&boxed()).unwrap();
+    let answer = post_raw(ANALYSES, Some("text/plain"), body).await;
+    let detail = problem_detail(&answer, StatusCode::UNSUPPORTED_MEDIA_TYPE);
+    assert!(detail.contains("text/plain"), "{detail}");
+}
+
+#[tokio::test]
+async fn a_body_over_16_mib_is_a_413() {
+    let body = vec![b' '; 17 * 1024 * 1024];
+    let answer = post_raw(ANALYSES, Some("application/json"), body).await;
+    let detail = problem_detail(&answer, StatusCode::PAYLOAD_TOO_LARGE);
+    assert!(detail.contains(&(16 * 1024 * 1024).to_string()), "{detail}");
+}
+
+#[tokio::test]
+async fn an_unknown_path_is_a_404() {
+    let answer = get("/v1/nothing-here").await;
+    problem_detail(&answer, StatusCode::NOT_FOUND);
+    let answer = post_json("/v2/analyses", &boxed()).await;
+    problem_detail(&answer, StatusCode::NOT_FOUND);
+}
+
+#[tokio::test]
+async fn get_on_analyses_is_a_405_naming_post() {
+    let answer = get(ANALYSES).await;
+    problem_detail(&answer, StatusCode::METHOD_NOT_ALLOWED);
+    let allow = answer
+        .headers
+        .get(header::ALLOW)
+        .map(|value| value.to_str().unwrap().to_owned())
+        .unwrap_or_default();
+    assert!(allow.contains("POST"), "Allow: `{allow}`");
+}

@@ -1,0 +1,133 @@
+//! Engine throughput: cargo × load-case evaluations per second.
+//!
+//! `cargo bench --bench engine`; the closing figures are recorded in `docs/performance.md`.
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use seafast::engine::ShipPoint;
+use seafast::engine::analysis::{LabelledField, LoadCase, LoadCaseSource, analyse, expand};
+use seafast::engine::cargo::Cargo;
+use seafast::engine::distribution::{MassDistribution, UniformBox};
+use seafast::engine::motion_case::{
+    CombinationFactors, LongitudinalFactors, MotionStatistics, TransverseFactors, VerticalFactors,
+};
+use seafast::engine::quantities::{
+    AngularAcceleration, CombinationFactor, Dimension, FrictionCoefficient, Gravity, GridCounts,
+    LinearAcceleration, Mass, TiltAngle,
+};
+
+fn paper_box() -> UniformBox {
+    let dimension = |value| Dimension::new(value).unwrap();
+    UniformBox::new(
+        Mass::new(300.0).unwrap(),
+        ShipPoint::new(128.0, -19.5, 35.5),
+        dimension(86.0),
+        dimension(22.5),
+        dimension(4.0),
+    )
+}
+
+/// Six motion cases on the paper's statistics, two extremes each: 12 fields.
+fn twelve_fields() -> Vec<LabelledField> {
+    let statistics = MotionStatistics {
+        roll_amplitude: TiltAngle::from_degrees(27.502).unwrap(),
+        pitch_amplitude: TiltAngle::from_degrees(6.8755).unwrap(),
+        surge_acceleration: LinearAcceleration::new(0.59).unwrap(),
+        sway_acceleration: LinearAcceleration::new(1.65).unwrap(),
+        heave_acceleration: LinearAcceleration::new(3.33).unwrap(),
+        roll_acceleration: AngularAcceleration::new(0.05).unwrap(),
+        pitch_acceleration: AngularAcceleration::new(0.03).unwrap(),
+        yaw_acceleration: AngularAcceleration::new(0.01).unwrap(),
+    };
+    let factor = |value| CombinationFactor::new(value).unwrap();
+    let cases: Vec<LoadCase> = (0..6)
+        .map(|index| {
+            let weight = 0.2 + 0.15 * f64::from(index);
+            LoadCase {
+                id: format!("MC{}", index + 1),
+                source: LoadCaseSource::MotionCase {
+                    factors: CombinationFactors {
+                        longitudinal: LongitudinalFactors {
+                            surge: factor(weight),
+                            pitch: factor(-1.0),
+                            yaw: factor(0.4),
+                            gravity: factor(weight),
+                        },
+                        transverse: TransverseFactors {
+                            sway: factor(1.0 - weight),
+                            roll: factor(weight),
+                            yaw: factor(0.4),
+                            gravity: factor(1.0 - weight),
+                        },
+                        vertical: VerticalFactors {
+                            heave: factor(weight),
+                            roll: factor(0.3),
+                            pitch: factor(-1.0),
+                        },
+                    },
+                    statistics: statistics.clone(),
+                },
+            }
+        })
+        .collect();
+    expand(&cases, ShipPoint::origin(), Gravity::STANDARD)
+}
+
+fn cargo(distribution: MassDistribution) -> Cargo {
+    Cargo::new(distribution, None, FrictionCoefficient::new(0.3).unwrap()).unwrap()
+}
+
+fn benchmarks(criterion: &mut Criterion) {
+    let fields = twelve_fields();
+    let mut group = criterion.benchmark_group("evaluations");
+
+    let continuum = vec![cargo(
+        MassDistribution::continuum(vec![paper_box()]).unwrap(),
+    )];
+    group.throughput(Throughput::Elements(fields.len() as u64));
+    group.bench_function("1 cargo x 12 load cases, aggregates only", |bench| {
+        bench.iter(|| {
+            analyse(
+                std::hint::black_box(&continuum),
+                &fields,
+                Gravity::STANDARD,
+                false,
+            )
+        })
+    });
+
+    // 50 × 40 × 5 = 10 000 mass points.
+    let grid = GridCounts::new(50, 40, 5).unwrap();
+    let gridded = vec![cargo(
+        MassDistribution::grid(vec![paper_box()], grid).unwrap(),
+    )];
+    group.bench_function(
+        "1 cargo of 10 000 mass points x 12 load cases, aggregates only",
+        |bench| {
+            bench.iter(|| {
+                analyse(
+                    std::hint::black_box(&gridded),
+                    &fields,
+                    Gravity::STANDARD,
+                    false,
+                )
+            })
+        },
+    );
+    group.bench_function(
+        "1 cargo of 10 000 mass points x 12 load cases, per-point output",
+        |bench| {
+            bench.iter(|| {
+                analyse(
+                    std::hint::black_box(&gridded),
+                    &fields,
+                    Gravity::STANDARD,
+                    true,
+                )
+            })
+        },
+    );
+    group.finish();
+}
+
+criterion_group!(engine, benchmarks);
+criterion_main!(engine);
