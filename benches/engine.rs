@@ -2,42 +2,27 @@
 //!
 //! `cargo bench --bench engine`; the closing figures are recorded in `docs/performance.md`.
 
+#[path = "../tests/support/mod.rs"]
+mod support;
+
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use seafast::engine::ShipPoint;
 use seafast::engine::analysis::{LabelledField, LoadCase, LoadCaseSource, analyse, expand};
 use seafast::engine::cargo::Cargo;
 use seafast::engine::distribution::{MassDistribution, UniformBox};
 use seafast::engine::motion_case::{
-    CombinationFactors, LongitudinalFactors, MotionStatistics, TransverseFactors, VerticalFactors,
+    CombinationFactors, LongitudinalFactors, TransverseFactors, VerticalFactors,
 };
-use seafast::engine::quantities::{
-    AngularAcceleration, CombinationFactor, Dimension, FrictionCoefficient, Gravity, GridCounts,
-    LinearAcceleration, Mass, TiltAngle,
-};
+use seafast::engine::quantities::{CombinationFactor, FrictionCoefficient, Gravity, GridCounts};
+use support::{block, paper_statistics};
 
 fn paper_box() -> UniformBox {
-    let dimension = |value| Dimension::new(value).unwrap();
-    UniformBox::new(
-        Mass::new(300.0).unwrap(),
-        ShipPoint::new(128.0, -19.5, 35.5),
-        dimension(86.0),
-        dimension(22.5),
-        dimension(4.0),
-    )
+    block(300.0, [128.0, -19.5, 35.5], [86.0, 22.5, 4.0])
 }
 
 /// Six motion cases on the paper's statistics, two extremes each: 12 fields.
 fn twelve_fields() -> Vec<LabelledField> {
-    let statistics = MotionStatistics {
-        roll_amplitude: TiltAngle::from_degrees(27.502).unwrap(),
-        pitch_amplitude: TiltAngle::from_degrees(6.8755).unwrap(),
-        surge_acceleration: LinearAcceleration::new(0.59).unwrap(),
-        sway_acceleration: LinearAcceleration::new(1.65).unwrap(),
-        heave_acceleration: LinearAcceleration::new(3.33).unwrap(),
-        roll_acceleration: AngularAcceleration::new(0.05).unwrap(),
-        pitch_acceleration: AngularAcceleration::new(0.03).unwrap(),
-        yaw_acceleration: AngularAcceleration::new(0.01).unwrap(),
-    };
+    let statistics = paper_statistics();
     let factor = |value| CombinationFactor::new(value).unwrap();
     let cases: Vec<LoadCase> = (0..6)
         .map(|index| {
@@ -83,49 +68,40 @@ fn benchmarks(criterion: &mut Criterion) {
     let continuum = vec![cargo(
         MassDistribution::continuum(vec![paper_box()]).unwrap(),
     )];
-    group.throughput(Throughput::Elements(fields.len() as u64));
-    group.bench_function("1 cargo x 12 load cases, aggregates only", |bench| {
-        bench.iter(|| {
-            analyse(
-                std::hint::black_box(&continuum),
-                &fields,
-                Gravity::STANDARD,
-                false,
-            )
-        })
-    });
-
     // 50 × 40 × 5 = 10 000 mass points.
     let grid = GridCounts::new(50, 40, 5).unwrap();
     let gridded = vec![cargo(
         MassDistribution::grid(vec![paper_box()], grid).unwrap(),
     )];
-    group.bench_function(
-        "1 cargo of 10 000 mass points x 12 load cases, aggregates only",
-        |bench| {
+    group.throughput(Throughput::Elements(fields.len() as u64));
+    for (name, cargo, include_mass_points) in [
+        (
+            "1 cargo x 12 load cases, aggregates only",
+            &continuum,
+            false,
+        ),
+        (
+            "1 cargo of 10 000 mass points x 12 load cases, aggregates only",
+            &gridded,
+            false,
+        ),
+        (
+            "1 cargo of 10 000 mass points x 12 load cases, per-point output",
+            &gridded,
+            true,
+        ),
+    ] {
+        group.bench_function(name, |bench| {
             bench.iter(|| {
                 analyse(
-                    std::hint::black_box(&gridded),
+                    std::hint::black_box(cargo),
                     &fields,
                     Gravity::STANDARD,
-                    false,
+                    include_mass_points,
                 )
             })
-        },
-    );
-    group.bench_function(
-        "1 cargo of 10 000 mass points x 12 load cases, per-point output",
-        |bench| {
-            bench.iter(|| {
-                analyse(
-                    std::hint::black_box(&gridded),
-                    &fields,
-                    Gravity::STANDARD,
-                    true,
-                )
-            })
-        },
-    );
+        });
+    }
     group.finish();
 }
 

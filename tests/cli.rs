@@ -21,6 +21,17 @@ fn seafast(arguments: &[&str], stdin: Option<&[u8]>) -> Output {
 
 const PAPER: &str = "openapi/examples/paper-21000teu.json";
 
+/// A 1 × 1 × 1 m box of `mass_t` on a level ship at rest.
+fn crate_at_rest(mass_t: f64) -> Vec<u8> {
+    serde_json::to_vec(
+        &serde_json::json!({"ship": {}, "cargo": [{"id": "c", "friction_coefficient": 0.3,
+        "geometry": {"type": "box", "mass_t": mass_t, "center_m": {"x": 0, "y": 0, "z": 0.5},
+                     "length_m": 1, "breadth_m": 1, "height_m": 1}}],
+        "load_cases": [{"id": "still", "type": "instant"}]}),
+    )
+    .unwrap()
+}
+
 #[test]
 fn analyze_prints_the_response_of_the_api() {
     let output = seafast(&["analyze", PAPER], None);
@@ -45,11 +56,10 @@ fn fail_on_trend_exits_1_when_a_trend_occurs() {
 
 #[test]
 fn fail_on_trend_exits_0_when_nothing_occurs_and_reads_standard_input() {
-    let request = br#"{"ship": {}, "cargo": [{"id": "c", "friction_coefficient": 0.3,
-        "geometry": {"type": "box", "mass_t": 1, "center_m": {"x": 0, "y": 0, "z": 0.5},
-                     "length_m": 1, "breadth_m": 1, "height_m": 1}}],
-        "load_cases": [{"id": "still", "type": "instant"}]}"#;
-    let output = seafast(&["analyze", "--fail-on-trend", "-"], Some(request));
+    let output = seafast(
+        &["analyze", "--fail-on-trend", "-"],
+        Some(&crate_at_rest(1.0)),
+    );
     assert_eq!(
         output.status.code(),
         Some(0),
@@ -60,11 +70,7 @@ fn fail_on_trend_exits_0_when_nothing_occurs_and_reads_standard_input() {
 
 #[test]
 fn invalid_input_exits_2_with_the_problem_on_standard_error() {
-    let request = br#"{"ship": {}, "cargo": [{"id": "c", "friction_coefficient": 0.3,
-        "geometry": {"type": "box", "mass_t": 0, "center_m": {"x": 0, "y": 0, "z": 0.5},
-                     "length_m": 1, "breadth_m": 1, "height_m": 1}}],
-        "load_cases": [{"id": "still", "type": "instant"}]}"#;
-    let output = seafast(&["analyze", "-"], Some(request));
+    let output = seafast(&["analyze", "-"], Some(&crate_at_rest(0.0)));
     assert_eq!(output.status.code(), Some(2));
     assert!(output.stdout.is_empty());
     let problem: serde_json::Value = serde_json::from_slice(&output.stderr).unwrap();

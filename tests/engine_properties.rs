@@ -2,33 +2,23 @@
 //! against explicit point sums, the tipping and sliding thresholds of model §7, and the
 //! convergence of mass-point grids to the continuum.
 
+mod support;
+
 use proptest::prelude::*;
 use seafast::engine::cargo::Cargo;
-use seafast::engine::distribution::{MassDistribution, UniformBox};
+use seafast::engine::distribution::MassDistribution;
 use seafast::engine::field::SpecificForceField;
 use seafast::engine::instant::RigidBodyState;
 use seafast::engine::loads::{CargoLoads, mass_point_loads};
 use seafast::engine::motion_case::{
-    CombinationFactors, Extreme, LongitudinalFactors, MotionStatistics, TransverseFactors,
-    VerticalFactors,
+    CombinationFactors, Extreme, LongitudinalFactors, TransverseFactors, VerticalFactors,
 };
 use seafast::engine::quantities::{
-    AngularAcceleration, CombinationFactor, Dimension, FrictionCoefficient, Gravity, GridCounts,
-    LinearAcceleration, Mass, TiltAngle,
+    CombinationFactor, FrictionCoefficient, Gravity, GridCounts, TiltAngle,
 };
 use seafast::engine::trends::{TrendKind, Trends};
 use seafast::engine::{ShipMatrix, ShipPoint, ShipVector};
-
-fn block(mass: f64, center: [f64; 3], extents: [f64; 3]) -> UniformBox {
-    let dimension = |value| Dimension::new(value).unwrap();
-    UniformBox::new(
-        Mass::new(mass).unwrap(),
-        ShipPoint::from(center),
-        dimension(extents[0]),
-        dimension(extents[1]),
-        dimension(extents[2]),
-    )
-}
+use support::{block, paper_statistics};
 
 fn cargo(distribution: MassDistribution, mu: f64) -> Cargo {
     Cargo::new(distribution, None, FrictionCoefficient::new(mu).unwrap()).unwrap()
@@ -155,16 +145,7 @@ proptest! {
             transverse: TransverseFactors { sway: factor(sign * ys), roll: factor(sign * yr), yaw: factor(sign * yy), gravity: factor(sign * yg) },
             vertical: VerticalFactors { heave: factor(zh), roll: factor(sign * zr), pitch: factor(zp) },
         };
-        let statistics = MotionStatistics {
-            roll_amplitude: TiltAngle::from_degrees(27.502).unwrap(),
-            pitch_amplitude: TiltAngle::from_degrees(6.8755).unwrap(),
-            surge_acceleration: LinearAcceleration::new(0.59).unwrap(),
-            sway_acceleration: LinearAcceleration::new(1.65).unwrap(),
-            heave_acceleration: LinearAcceleration::new(3.33).unwrap(),
-            roll_acceleration: AngularAcceleration::new(0.05).unwrap(),
-            pitch_acceleration: AngularAcceleration::new(0.03).unwrap(),
-            yaw_acceleration: AngularAcceleration::new(0.01).unwrap(),
-        };
+        let statistics = paper_statistics();
         let extreme = if extreme { Extreme::First } else { Extreme::Second };
         let at = |y: f64, sign: f64| {
             let item = cargo(MassDistribution::continuum(vec![block(300.0, [128.0, y, 35.5], [86.0, 22.5, 4.0])]).unwrap(), 0.3);

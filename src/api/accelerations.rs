@@ -3,11 +3,9 @@
 use axum::Json;
 use axum::extract::State;
 
-use crate::engine::analysis;
-
 use super::AppState;
 use super::body::{JsonBody, on_blocking_pool};
-use super::error::{ApiError, Problem};
+use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, Limits};
 use super::wire::{AccelerationRequest, AccelerationResponse, FieldPointOutput};
@@ -16,14 +14,14 @@ use super::wire::{AccelerationRequest, AccelerationResponse, FieldPointOutput};
 pub fn run(body: &[u8], limits: &Limits) -> Result<AccelerationResponse, ApiError> {
     let request: AccelerationRequest = parse(body)?;
     let valid = validate::accelerations(&request, limits)?;
-    let fields = analysis::expand(&valid.load_cases, valid.motion_reference, valid.gravity);
+    let fields = valid.motions.fields();
     let results = valid
         .points
         .iter()
         .flat_map(|(id, position)| {
             fields.iter().map(|labelled| FieldPointOutput {
                 point_id: id.clone(),
-                load_case_id: valid.load_cases[labelled.load_case].id.clone(),
+                load_case_id: valid.motions.load_case_id(labelled).to_owned(),
                 extreme: labelled.extreme.map(|extreme| extreme.number()),
                 label: labelled.label.clone(),
                 specific_force_m_s2: labelled.field.at(position).into(),
@@ -42,10 +40,7 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<AccelerationResponse, ApiErro
     request_body(content = AccelerationRequest, description = "Ship, points and load cases"),
     responses(
         (status = 200, description = "Specific force and its gravity part per point × load case", body = AccelerationResponse),
-        (status = 400, description = "The body is not JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "The body exceeds the size limit", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "The body is not declared as application/json", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Wrong shape or invalid values, with a pointer to each", body = Problem, content_type = "application/problem+json"),
+        BodyProblems,
     )
 )]
 pub async fn create(

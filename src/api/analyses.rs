@@ -9,7 +9,7 @@ use crate::engine::trends::{Direction, Trend, TrendKind, TrendUnit as EngineUnit
 
 use super::AppState;
 use super::body::{JsonBody, on_blocking_pool};
-use super::error::{ApiError, Problem};
+use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, Limits};
 use super::wire::{
@@ -22,11 +22,11 @@ use super::wire::{
 pub fn run(body: &[u8], limits: &Limits) -> Result<AnalysisResponse, ApiError> {
     let request: AnalysisRequest = parse(body)?;
     let valid = validate::analysis(&request, limits)?;
-    let fields = analysis::expand(&valid.load_cases, valid.motion_reference, valid.gravity);
+    let fields = valid.motions.fields();
     let outcome = analysis::analyse(
         &valid.cargo,
         &fields,
-        valid.gravity,
+        valid.motions.gravity,
         valid.include_mass_points,
     );
     Ok(respond(&valid, &fields, outcome))
@@ -40,10 +40,7 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<AnalysisResponse, ApiError> {
     request_body(content = AnalysisRequest, description = "Ship, cargo items and load cases"),
     responses(
         (status = 200, description = "Forces, moments and trends per cargo × load case, and the governing case per trend", body = AnalysisResponse),
-        (status = 400, description = "The body is not JSON", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "The body exceeds the size limit", body = Problem, content_type = "application/problem+json"),
-        (status = 415, description = "The body is not declared as application/json", body = Problem, content_type = "application/problem+json"),
-        (status = 422, description = "Wrong shape or invalid values, with a pointer to each", body = Problem, content_type = "application/problem+json"),
+        BodyProblems,
     )
 )]
 pub async fn create(
@@ -85,7 +82,7 @@ fn respond(
             let loads = &result.loads;
             CargoResultOutput {
                 cargo_id: valid.cargo_ids[result.cargo].clone(),
-                load_case_id: valid.load_cases[field.load_case].id.clone(),
+                load_case_id: valid.motions.load_case_id(field).to_owned(),
                 extreme: field.extreme.map(|extreme| extreme.number()),
                 label: field.label.clone(),
                 mass_t: loads.mass,

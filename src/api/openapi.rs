@@ -4,6 +4,7 @@
 use serde_json::Value;
 use utoipa::OpenApi;
 
+use super::error::{FieldError, Problem};
 use super::{accelerations, analyses, meta};
 
 #[derive(OpenApi)]
@@ -16,6 +17,7 @@ use super::{accelerations, analyses, meta};
         license(name = "Proprietary")
     ),
     paths(analyses::create, accelerations::create, meta::health, meta::openapi_document),
+    components(schemas(Problem, FieldError)),
     tags(
         (name = "analysis", description = "Calculations"),
         (name = "service", description = "Health and API description")

@@ -3,7 +3,7 @@
 
 use std::collections::HashMap;
 
-use crate::engine::analysis::{LoadCase, LoadCaseSource};
+use crate::engine::analysis::{LabelledField, LoadCase, LoadCaseSource, expand};
 use crate::engine::cargo::Cargo;
 use crate::engine::distribution::{MassDistribution, MassPoint, UniformBox};
 use crate::engine::footprint::Footprint;
@@ -44,6 +44,29 @@ impl Default for Limits {
     }
 }
 
+/// The validated load cases of a request, with what they need from the ship and options.
+#[derive(Debug)]
+pub struct Motions {
+    /// The ship's motion reference point, in m.
+    pub motion_reference: ShipPoint,
+    /// Load cases, in request order.
+    pub load_cases: Vec<LoadCase>,
+    /// Gravity.
+    pub gravity: Gravity,
+}
+
+impl Motions {
+    /// The fields the load cases produce, labelled, in request order.
+    pub fn fields(&self) -> Vec<LabelledField> {
+        expand(&self.load_cases, self.motion_reference, self.gravity)
+    }
+
+    /// The id of the load case a field comes from.
+    pub fn load_case_id(&self, field: &LabelledField) -> &str {
+        &self.load_cases[field.load_case].id
+    }
+}
+
 /// A validated analysis request.
 #[derive(Debug)]
 pub struct Analysis {
@@ -51,12 +74,8 @@ pub struct Analysis {
     pub cargo_ids: Vec<String>,
     /// Cargo items, in request order.
     pub cargo: Vec<Cargo>,
-    /// The ship's motion reference point, in m.
-    pub motion_reference: ShipPoint,
-    /// Load cases, in request order.
-    pub load_cases: Vec<LoadCase>,
-    /// Gravity.
-    pub gravity: Gravity,
+    /// Load cases and what they need.
+    pub motions: Motions,
     /// Whether to return per-point loads.
     pub include_mass_points: bool,
 }
@@ -66,28 +85,19 @@ pub struct Analysis {
 pub struct Accelerations {
     /// Point ids and positions, in request order.
     pub points: Vec<(String, ShipPoint)>,
-    /// The ship's motion reference point, in m.
-    pub motion_reference: ShipPoint,
-    /// Load cases, in request order.
-    pub load_cases: Vec<LoadCase>,
-    /// Gravity.
-    pub gravity: Gravity,
+    /// Load cases and what they need.
+    pub motions: Motions,
 }
 
 /// Validates an analysis request against `limits`.
 pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, ApiError> {
     let mut errors = Errors::default();
     let root = Pointer::root();
-    let (motion_reference, statistics) = ship(&mut errors, &root.key("ship"), &request.ship);
-    let load_cases = load_cases(
+    let motions = motions(
         &mut errors,
-        &root.key("load_cases"),
+        &request.ship,
         &request.load_cases,
-        &statistics,
-    );
-    let gravity = errors.check(
-        &root.key("options").key("gravity_m_s2"),
-        Gravity::new(request.options.gravity_m_s2),
+        request.options.gravity_m_s2,
     );
     let include_mass_points = request.options.include_mass_points;
 
@@ -98,25 +108,18 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
         &cargo_pointer,
         request.cargo.iter().map(|item| item.id.as_str()),
     );
-    let evaluations = request.cargo.len() as u64 * request.load_cases.len() as u64;
-    if evaluations > limits.max_evaluations {
-        errors.push(
-            &root.key("load_cases"),
-            format!(
-                "{} cargo items × {} load cases = {evaluations} evaluations; at most {} are allowed",
-                request.cargo.len(),
-                request.load_cases.len(),
-                limits.max_evaluations
-            ),
-        );
-    }
+    let mut within_caps = within_evaluation_cap(
+        &mut errors,
+        (request.cargo.len(), "cargo items"),
+        request.load_cases.len(),
+        limits,
+    );
     // Counted from the request, before any point is built: a few bytes can ask for 10¹⁸.
     let mass_points = request
         .cargo
         .iter()
         .map(requested_mass_points)
         .fold(0, u64::saturating_add);
-    let mut within_caps = evaluations <= limits.max_evaluations;
     if mass_points > limits.max_mass_points {
         within_caps = false;
         errors.push(
@@ -161,9 +164,7 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
         Some(Analysis {
             cargo_ids: request.cargo.iter().map(|item| item.id.clone()).collect(),
             cargo: cargo.into_iter().collect::<Option<Vec<_>>>()?,
-            motion_reference: motion_reference?,
-            load_cases: load_cases?,
-            gravity: gravity?,
+            motions: motions?,
             include_mass_points,
         })
     })();
@@ -177,16 +178,11 @@ pub fn accelerations(
 ) -> Result<Accelerations, ApiError> {
     let mut errors = Errors::default();
     let root = Pointer::root();
-    let (motion_reference, statistics) = ship(&mut errors, &root.key("ship"), &request.ship);
-    let load_cases = load_cases(
+    let motions = motions(
         &mut errors,
-        &root.key("load_cases"),
+        &request.ship,
         &request.load_cases,
-        &statistics,
-    );
-    let gravity = errors.check(
-        &root.key("options").key("gravity_m_s2"),
-        Gravity::new(request.options.gravity_m_s2),
+        request.options.gravity_m_s2,
     );
     let points_pointer = root.key("points");
     non_empty(&mut errors, &points_pointer, &request.points);
@@ -208,27 +204,62 @@ pub fn accelerations(
             position.map(|position| (point.id.clone(), position))
         })
         .collect();
-    let evaluations = request.points.len() as u64 * request.load_cases.len() as u64;
-    if evaluations > limits.max_evaluations {
+    within_evaluation_cap(
+        &mut errors,
+        (request.points.len(), "points"),
+        request.load_cases.len(),
+        limits,
+    );
+    let valid = (|| {
+        Some(Accelerations {
+            points: points.into_iter().collect::<Option<Vec<_>>>()?,
+            motions: motions?,
+        })
+    })();
+    errors.finish(valid)
+}
+
+/// The ship, load cases and gravity, validated together (motion cases need the ship's
+/// statistics).
+fn motions(
+    errors: &mut Errors,
+    ship_input: &ShipInput,
+    cases: &[LoadCaseInput],
+    gravity_m_s2: f64,
+) -> Option<Motions> {
+    let root = Pointer::root();
+    let (motion_reference, statistics) = ship(errors, &root.key("ship"), ship_input);
+    let load_cases = load_cases(errors, &root.key("load_cases"), cases, &statistics);
+    let gravity = errors.check(
+        &root.key("options").key("gravity_m_s2"),
+        Gravity::new(gravity_m_s2),
+    );
+    Some(Motions {
+        motion_reference: motion_reference?,
+        load_cases: load_cases?,
+        gravity: gravity?,
+    })
+}
+
+/// Whether `items` × `cases` stays within the evaluation cap; records an error if not.
+fn within_evaluation_cap(
+    errors: &mut Errors,
+    (items, noun): (usize, &str),
+    cases: usize,
+    limits: &Limits,
+) -> bool {
+    let evaluations = items as u64 * cases as u64;
+    let within = evaluations <= limits.max_evaluations;
+    if !within {
         errors.push(
-            &root.key("load_cases"),
+            &Pointer::root().key("load_cases"),
             format!(
-                "{} points × {} load cases = {evaluations} evaluations; at most {} are allowed",
-                request.points.len(),
-                request.load_cases.len(),
+                "{items} {noun} × {cases} load cases = {evaluations} evaluations; at most {} are allowed",
                 limits.max_evaluations
             ),
         );
     }
-    let valid = (|| {
-        Some(Accelerations {
-            points: points.into_iter().collect::<Option<Vec<_>>>()?,
-            motion_reference: motion_reference?,
-            load_cases: load_cases?,
-            gravity: gravity?,
-        })
-    })();
-    errors.finish(valid)
+    within
 }
 
 /// The mass points a cargo item asks for (0 for a continuum), saturating.

@@ -1,0 +1,34 @@
+//! Fixtures shared by the engine's property tests and the benchmarks.
+
+use seafast::engine::ShipPoint;
+use seafast::engine::distribution::UniformBox;
+use seafast::engine::motion_case::MotionStatistics;
+use seafast::engine::quantities::{
+    AngularAcceleration, Dimension, LinearAcceleration, Mass, TiltAngle,
+};
+
+/// A uniform box of `mass` t centred on `center` with `extents` (length, breadth, height) in m.
+pub fn block(mass: f64, center: [f64; 3], extents: [f64; 3]) -> UniformBox {
+    let dimension = |value| Dimension::new(value).unwrap();
+    UniformBox::new(
+        Mass::new(mass).unwrap(),
+        ShipPoint::from(center),
+        dimension(extents[0]),
+        dimension(extents[1]),
+        dimension(extents[2]),
+    )
+}
+
+/// The 21000 TEU ship's long-term statistics (Han et al. 2024, Table 2).
+pub fn paper_statistics() -> MotionStatistics {
+    MotionStatistics {
+        roll_amplitude: TiltAngle::from_degrees(27.502).unwrap(),
+        pitch_amplitude: TiltAngle::from_degrees(6.8755).unwrap(),
+        surge_acceleration: LinearAcceleration::new(0.59).unwrap(),
+        sway_acceleration: LinearAcceleration::new(1.65).unwrap(),
+        heave_acceleration: LinearAcceleration::new(3.33).unwrap(),
+        roll_acceleration: AngularAcceleration::new(0.05).unwrap(),
+        pitch_acceleration: AngularAcceleration::new(0.03).unwrap(),
+        yaw_acceleration: AngularAcceleration::new(0.01).unwrap(),
+    }
+}
