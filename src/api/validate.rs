@@ -317,10 +317,13 @@ fn unique_ids<'a>(errors: &mut Errors, pointer: &Pointer, ids: impl Iterator<Ite
 }
 
 fn coordinates(errors: &mut Errors, pointer: &Pointer, value: &Coordinates) -> Option<ShipPoint> {
-    let x = errors.check(&pointer.key("x"), Coordinate::new(value.x));
-    let y = errors.check(&pointer.key("y"), Coordinate::new(value.y));
-    let z = errors.check(&pointer.key("z"), Coordinate::new(value.z));
-    Some(quantities::position(x?, y?, z?))
+    vector(
+        errors,
+        pointer,
+        [("x", value.x), ("y", value.y), ("z", value.z)],
+        |component| Coordinate::new(component).map(Coordinate::get),
+    )
+    .map(ShipPoint::from)
 }
 
 /// What the request says of the ship's motion statistics.
@@ -506,51 +509,43 @@ fn load_case(
             );
             let acceleration = pointer.key("acceleration");
             let given = &instant.acceleration;
-            let mut linear = |name: &str, value| {
-                errors
-                    .check(&acceleration.key(name), LinearAcceleration::new(value))
-                    .map(LinearAcceleration::get)
-            };
-            let linear_acceleration = [
-                linear("surge_m_s2", given.surge_m_s2),
-                linear("sway_m_s2", given.sway_m_s2),
-                linear("heave_m_s2", given.heave_m_s2),
-            ];
-            let mut angular = |name: &str, value| {
-                errors
-                    .check(&acceleration.key(name), AngularAcceleration::new(value))
-                    .map(AngularAcceleration::get)
-            };
-            let angular_acceleration = [
-                angular("roll_rad_s2", given.roll_rad_s2),
-                angular("pitch_rad_s2", given.pitch_rad_s2),
-                angular("yaw_rad_s2", given.yaw_rad_s2),
-            ];
-            let velocity = pointer.key("angular_velocity");
+            let linear_acceleration = vector(
+                errors,
+                &acceleration,
+                [
+                    ("surge_m_s2", given.surge_m_s2),
+                    ("sway_m_s2", given.sway_m_s2),
+                    ("heave_m_s2", given.heave_m_s2),
+                ],
+                |value| LinearAcceleration::new(value).map(LinearAcceleration::get),
+            );
+            let angular_acceleration = vector(
+                errors,
+                &acceleration,
+                [
+                    ("roll_rad_s2", given.roll_rad_s2),
+                    ("pitch_rad_s2", given.pitch_rad_s2),
+                    ("yaw_rad_s2", given.yaw_rad_s2),
+                ],
+                |value| AngularAcceleration::new(value).map(AngularAcceleration::get),
+            );
             let rates = &instant.angular_velocity;
-            let mut rate = |name: &str, value| {
-                errors
-                    .check(&velocity.key(name), AngularVelocity::new(value))
-                    .map(AngularVelocity::get)
-            };
-            let angular_velocity = [
-                rate("roll_rad_s", rates.roll_rad_s),
-                rate("pitch_rad_s", rates.pitch_rad_s),
-                rate("yaw_rad_s", rates.yaw_rad_s),
-            ];
-            let vector = |components: [Option<f64>; 3]| -> Option<ShipVector> {
-                Some(ShipVector::new(
-                    components[0]?,
-                    components[1]?,
-                    components[2]?,
-                ))
-            };
+            let angular_velocity = vector(
+                errors,
+                &pointer.key("angular_velocity"),
+                [
+                    ("roll_rad_s", rates.roll_rad_s),
+                    ("pitch_rad_s", rates.pitch_rad_s),
+                    ("yaw_rad_s", rates.yaw_rad_s),
+                ],
+                |value| AngularVelocity::new(value).map(AngularVelocity::get),
+            );
             Some(LoadCaseSource::Instant(RigidBodyState {
                 roll: roll?,
                 pitch: pitch?,
-                linear_acceleration: vector(linear_acceleration)?,
-                angular_acceleration: vector(angular_acceleration)?,
-                angular_velocity: vector(angular_velocity)?,
+                linear_acceleration: linear_acceleration?,
+                angular_acceleration: angular_acceleration?,
+                angular_velocity: angular_velocity?,
             }))
         }
         LoadCaseInput::MotionCase(motion_case) => {
@@ -612,6 +607,17 @@ fn load_case(
         id: case.id().to_owned(),
         source,
     })
+}
+
+/// Three components of `object`, each validated by `parse`, as one vector.
+fn vector(
+    errors: &mut Errors,
+    object: &Pointer,
+    components: [(&str, f64); 3],
+    parse: impl Fn(f64) -> Result<f64, InvalidQuantity>,
+) -> Option<ShipVector> {
+    let [x, y, z] = components.map(|(name, value)| errors.check(&object.key(name), parse(value)));
+    Some(ShipVector::new(x?, y?, z?))
 }
 
 fn box_part(errors: &mut Errors, pointer: &Pointer, part: &BoxInput) -> Option<UniformBox> {

@@ -179,11 +179,6 @@ bounded_quantity!(
     MAX_COMBINATION_FACTOR
 );
 
-/// A position in ship axes built from three validated coordinates, in m.
-pub fn position(x: Coordinate, y: Coordinate, z: Coordinate) -> super::ShipPoint {
-    super::ShipPoint::new(x.get(), y.get(), z.get())
-}
-
 /// A friction coefficient μ between cargo and its support, dimensionless, 0 ≤ μ ≤ 1.5.
 #[derive(Debug, Clone, Copy, PartialEq, PartialOrd)]
 pub struct FrictionCoefficient(f64);
