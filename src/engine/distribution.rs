@@ -110,10 +110,8 @@ impl UniformBox {
 /// A point mass.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MassPoint {
-    /// Its mass, in t.
-    pub mass: f64,
-    /// Its position, in m.
-    pub position: ShipPoint,
+    mass: f64,
+    position: ShipPoint,
 }
 
 impl MassPoint {
@@ -123,6 +121,16 @@ impl MassPoint {
             mass: mass.get(),
             position,
         }
+    }
+
+    /// Its mass, in t.
+    pub fn mass(&self) -> f64 {
+        self.mass
+    }
+
+    /// Its position, in m.
+    pub fn position(&self) -> ShipPoint {
+        self.position
     }
 }
 
@@ -193,9 +201,16 @@ impl SupportBox {
     }
 }
 
-/// How a cargo item's mass is distributed and integrated.
+/// How a cargo item's mass is distributed and integrated; built only by the validating
+/// constructors, so it always holds at least one part or point.
 #[derive(Debug, Clone, PartialEq)]
-pub enum MassDistribution {
+pub struct MassDistribution {
+    kind: DistributionKind,
+}
+
+/// The kinds of mass distribution, for inspection.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DistributionKind {
     /// Uniform boxes (one for a box, several for a composite), integrated exactly.
     Continuum(Vec<UniformBox>),
     /// Uniform boxes, each divided into the same grid of cell-centre mass points [P7–P9].
@@ -208,35 +223,50 @@ impl MassDistribution {
     /// Uniform boxes integrated as continua; at least one part.
     pub fn continuum(parts: Vec<UniformBox>) -> Result<Self, InvalidQuantity> {
         non_empty(&parts)?;
-        Ok(Self::Continuum(parts))
+        Ok(Self {
+            kind: DistributionKind::Continuum(parts),
+        })
     }
 
     /// Uniform boxes, each split into `grid`; at least one part.
     pub fn grid(parts: Vec<UniformBox>, grid: GridCounts) -> Result<Self, InvalidQuantity> {
         non_empty(&parts)?;
-        Ok(Self::Grid(parts, grid))
+        Ok(Self {
+            kind: DistributionKind::Grid(parts, grid),
+        })
     }
 
     /// Explicit mass points; at least one.
     pub fn points(points: Vec<MassPoint>) -> Result<Self, InvalidQuantity> {
         non_empty(&points)?;
-        Ok(Self::Points(points))
+        Ok(Self {
+            kind: DistributionKind::Points(points),
+        })
+    }
+
+    /// Which kind it is, with its parts or points.
+    pub fn kind(&self) -> &DistributionKind {
+        &self.kind
     }
 
     /// The uniform boxes it is made of (none for explicit points).
     pub fn parts(&self) -> &[UniformBox] {
-        match self {
-            Self::Continuum(parts) | Self::Grid(parts, _) => parts,
-            Self::Points(_) => &[],
+        match &self.kind {
+            DistributionKind::Continuum(parts) | DistributionKind::Grid(parts, _) => parts,
+            DistributionKind::Points(_) => &[],
         }
     }
 
     /// Its mass moments.
     pub fn moments(&self) -> MassMoments {
-        let parts: Vec<MassMoments> = match self {
-            Self::Continuum(parts) => parts.iter().map(UniformBox::continuum_moments).collect(),
-            Self::Grid(parts, grid) => parts.iter().map(|part| part.grid_moments(*grid)).collect(),
-            Self::Points(points) => points
+        let parts: Vec<MassMoments> = match &self.kind {
+            DistributionKind::Continuum(parts) => {
+                parts.iter().map(UniformBox::continuum_moments).collect()
+            }
+            DistributionKind::Grid(parts, grid) => {
+                parts.iter().map(|part| part.grid_moments(*grid)).collect()
+            }
+            DistributionKind::Points(points) => points
                 .iter()
                 .map(|point| MassMoments::concentrated(point.mass, point.position))
                 .collect(),
@@ -246,44 +276,46 @@ impl MassDistribution {
 
     /// The number of mass points it has (0 for a continuum).
     pub fn mass_point_count(&self) -> u64 {
-        match self {
-            Self::Continuum(_) => 0,
-            Self::Grid(parts, grid) => parts.len() as u64 * grid.cell_count(),
-            Self::Points(points) => points.len() as u64,
+        match &self.kind {
+            DistributionKind::Continuum(_) => 0,
+            DistributionKind::Grid(parts, grid) => parts.len() as u64 * grid.cell_count(),
+            DistributionKind::Points(points) => points.len() as u64,
         }
     }
 
     /// Its mass points, or `None` for a continuum.
     pub fn mass_points(&self) -> Option<Box<dyn Iterator<Item = MassPoint> + '_>> {
-        match self {
-            Self::Continuum(_) => None,
-            Self::Grid(parts, grid) => Some(Box::new(
+        match &self.kind {
+            DistributionKind::Continuum(_) => None,
+            DistributionKind::Grid(parts, grid) => Some(Box::new(
                 parts.iter().flat_map(move |part| part.cell_centres(*grid)),
             )),
-            Self::Points(points) => Some(Box::new(points.iter().copied())),
+            DistributionKind::Points(points) => Some(Box::new(points.iter().copied())),
         }
     }
 
     /// Boxes that together hold every bit of its mass, so that a linear function is known to
     /// be negative on the whole distribution when it is negative at their corners.
     pub fn support(&self) -> Vec<SupportBox> {
-        match self {
-            Self::Continuum(parts) => parts
+        match &self.kind {
+            DistributionKind::Continuum(parts) => parts
                 .iter()
                 .map(|part| SupportBox {
                     center: part.center,
                     half_extents: part.extents / 2.0,
                 })
                 .collect(),
-            Self::Grid(parts, grid) => parts
+            DistributionKind::Grid(parts, grid) => parts
                 .iter()
                 .map(|part| SupportBox {
                     center: part.center,
                     half_extents: part.grid_half_extents(*grid),
                 })
                 .collect(),
-            Self::Points(points) => {
-                let first = points[0].position;
+            DistributionKind::Points(points) => {
+                let Some(first) = points.first().map(MassPoint::position) else {
+                    return Vec::new();
+                };
                 let (low, high) = points.iter().fold((first, first), |(low, high), point| {
                     (low.inf(&point.position), high.sup(&point.position))
                 });

@@ -149,12 +149,12 @@ pub fn mass_point_loads(cargo: &Cargo, field: &SpecificForceField) -> Option<Vec
     Some(
         points
             .map(|point| {
-                let specific_force = field.at(&point.position);
+                let specific_force = field.at(&point.position());
                 MassPointLoad {
-                    position: point.position,
-                    mass: point.mass,
+                    position: point.position(),
+                    mass: point.mass(),
                     specific_force,
-                    force: specific_force * point.mass,
+                    force: specific_force * point.mass(),
                 }
             })
             .collect(),

@@ -28,7 +28,7 @@
 //! integrand is linear use the closed forms, cells crossing a lift-off line are split down to
 //! [`MAX_DEPTH`] and then use 3×3 Gauss–Legendre. The tests hold this to 1e-4 relative.
 
-use super::distribution::{MassDistribution, SupportBox, UniformBox};
+use super::distribution::{DistributionKind, MassDistribution, SupportBox, UniformBox};
 use super::field::SpecificForceField;
 use super::footprint::Footprint;
 use super::{ShipPoint, ShipVector};
@@ -316,12 +316,12 @@ impl TwistFriction {
     /// Prepares the distance moments of `distribution` about the centre of `footprint`.
     pub fn new(distribution: &MassDistribution, footprint: &Footprint) -> Self {
         let footprint_center = footprint.center();
-        let per_part: Vec<DistanceMoments> = match distribution {
-            MassDistribution::Continuum(parts) => parts
+        let per_part: Vec<DistanceMoments> = match distribution.kind() {
+            DistributionKind::Continuum(parts) => parts
                 .iter()
                 .map(|part| DistanceMoments::of_continuum_box(part, footprint_center))
                 .collect(),
-            MassDistribution::Grid(..) | MassDistribution::Points(_) => Vec::new(),
+            DistributionKind::Grid(..) | DistributionKind::Points(_) => Vec::new(),
         };
         let total = if per_part.is_empty() {
             distribution
@@ -329,7 +329,7 @@ impl TwistFriction {
                 .into_iter()
                 .flatten()
                 .map(|point| {
-                    DistanceMoments::of_point(point.mass, point.position - footprint_center)
+                    DistanceMoments::of_point(point.mass(), point.position() - footprint_center)
                 })
                 .fold(DistanceMoments::default(), DistanceMoments::add)
         } else {
@@ -359,8 +359,8 @@ impl TwistFriction {
         if self.support.iter().all(compressed) {
             return self.total.compressed(&vertical);
         }
-        match distribution {
-            MassDistribution::Continuum(parts) => parts
+        match distribution.kind() {
+            DistributionKind::Continuum(parts) => parts
                 .iter()
                 .zip(&self.per_part)
                 .zip(&self.support)
@@ -374,13 +374,13 @@ impl TwistFriction {
                     }
                 })
                 .sum(),
-            MassDistribution::Grid(..) | MassDistribution::Points(_) => distribution
+            DistributionKind::Grid(..) | DistributionKind::Points(_) => distribution
                 .mass_points()
                 .into_iter()
                 .flatten()
                 .map(|point| {
-                    let offset = point.position - self.footprint_center;
-                    point.mass * (-vertical.at(&offset)).max(0.0) * offset.x.hypot(offset.y)
+                    let offset = point.position() - self.footprint_center;
+                    point.mass() * (-vertical.at(&offset)).max(0.0) * offset.x.hypot(offset.y)
                 })
                 .sum(),
         }
