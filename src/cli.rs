@@ -36,16 +36,24 @@ struct LimitArgs {
     /// Most mass points in one request (and most per-point result rows).
     #[arg(long, env = "SEAFAST_MAX_MASS_POINTS", default_value_t = Limits::default().max_mass_points)]
     max_mass_points: u64,
+    /// Most per-point result rows (mass points × load-case extremes) in one request.
+    #[arg(long, env = "SEAFAST_MAX_MASS_POINT_ROWS", default_value_t = Limits::default().max_mass_point_rows)]
+    max_mass_point_rows: u64,
     /// Most cargo items × load cases in one request.
     #[arg(long, env = "SEAFAST_MAX_EVALUATIONS", default_value_t = Limits::default().max_evaluations)]
     max_evaluations: u64,
+    /// Most work units in one request: (mass points, or 1000 per continuum box) × load-case extremes.
+    #[arg(long, env = "SEAFAST_MAX_WORK_UNITS", default_value_t = Limits::default().max_work_units)]
+    max_work_units: u64,
 }
 
 impl LimitArgs {
     fn limits(&self) -> Limits {
         Limits {
             max_mass_points: self.max_mass_points,
+            max_mass_point_rows: self.max_mass_point_rows,
             max_evaluations: self.max_evaluations,
+            max_work_units: self.max_work_units,
         }
     }
 }
@@ -111,6 +119,7 @@ fn cors_origins(origins: &[String]) -> Result<CorsOrigins, String> {
 
 fn serve(args: ServeArgs) -> ExitCode {
     tracing_subscriber::fmt()
+        .with_writer(std::io::stderr)
         .with_env_filter(
             tracing_subscriber::EnvFilter::try_from_default_env()
                 .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=info")),

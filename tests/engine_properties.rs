@@ -179,7 +179,23 @@ proptest! {
         let force: ShipVector = points.iter().map(|point| point.force).sum();
         let moment: ShipVector = points.iter().map(|point| (point.position - loads.center_of_gravity).cross(&point.force)).sum();
         let twist: f64 = points.iter().map(|point| point.force.y * (point.position.x - c.x) - point.force.x * (point.position.y - c.y)).sum();
-        let forward: f64 = points.iter().map(|point| point.force.x * (point.position.z - c.z)).sum();
+        // Model §6, per edge [port, starboard, forward, aft]: (overturning, restoring).
+        let edge_sums = |point: &seafast::engine::loads::MassPointLoad| {
+            let (r, f) = (point.position, point.force);
+            [
+                (f.y * (r.z - c.z), f.z * (r.y - footprint.port_edge_y())),
+                (-f.y * (r.z - c.z), -f.z * (r.y - footprint.starboard_edge_y())),
+                (f.x * (r.z - c.z), f.z * (r.x - footprint.forward_edge_x())),
+                (-f.x * (r.z - c.z), -f.z * (r.x - footprint.aft_edge_x())),
+            ]
+        };
+        let edges = points.iter().map(edge_sums).fold([(0.0, 0.0); 4], |mut total, sums| {
+            for (edge, (overturning, restoring)) in total.iter_mut().zip(sums) {
+                edge.0 += overturning;
+                edge.1 += restoring;
+            }
+            total
+        });
         let twist_capacity: f64 = 0.4 * points
             .iter()
             .map(|point| (-point.force.z).max(0.0) * (point.position.x - c.x).hypot(point.position.y - c.y))
@@ -188,7 +204,11 @@ proptest! {
         prop_assert!((loads.force - force).norm() <= 1e-9 * scale);
         prop_assert!((loads.moment_about_cog - moment).norm() <= 1e-9 * scale);
         prop_assert!((loads.twist_moment - twist).abs() <= 1e-9 * scale);
-        prop_assert!((loads.tip_forward.overturning - forward).abs() <= 1e-9 * scale);
+        let computed = [loads.tip_port, loads.tip_starboard, loads.tip_forward, loads.tip_aft];
+        for (edge, (overturning, restoring)) in computed.iter().zip(edges) {
+            prop_assert!((edge.overturning - overturning).abs() <= 1e-9 * scale);
+            prop_assert!((edge.restoring - restoring).abs() <= 1e-9 * scale);
+        }
         prop_assert!((loads.twist_friction_capacity - twist_capacity).abs() <= 1e-9 * scale,
             "{} vs {}", loads.twist_friction_capacity, twist_capacity);
     }

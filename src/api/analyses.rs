@@ -7,8 +7,7 @@ use crate::engine::analysis::{self, Analysis, LabelledField};
 use crate::engine::loads::MassPointLoad;
 use crate::engine::trends::{Direction, Trend, TrendKind, TrendUnit as EngineUnit};
 
-use super::AppState;
-use super::body::{JsonBody, on_blocking_pool};
+use super::body::JsonBody;
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, Limits};
@@ -16,6 +15,7 @@ use super::wire::{
     AnalysisRequest, AnalysisResponse, CargoResultOutput, CargoSummaryOutput, GoverningOutput,
     MassPointOutput, TrendDirection, TrendOutput, TrendTable, TrendUnit,
 };
+use super::{AppState, on_blocking_pool};
 
 /// Runs an analysis request from its JSON bytes: the whole path shared by the HTTP handler and
 /// `seafast analyze`.

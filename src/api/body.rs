@@ -1,5 +1,4 @@
-//! The request-body extractor (content type and size checked, bytes kept for the blocking
-//! pool) and the hand-over of calculations to tokio's blocking pool.
+//! The request-body extractor: content type and size checked, bytes kept for the blocking pool.
 
 use axum::body::Bytes;
 use axum::extract::{FromRequest, Request};
@@ -53,19 +52,6 @@ impl FromRequest<AppState> for JsonBody {
                 }
             })
     }
-}
-
-/// Runs `work` on tokio's blocking pool, so calculations never hold up the async workers; a
-/// panic in it becomes a 500 without details.
-pub async fn on_blocking_pool<T: Send + 'static>(
-    work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
-) -> Result<T, ApiError> {
-    tokio::task::spawn_blocking(work)
-        .await
-        .unwrap_or_else(|error| {
-            tracing::error!(%error, "calculation task failed");
-            Err(ApiError::Internal)
-        })
 }
 
 #[cfg(test)]

@@ -229,11 +229,6 @@ impl Errors {
             .ok()
     }
 
-    /// Whether no error was recorded.
-    pub fn is_empty(&self) -> bool {
-        self.0.is_empty()
-    }
-
     /// `value` if no error was recorded, else every error as a 422.
     pub fn finish<T>(self, value: Option<T>) -> Result<T, ApiError> {
         match value {

@@ -15,6 +15,7 @@ pub mod parse;
 pub mod validate;
 pub mod wire;
 
+use std::sync::Arc;
 use std::time::Duration;
 
 use axum::Router;
@@ -26,7 +27,8 @@ use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::compression::CompressionLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
 use tower_http::limit::RequestBodyLimitLayer;
-use tower_http::trace::TraceLayer;
+use tower_http::trace::{DefaultMakeSpan, DefaultOnResponse, TraceLayer};
+use tracing::Level;
 use utoipa_swagger_ui::SwaggerUi;
 
 use error::{ApiError, PROBLEM_JSON};
@@ -65,21 +67,12 @@ impl Default for ApiConfig {
     }
 }
 
-/// What handlers share.
-#[derive(Debug, Clone)]
-pub struct AppState {
-    /// Largest accepted request body, in bytes.
-    pub body_limit_bytes: usize,
-    /// Caps on the work of one request.
-    pub limits: Limits,
-}
+/// What handlers share: the configuration.
+pub type AppState = Arc<ApiConfig>;
 
 /// The whole service: its routes wrapped in [`with_layers`].
 pub fn router(config: &ApiConfig) -> Router {
-    let state = AppState {
-        body_limit_bytes: config.body_limit_bytes,
-        limits: config.limits,
-    };
+    let state: AppState = Arc::new(config.clone());
     let api = Router::new()
         .route("/v1/analyses", post(analyses::create))
         .route("/v1/accelerations", post(accelerations::create))
@@ -92,15 +85,12 @@ pub fn router(config: &ApiConfig) -> Router {
     with_layers(api, config)
 }
 
-/// Wraps routes in the service's layers: CORS, the body limit, gzip, problem documents for
-/// bare errors, panic recovery (a 500 problem without details) and request tracing.
+/// Wraps routes in the service's layers, from the inside out: the body limit, gzip, problem
+/// documents for bare errors, panic recovery (a 500 problem without details), CORS (outside
+/// all of them, so that every answer carries its headers) and request tracing.
 pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
     let body_limit = config.body_limit_bytes;
-    let api = match cors_layer(&config.cors_origins) {
-        Some(cors) => api.layer(cors),
-        None => api,
-    };
-    api
+    let api = api
         // One limit for every body: tower-http's, which answers 413 before reading an
         // oversized Content-Length; axum's own default of 2 MiB is lifted.
         .layer(DefaultBodyLimit::disable())
@@ -111,8 +101,29 @@ pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
         ))
         .layer(CatchPanicLayer::custom(
             |_panic: Box<dyn std::any::Any + Send>| ApiError::Internal.into_response(),
-        ))
-        .layer(TraceLayer::new_for_http())
+        ));
+    let api = match cors_layer(&config.cors_origins) {
+        Some(cors) => api.layer(cors),
+        None => api,
+    };
+    api.layer(
+        TraceLayer::new_for_http()
+            .make_span_with(DefaultMakeSpan::new().level(Level::INFO))
+            .on_response(DefaultOnResponse::new().level(Level::INFO)),
+    )
+}
+
+/// Runs `work` on tokio's blocking pool, so calculations never hold up the async workers; a
+/// panic in it becomes a 500 without details.
+pub async fn on_blocking_pool<T: Send + 'static>(
+    work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
+) -> Result<T, ApiError> {
+    tokio::task::spawn_blocking(work)
+        .await
+        .unwrap_or_else(|error| {
+            tracing::error!(%error, "calculation task failed");
+            Err(ApiError::Internal)
+        })
 }
 
 fn cors_layer(origins: &CorsOrigins) -> Option<CorsLayer> {

@@ -58,7 +58,13 @@ fn located(pointer: Pointer, message: String) -> FieldError {
         .find_map(|prefix| message.strip_prefix(prefix))
         .and_then(|rest| rest.split('`').next());
     let pointer = match named {
-        Some(field) if !pointer.as_str().ends_with(&format!("/{field}")) => pointer.key(field),
+        Some(field)
+            if !pointer
+                .as_str()
+                .ends_with(Pointer::root().key(field).as_str()) =>
+        {
+            pointer.key(field)
+        }
         _ => pointer,
     };
     FieldError {
@@ -149,6 +155,13 @@ mod tests {
         let error =
             only_field_error(r#"{"ship": {"lenght_pp_m": 3}, "cargo": [], "load_cases": []}"#);
         assert_eq!(error.pointer, "/ship/lenght_pp_m");
+    }
+
+    #[test]
+    fn unknown_fields_with_pointer_characters_are_escaped_once() {
+        // RFC 6901: "a/b~c" is written "a~1b~0c".
+        let error = only_field_error(r#"{"ship": {"a/b~c": 1}, "cargo": [], "load_cases": []}"#);
+        assert_eq!(error.pointer, "/ship/a~1b~0c");
     }
 
     #[test]

@@ -26,20 +26,32 @@ use super::wire::{
 /// Longest accepted id, in characters.
 const MAX_ID_CHARS: usize = 256;
 
+/// How many mass points a continuum box part counts for in the work budget: integrating a
+/// part that the lift-off plane crosses costs about as much as summing this many points.
+pub const CONTINUUM_PART_WORK: u64 = 1_000;
+
 /// Caps on the work one request may ask for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Limits {
-    /// Most mass points over all cargo items of one request (and most per-point result rows).
+    /// Most mass points over all cargo items of one request.
     pub max_mass_points: u64,
+    /// Most per-point result rows (mass points × load-case extremes) of one request.
+    pub max_mass_point_rows: u64,
     /// Most cargo items × load cases (or points × load cases) of one request.
     pub max_evaluations: u64,
+    /// Most work units of one request: Σ over cargo items of (mass points, or
+    /// [`CONTINUUM_PART_WORK`] per continuum box part) × load-case extremes. It bounds the
+    /// worst case, where mass lifts off in every case and each point is summed.
+    pub max_work_units: u64,
 }
 
 impl Default for Limits {
     fn default() -> Self {
         Self {
             max_mass_points: 2_000_000,
+            max_mass_point_rows: 200_000,
             max_evaluations: 100_000,
+            max_work_units: 200_000_000,
         }
     }
 }
@@ -129,18 +141,40 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
                 limits.max_mass_points
             ),
         );
-    } else if include_mass_points {
-        let rows = mass_points.saturating_mul(field_count(&request.load_cases));
-        if rows > limits.max_mass_points {
+    }
+    let fields = field_count(&request.load_cases);
+    if include_mass_points {
+        let rows = mass_points.saturating_mul(fields);
+        if rows > limits.max_mass_point_rows {
             within_caps = false;
             errors.push(
                 &root.key("options").key("include_mass_points"),
                 format!(
                     "would return {rows} per-point rows (mass points × load-case extremes); at most {} are allowed",
-                    limits.max_mass_points
+                    limits.max_mass_point_rows
                 ),
             );
         }
+    }
+    let work = request
+        .cargo
+        .iter()
+        .map(|item| match requested_mass_points(item) {
+            0 => continuum_parts(item).saturating_mul(CONTINUUM_PART_WORK),
+            points => points,
+        })
+        .fold(0, u64::saturating_add)
+        .saturating_mul(fields);
+    // One complaint about size is enough: the work follows from the mass points.
+    if within_caps && work > limits.max_work_units {
+        within_caps = false;
+        errors.push(
+            &cargo_pointer,
+            format!(
+                "needs up to {work} work units (mass points, or {CONTINUUM_PART_WORK} per continuum box, × load-case extremes); at most {} are allowed",
+                limits.max_work_units
+            ),
+        );
     }
     let cargo: Vec<Option<Cargo>> = if within_caps {
         request
@@ -262,13 +296,21 @@ fn within_evaluation_cap(
     within
 }
 
-/// The mass points a cargo item asks for (0 for a continuum), saturating.
-fn requested_mass_points(item: &CargoInput) -> u64 {
-    let parts = match &item.geometry {
-        GeometryInput::Points(points) => return points.points.len() as u64,
+/// The box parts of a cargo item (0 for points).
+fn continuum_parts(item: &CargoInput) -> u64 {
+    match &item.geometry {
+        GeometryInput::Points(_) => 0,
         GeometryInput::Box(_) => 1,
         GeometryInput::Composite(composite) => composite.parts.len() as u64,
-    };
+    }
+}
+
+/// The mass points a cargo item asks for (0 for a continuum), saturating.
+fn requested_mass_points(item: &CargoInput) -> u64 {
+    if let GeometryInput::Points(points) = &item.geometry {
+        return points.points.len() as u64;
+    }
+    let parts = continuum_parts(item);
     item.grid.as_ref().map_or(0, |grid| {
         [grid.nx, grid.ny, grid.nz]
             .into_iter()
@@ -304,7 +346,7 @@ fn unique_ids<'a>(errors: &mut Errors, pointer: &Pointer, ids: impl Iterator<Ite
                 &id_pointer,
                 format!("must be at most {MAX_ID_CHARS} characters"),
             );
-        } else if let Some(first) = seen.insert(id, index) {
+        } else if let Some(&first) = seen.get(id) {
             errors.push(
                 &id_pointer,
                 format!(
@@ -312,6 +354,8 @@ fn unique_ids<'a>(errors: &mut Errors, pointer: &Pointer, ids: impl Iterator<Ite
                     pointer.index(first).key("id").as_str()
                 ),
             );
+        } else {
+            seen.insert(id, index);
         }
     }
 }
@@ -371,14 +415,14 @@ fn ship(
     (reference, statistics)
 }
 
-/// A non-negative amplitude: the motion case's factors carry the sign.
-fn amplitude<T>(result: Result<T, InvalidQuantity>, value: f64) -> Result<T, InvalidQuantity> {
+/// Accepts a non-negative amplitude: the motion case's factors carry the sign.
+fn amplitude(value: f64) -> Result<f64, InvalidQuantity> {
     if value < 0.0 {
         Err(InvalidQuantity::new(
             "must not be negative (an amplitude; the factors carry the sign)",
         ))
     } else {
-        result
+        Ok(value)
     }
 }
 
@@ -409,18 +453,18 @@ fn motion_statistics(
     }
     let roll = errors.check(
         &amplitudes.key("roll_deg"),
-        amplitude(TiltAngle::from_degrees(given.roll_deg), given.roll_deg),
+        amplitude(given.roll_deg).and_then(TiltAngle::from_degrees),
     );
     let pitch = errors.check(
         &amplitudes.key("pitch_deg"),
-        amplitude(TiltAngle::from_degrees(given.pitch_deg), given.pitch_deg),
+        amplitude(given.pitch_deg).and_then(TiltAngle::from_degrees),
     );
     let accelerations = pointer.key("accelerations");
     let a = &statistics.accelerations;
     let mut linear = |name: &str, value: f64| {
         errors.check(
             &accelerations.key(name),
-            amplitude(LinearAcceleration::new(value), value),
+            amplitude(value).and_then(LinearAcceleration::new),
         )
     };
     let surge = linear("surge_m_s2", a.surge_m_s2);
@@ -429,7 +473,7 @@ fn motion_statistics(
     let mut angular = |name: &str, value: f64| {
         errors.check(
             &accelerations.key(name),
-            amplitude(AngularAcceleration::new(value), value),
+            amplitude(value).and_then(AngularAcceleration::new),
         )
     };
     let roll_acceleration = angular("roll_rad_s2", a.roll_rad_s2);
@@ -579,6 +623,25 @@ fn load_case(
                     None
                 }
             };
+            if let Some(statistics) = &statistics {
+                // θe = C_xG·Θ and φe = C_yG·Φ are angles of the gravity vector; past 90° the
+                // weight would point up.
+                for (axis, factor, amplitude) in [
+                    ("x", longitudinal.3, statistics.pitch_amplitude),
+                    ("y", transverse.3, statistics.roll_amplitude),
+                ] {
+                    let Some(factor) = factor else { continue };
+                    let angle = (factor.get() * amplitude.radians()).to_degrees();
+                    if angle.abs() >= 90.0 {
+                        errors.push(
+                            &factors.key(axis).key("gravity"),
+                            format!(
+                                "gives a gravity angle of {angle:.1}°; it must stay within ±90°"
+                            ),
+                        );
+                    }
+                }
+            }
             Some(LoadCaseSource::MotionCase {
                 factors: CombinationFactors {
                     longitudinal: LongitudinalFactors {

@@ -84,7 +84,7 @@ impl UniformBox {
     }
 
     /// The mass points at the cell centres of `grid`, x fastest, then y, then z.
-    fn cell_centres(&self, grid: GridCounts) -> impl Iterator<Item = MassPoint> + '_ {
+    pub fn cell_centres(&self, grid: GridCounts) -> impl Iterator<Item = MassPoint> + '_ {
         let [nx, ny, nz] = grid.counts();
         let mass = self.mass() / grid.cell_count() as f64;
         let corner = self.center - self.extents / 2.0;
@@ -274,15 +274,6 @@ impl MassDistribution {
         MassMoments::combine(&parts)
     }
 
-    /// The number of mass points it has (0 for a continuum).
-    pub fn mass_point_count(&self) -> u64 {
-        match &self.kind {
-            DistributionKind::Continuum(_) => 0,
-            DistributionKind::Grid(parts, grid) => parts.len() as u64 * grid.cell_count(),
-            DistributionKind::Points(points) => points.len() as u64,
-        }
-    }
-
     /// Its mass points, or `None` for a continuum.
     pub fn mass_points(&self) -> Option<Box<dyn Iterator<Item = MassPoint> + '_>> {
         match &self.kind {
@@ -312,18 +303,16 @@ impl MassDistribution {
                     half_extents: part.grid_half_extents(*grid),
                 })
                 .collect(),
-            DistributionKind::Points(points) => {
-                let Some(first) = points.first().map(MassPoint::position) else {
-                    return Vec::new();
-                };
-                let (low, high) = points.iter().fold((first, first), |(low, high), point| {
-                    (low.inf(&point.position), high.sup(&point.position))
-                });
-                vec![SupportBox {
+            DistributionKind::Points(points) => points
+                .iter()
+                .map(|point| (point.position, point.position))
+                .reduce(|(low, high), (point, _)| (low.inf(&point), high.sup(&point)))
+                .map(|(low, high)| SupportBox {
                     center: nalgebra::center(&low, &high),
                     half_extents: (high - low) / 2.0,
-                }]
-            }
+                })
+                .into_iter()
+                .collect(),
         }
     }
 }

@@ -68,8 +68,9 @@ struct ForceMoments {
     mass: f64,
     center_of_gravity: ShipPoint,
     specific_force_at_cog: ShipVector,
-    /// `J·S`: `Σ F_a·ρ_b` about the centre of gravity, in kN·m.
-    spread: ShipMatrix,
+    /// `J·S = Σ F·ρᵀ`: the first moments of force about the centre of gravity (entry (a, b)
+    /// is `Σ F_a·ρ_b`), in kN·m.
+    moments_about_cog: ShipMatrix,
 }
 
 impl ForceMoments {
@@ -78,7 +79,7 @@ impl ForceMoments {
         self.mass
             * self.specific_force_at_cog[force_axis]
             * (self.center_of_gravity[lever_axis] - about)
-            + self.spread[(force_axis, lever_axis)]
+            + self.moments_about_cog[(force_axis, lever_axis)]
     }
 }
 
@@ -92,10 +93,10 @@ impl CargoLoads {
             mass: moments.mass,
             center_of_gravity: moments.center_of_gravity,
             specific_force_at_cog,
-            spread: field.gradient() * moments.central_second_moment,
+            moments_about_cog: field.gradient() * moments.central_second_moment,
         };
         let force = specific_force_at_cog * moments.mass;
-        let q = &sums.spread;
+        let q = &sums.moments_about_cog;
         let moment_about_cog = ShipVector::new(
             q[(Z, Y)] - q[(Y, Z)],
             q[(X, Z)] - q[(Z, X)],
@@ -236,17 +237,27 @@ mod tests {
         let (c, zb) = (footprint.center(), footprint.contact_z());
         let mut force = ShipVector::zeros();
         let mut moment = ShipVector::zeros();
-        let (mut twist, mut port_over, mut port_rest, mut aft_over, mut aft_rest) =
-            (0.0, 0.0, 0.0, 0.0, 0.0);
+        let mut twist = 0.0;
+        // Per edge [port, starboard, forward, aft]: (overturning, restoring) by model §6.
+        let mut edges = [(0.0, 0.0); 4];
         for point in &points {
             let (r, f) = (point.position, point.force);
             force += f;
             moment += (r - loads.center_of_gravity).cross(&f);
             twist += f.y * (r.x - c.x) - f.x * (r.y - c.y);
-            port_over += f.y * (r.z - zb);
-            port_rest += f.z * (r.y - footprint.port_edge_y());
-            aft_over -= f.x * (r.z - zb);
-            aft_rest -= f.z * (r.x - footprint.aft_edge_x());
+            let sums = [
+                (f.y * (r.z - zb), f.z * (r.y - footprint.port_edge_y())),
+                (
+                    -f.y * (r.z - zb),
+                    -f.z * (r.y - footprint.starboard_edge_y()),
+                ),
+                (f.x * (r.z - zb), f.z * (r.x - footprint.forward_edge_x())),
+                (-f.x * (r.z - zb), -f.z * (r.x - footprint.aft_edge_x())),
+            ];
+            for (edge, (overturning, restoring)) in edges.iter_mut().zip(sums) {
+                edge.0 += overturning;
+                edge.1 += restoring;
+            }
         }
         assert_relative_eq!(loads.force, force, max_relative = 1e-10);
         assert_relative_eq!(
@@ -261,10 +272,16 @@ mod tests {
             epsilon = 1e-6,
             max_relative = 1e-9
         );
-        assert_relative_eq!(loads.tip_port.overturning, port_over, max_relative = 1e-9);
-        assert_relative_eq!(loads.tip_port.restoring, port_rest, max_relative = 1e-9);
-        assert_relative_eq!(loads.tip_aft.overturning, aft_over, max_relative = 1e-9);
-        assert_relative_eq!(loads.tip_aft.restoring, aft_rest, max_relative = 1e-9);
+        let computed = [
+            loads.tip_port,
+            loads.tip_starboard,
+            loads.tip_forward,
+            loads.tip_aft,
+        ];
+        for (edge, (overturning, restoring)) in computed.iter().zip(edges) {
+            assert_relative_eq!(edge.overturning, overturning, max_relative = 1e-9);
+            assert_relative_eq!(edge.restoring, restoring, max_relative = 1e-9);
+        }
     }
 
     #[test]

@@ -1,8 +1,8 @@
 //! Validated physical quantities: the only way to obtain one is a constructor that checks its
 //! limits, so the rest of the engine never sees a non-finite, negative or absurd value.
 //!
-//! The upper bounds are sanity limits, far beyond any ship or cargo, that keep every product
-//! of the engine finite (`docs/model.md`, "Input limits").
+//! The bounds are sanity limits, far beyond any ship or cargo, that keep every product of the
+//! engine finite (`docs/decisions.md`, "Sanity limits").
 
 use std::fmt;
 
@@ -31,6 +31,10 @@ impl fmt::Display for InvalidQuantity {
 
 impl std::error::Error for InvalidQuantity {}
 
+/// Smallest accepted mass of one cargo item, box part or mass point, in t (1 kg).
+pub const MIN_MASS_T: f64 = 1.0e-3;
+/// Smallest accepted dimension, in m (1 mm).
+pub const MIN_DIMENSION_M: f64 = 1.0e-3;
 /// Largest accepted mass of one cargo item or mass point, in t.
 pub const MAX_MASS_T: f64 = 1.0e6;
 /// Largest accepted dimension (length, breadth, height), in m.
@@ -47,6 +51,8 @@ pub const MAX_ANGULAR_VELOCITY_RAD_S: f64 = 1.0e1;
 pub const MAX_COMBINATION_FACTOR: f64 = 10.0;
 /// Largest accepted friction coefficient (steel on rubber is about 1).
 pub const MAX_FRICTION_COEFFICIENT: f64 = 1.5;
+/// Smallest accepted gravity, in m/s² (the Moon's is 1.62).
+pub const MIN_GRAVITY_M_S2: f64 = 0.1;
 /// Largest accepted gravity, in m/s².
 pub const MAX_GRAVITY_M_S2: f64 = 100.0;
 /// Largest accepted number of cells along one axis of a mass-point grid.
@@ -66,12 +72,14 @@ pub fn bounded(value: f64, limit: f64) -> Result<f64, InvalidQuantity> {
     }
 }
 
-/// Checks that `value` lies in `(0, limit]`.
-pub fn positive(value: f64, limit: f64) -> Result<f64, InvalidQuantity> {
+/// Checks that `value` lies in `[minimum, limit]` with `minimum > 0`.
+pub fn positive(value: f64, minimum: f64, limit: f64) -> Result<f64, InvalidQuantity> {
     if !value.is_finite() {
         Err(InvalidQuantity::new("must be a finite number"))
     } else if value <= 0.0 {
         Err(InvalidQuantity::new("must be greater than 0"))
+    } else if value < minimum {
+        Err(InvalidQuantity::new(format!("must be at least {minimum}")))
     } else if value > limit {
         Err(InvalidQuantity::new(format!("must be at most {limit}")))
     } else {
@@ -93,15 +101,15 @@ pub fn non_negative(value: f64, limit: f64) -> Result<f64, InvalidQuantity> {
 }
 
 macro_rules! positive_quantity {
-    ($(#[$doc:meta])* $name:ident, $limit:expr) => {
+    ($(#[$doc:meta])* $name:ident, $minimum:expr, $limit:expr) => {
         $(#[$doc])*
         #[derive(Debug, Clone, Copy, PartialEq, PartialOrd)]
         pub struct $name(f64);
 
         impl $name {
-            /// Accepts a finite value greater than 0 and no greater than the sanity limit.
+            /// Accepts a finite value between the sanity limits (both greater than 0).
             pub fn new(value: f64) -> Result<Self, InvalidQuantity> {
-                positive(value, $limit).map(Self)
+                positive(value, $minimum, $limit).map(Self)
             }
 
             /// The value in its unit.
@@ -115,16 +123,19 @@ macro_rules! positive_quantity {
 positive_quantity!(
     /// A mass, in t (greater than 0).
     Mass,
+    MIN_MASS_T,
     MAX_MASS_T
 );
 positive_quantity!(
     /// A length, breadth or height, in m (greater than 0).
     Dimension,
+    MIN_DIMENSION_M,
     MAX_DIMENSION_M
 );
 positive_quantity!(
     /// The magnitude of gravity, in m/s² (greater than 0).
     Gravity,
+    MIN_GRAVITY_M_S2,
     MAX_GRAVITY_M_S2
 );
 
@@ -283,6 +294,10 @@ mod tests {
         assert!(Mass::new(2.0e6).is_err());
         assert_eq!(Mass::new(300.0).unwrap().get(), 300.0);
         assert!(Dimension::new(1e-3).is_ok());
+        assert_eq!(
+            Dimension::new(1e-200).unwrap_err().message(),
+            "must be at least 0.001"
+        );
         assert!(Gravity::new(0.0).is_err());
     }
 

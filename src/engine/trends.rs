@@ -73,7 +73,10 @@ impl Trend {
 
     /// `demand / capacity`, or `None` when the capacity is not positive.
     pub fn utilization(&self) -> Option<f64> {
-        (self.capacity > 0.0).then(|| self.demand / self.capacity)
+        (self.capacity > 0.0)
+            .then(|| self.demand / self.capacity)
+            // A capacity so small that the ratio overflows has no meaningful utilisation.
+            .filter(|utilization| utilization.is_finite())
     }
 
     /// Whether the demand exceeds the capacity.
@@ -81,22 +84,30 @@ impl Trend {
         self.demand > self.capacity
     }
 
-    /// Orders trends by severity: one that occurs without a utilisation (no capacity at all)
-    /// ranks highest, then by utilisation; one that neither occurs nor has a utilisation
-    /// ranks lowest.
-    pub fn severity(&self) -> (u8, f64) {
+    /// How severe the trend is, for ranking.
+    pub fn severity(&self) -> Severity {
         match self.utilization() {
-            None if self.occurs() => (2, f64::INFINITY),
-            None => (0, 0.0),
-            Some(utilization) => (1, utilization),
+            None if self.occurs() => Severity::Unbounded,
+            None => Severity::Unmeasured,
+            Some(utilization) => Severity::Utilized(utilization),
         }
     }
 
-    /// Whether `self` is strictly more severe than `other` (see [`Trend::severity`]).
+    /// Whether `self` is strictly more severe than `other` (see [`Severity`]).
     pub fn more_severe_than(&self, other: &Trend) -> bool {
-        let (a, b) = (self.severity(), other.severity());
-        a.0 > b.0 || (a.0 == b.0 && a.1 > b.1)
+        self.severity() > other.severity()
     }
+}
+
+/// The severity of a trend, in increasing order: variants compare by declaration order first.
+#[derive(Debug, Clone, Copy, PartialEq, PartialOrd)]
+pub enum Severity {
+    /// Neither occurs nor has a utilisation (no demand and no capacity).
+    Unmeasured,
+    /// Has a utilisation (demand / capacity).
+    Utilized(f64),
+    /// Occurs with no capacity at all to compare with.
+    Unbounded,
 }
 
 /// The kinds of motion trend, in report order.
@@ -328,6 +339,13 @@ mod tests {
         assert_eq!(slide.capacity, 0.0);
         assert_eq!(slide.utilization(), None);
         assert!(!slide.occurs());
+    }
+
+    #[test]
+    fn kinds_index_their_own_position_in_all() {
+        for (index, kind) in TrendKind::ALL.iter().enumerate() {
+            assert_eq!(*kind as usize, index);
+        }
     }
 
     #[test]

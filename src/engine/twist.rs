@@ -28,13 +28,13 @@
 //! integrand is linear use the closed forms, cells crossing a lift-off line are split down to
 //! [`MAX_DEPTH`] and then use 3×3 Gauss–Legendre. The tests hold this to 1e-4 relative.
 
-use super::distribution::{DistributionKind, MassDistribution, SupportBox, UniformBox};
+use super::distribution::{DistributionKind, MassDistribution, MassPoint, SupportBox, UniformBox};
 use super::field::SpecificForceField;
 use super::footprint::Footprint;
 use super::{ShipPoint, ShipVector};
 
-/// Deepest quadtree level of the lift-off integration (cells of 1/1024 of the plan's side).
-pub const MAX_DEPTH: u32 = 10;
+/// Deepest quadtree level of the lift-off integration (cells of 1/256 of the plan's side).
+pub(crate) const MAX_DEPTH: u32 = 8;
 /// Shallowest level at which a smooth cell may be integrated by quadrature.
 const MIN_QUADRATURE_DEPTH: u32 = 3;
 
@@ -269,11 +269,13 @@ impl LiftedBox<'_> {
     }
 
     fn integrate(&self, cell: PlanCell, depth: u32) -> f64 {
+        const BOTTOM: usize = 0;
+        const TOP: usize = 1;
         let ends = cell.corners().map(|(u, v)| self.column_ends(u, v));
         let all = |end: usize, test: fn(f64) -> bool| ends.iter().all(|pair| test(pair[end]));
         let compressed = |value: f64| value >= 0.0;
         let lifted = |value: f64| value <= 0.0;
-        if all(0, compressed) && all(1, compressed) {
+        if all(BOTTOM, compressed) && all(TOP, compressed) {
             // The column integral is linear in (u, v): exact.
             let height = self.heights[1] - self.heights[0];
             let middle = (self.heights[0] + self.heights[1]) / 2.0;
@@ -285,11 +287,11 @@ impl LiftedBox<'_> {
                     + self.vertical.gradient.x * u_moment
                     + self.vertical.gradient.y * v_moment);
         }
-        if all(0, lifted) && all(1, lifted) {
+        if all(BOTTOM, lifted) && all(TOP, lifted) {
             return 0.0;
         }
-        let smooth =
-            (all(0, compressed) || all(0, lifted)) && (all(1, compressed) || all(1, lifted));
+        let smooth = (all(BOTTOM, compressed) || all(BOTTOM, lifted))
+            && (all(TOP, compressed) || all(TOP, lifted));
         let needs_split = !smooth || cell.contains_origin() || depth < MIN_QUADRATURE_DEPTH;
         if needs_split && depth < MAX_DEPTH {
             cell.quarters()
@@ -303,86 +305,116 @@ impl LiftedBox<'_> {
     }
 }
 
+/// A portion of a distribution with its own support box: a box part, or all explicit points.
+#[derive(Debug, Clone, PartialEq)]
+struct Portion {
+    moments: DistanceMoments,
+    support: SupportBox,
+}
+
+/// How a portion stands in a field.
+enum Contact {
+    /// No mass of it lifts: its distance moments give the exact value.
+    Compressed,
+    /// All of it lifts: it carries no normal force.
+    Lifted,
+    /// The lift-off plane crosses it.
+    Partial,
+}
+
 /// What a cargo item needs, computed once, to give its twist friction capacity in any field.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TwistFriction {
     footprint_center: ShipPoint,
-    total: DistanceMoments,
-    per_part: Vec<DistanceMoments>,
-    support: Vec<SupportBox>,
+    portions: Vec<Portion>,
 }
 
 impl TwistFriction {
     /// Prepares the distance moments of `distribution` about the centre of `footprint`.
     pub fn new(distribution: &MassDistribution, footprint: &Footprint) -> Self {
         let footprint_center = footprint.center();
-        let per_part: Vec<DistanceMoments> = match distribution.kind() {
-            DistributionKind::Continuum(parts) => parts
-                .iter()
-                .map(|part| DistanceMoments::of_continuum_box(part, footprint_center))
-                .collect(),
-            DistributionKind::Grid(..) | DistributionKind::Points(_) => Vec::new(),
-        };
-        let total = if per_part.is_empty() {
-            distribution
-                .mass_points()
-                .into_iter()
-                .flatten()
+        let sum_over = |points: &mut dyn Iterator<Item = MassPoint>| {
+            points
                 .map(|point| {
                     DistanceMoments::of_point(point.mass(), point.position() - footprint_center)
                 })
                 .fold(DistanceMoments::default(), DistanceMoments::add)
-        } else {
-            per_part
-                .iter()
-                .copied()
-                .fold(DistanceMoments::default(), DistanceMoments::add)
         };
+        let moments: Vec<DistanceMoments> = match distribution.kind() {
+            DistributionKind::Continuum(parts) => parts
+                .iter()
+                .map(|part| DistanceMoments::of_continuum_box(part, footprint_center))
+                .collect(),
+            DistributionKind::Grid(parts, grid) => parts
+                .iter()
+                .map(|part| sum_over(&mut part.cell_centres(*grid)))
+                .collect(),
+            DistributionKind::Points(points) => vec![sum_over(&mut points.iter().copied())],
+        };
+        let portions = moments
+            .into_iter()
+            .zip(distribution.support())
+            .map(|(moments, support)| Portion { moments, support })
+            .collect();
         Self {
             footprint_center,
-            total,
-            per_part,
-            support: distribution.support(),
+            portions,
         }
     }
 
     /// `Σ max(−F_zi, 0)·d_i`, the normal force weighted by its distance from the footprint
-    /// centre, in kN·m; the twist friction capacity is μ times this.
+    /// centre, in kN·m; the twist friction capacity is μ times this. Exact in O(1) per portion
+    /// while nothing lifts; a portion crossed by the lift-off plane costs a quadtree (continuum)
+    /// or a sum over its points.
     pub fn normal_force_moment(
         &self,
         distribution: &MassDistribution,
         field: &SpecificForceField,
     ) -> f64 {
         let vertical = VerticalField::new(field, self.footprint_center);
-        let compressed =
-            |support: &SupportBox| vertical.maximum_over(support, self.footprint_center) <= 0.0;
-        if self.support.iter().all(compressed) {
-            return self.total.compressed(&vertical);
+        self.portions
+            .iter()
+            .enumerate()
+            .map(
+                |(index, portion)| match self.contact(&vertical, &portion.support) {
+                    Contact::Compressed => portion.moments.compressed(&vertical),
+                    Contact::Lifted => 0.0,
+                    Contact::Partial => self.partially_lifted(distribution, index, &vertical),
+                },
+            )
+            .sum()
+    }
+
+    fn contact(&self, vertical: &VerticalField, support: &SupportBox) -> Contact {
+        if vertical.maximum_over(support, self.footprint_center) <= 0.0 {
+            Contact::Compressed
+        } else if vertical.minimum_over(support, self.footprint_center) >= 0.0 {
+            Contact::Lifted
+        } else {
+            Contact::Partial
         }
-        match distribution.kind() {
-            DistributionKind::Continuum(parts) => parts
-                .iter()
-                .zip(&self.per_part)
-                .zip(&self.support)
-                .map(|((part, moments), support)| {
-                    if compressed(support) {
-                        moments.compressed(&vertical)
-                    } else if vertical.minimum_over(support, self.footprint_center) >= 0.0 {
-                        0.0
-                    } else {
-                        self.lifted_box(part, &vertical)
-                    }
-                })
-                .sum(),
-            DistributionKind::Grid(..) | DistributionKind::Points(_) => distribution
-                .mass_points()
-                .into_iter()
-                .flatten()
+    }
+
+    fn partially_lifted(
+        &self,
+        distribution: &MassDistribution,
+        index: usize,
+        vertical: &VerticalField,
+    ) -> f64 {
+        let clipped_sum = |points: &mut dyn Iterator<Item = MassPoint>| -> f64 {
+            points
                 .map(|point| {
                     let offset = point.position() - self.footprint_center;
                     point.mass() * (-vertical.at(&offset)).max(0.0) * offset.x.hypot(offset.y)
                 })
-                .sum(),
+                .sum()
+        };
+        match distribution.kind() {
+            DistributionKind::Continuum(parts) => self.lifted_box(&parts[index], vertical),
+            DistributionKind::Grid(parts, grid) => {
+                clipped_sum(&mut parts[index].cell_centres(*grid))
+            }
+            DistributionKind::Points(points) => clipped_sum(&mut points.iter().copied()),
         }
     }
 
@@ -409,6 +441,15 @@ mod tests {
     use crate::engine::quantities::GridCounts;
     use crate::engine::{ShipMatrix, ShipVector};
     use approx::assert_relative_eq;
+
+    /// Model §5: mean distance from its centre of an a × b rectangle,
+    /// r̄ = [2pqd + p³ ln((q+d)/p) + q³ ln((p+d)/q)]·2/(3ab), p = a/2, q = b/2, d = √(p²+q²).
+    fn mean_distance(a: f64, b: f64) -> f64 {
+        let (p, q) = (a / 2.0, b / 2.0);
+        let d = p.hypot(q);
+        (2.0 * p * q * d + p.powi(3) * ((q + d) / p).ln() + q.powi(3) * ((p + d) / q).ln()) * 2.0
+            / (3.0 * a * b)
+    }
 
     /// Midpoint-rule reference for ∫∫ g over [u1,u2]×[v1,v2] with n×n cells.
     fn midpoint(cell: PlanCell, n: usize, g: impl Fn(f64, f64) -> f64) -> f64 {
@@ -447,15 +488,10 @@ mod tests {
         // Model §5: r̄ = [2pqd + p³ ln((q+d)/p) + q³ ln((p+d)/q)]·2/(3ab), p = a/2, q = b/2.
         // For a = 86, b = 22.5: p = 43, q = 11.25, d = 44.4473.
         let (a, b) = (86.0_f64, 22.5_f64);
-        let (p, q) = (a / 2.0, b / 2.0);
-        let d = p.hypot(q);
-        let mean =
-            (2.0 * p * q * d + p.powi(3) * ((q + d) / p).ln() + q.powi(3) * ((p + d) / q).ln())
-                * 2.0
-                / (3.0 * a * b);
+        let mean = mean_distance(a, b);
         let cell = PlanCell {
-            u: [-p, p],
-            v: [-q, q],
+            u: [-a / 2.0, a / 2.0],
+            v: [-b / 2.0, b / 2.0],
         };
         let [area, u_moment, v_moment] = cell.distance_integrals();
         assert_relative_eq!(area / (a * b), mean, max_relative = 1e-13);
@@ -510,12 +546,7 @@ mod tests {
         let distribution = MassDistribution::continuum(vec![part]).unwrap();
         let twist = TwistFriction::new(&distribution, &footprint);
         let field = uniform_field(ShipVector::new(0.0, 0.0, -9.81), ShipMatrix::zeros());
-        let (p, q) = (43.0_f64, 11.25_f64);
-        let d = p.hypot(q);
-        let mean =
-            (2.0 * p * q * d + p.powi(3) * ((q + d) / p).ln() + q.powi(3) * ((p + d) / q).ln())
-                * 2.0
-                / (3.0 * 86.0 * 22.5);
+        let mean = mean_distance(86.0, 22.5);
         assert_relative_eq!(
             twist.normal_force_moment(&distribution, &field),
             300.0 * 9.81 * mean,
@@ -554,8 +585,8 @@ mod tests {
         assert_relative_eq!(continuum, reference, max_relative = 1e-4);
         // And it is less than the unclipped (linear) value, which counts the lifted strip as
         // negative normal force.
-        let linear = TwistFriction::new(&distribution, &footprint)
-            .total
+        let linear = TwistFriction::new(&distribution, &footprint).portions[0]
+            .moments
             .compressed(&VerticalField::new(&field, footprint.center()));
         assert!(continuum > linear);
     }
@@ -573,13 +604,11 @@ mod tests {
         let distribution = MassDistribution::continuum(vec![part]).unwrap();
         let value = TwistFriction::new(&distribution, &footprint)
             .normal_force_moment(&distribution, &field);
-        let [area, _, _] = PlanCell {
-            u: [-43.0, 43.0],
-            v: [-11.25, 11.25],
-        }
-        .distance_integrals();
-        let mean = area / (86.0 * 22.5);
-        assert_relative_eq!(value, 300.0 * mean / 2.0, max_relative = 1e-4);
+        assert_relative_eq!(
+            value,
+            300.0 * mean_distance(86.0, 22.5) / 2.0,
+            max_relative = 1e-4
+        );
     }
 
     #[test]

@@ -407,6 +407,55 @@ fn analysis_cases() -> Vec<Case> {
             ),
             &["/cargo"],
         ),
+        case(
+            // Smaller than 1 mm: m/(L·B) would overflow to infinity.
+            "box length of 1e-200 m",
+            set(boxed(), "/cargo/0/geometry/length_m", json!(1.0e-200)),
+            &["/cargo/0/geometry/length_m"],
+        ),
+        case(
+            // C_yG·Φ = 4·27.502° = 110°: the weight would point up.
+            "gravity factor that turns gravity past 90°",
+            set(
+                paper_example(),
+                "/load_cases/1/factors/y/gravity",
+                json!(4.0),
+            ),
+            &["/load_cases/1/factors/y/gravity"],
+        ),
+        case(
+            // 100 × 100 × 30 = 300 000 points × 1 field > 200 000 rows.
+            "per-point rows over the cap",
+            set(
+                set(
+                    boxed(),
+                    "/cargo/0/grid",
+                    json!({"nx": 100, "ny": 100, "nz": 30}),
+                ),
+                "/options",
+                json!({"include_mass_points": true}),
+            ),
+            &["/options/include_mass_points"],
+        ),
+        case(
+            // 1000 × 1000 × 2 = 2 000 000 points (at the cap) × 101 fields = 2.02e8 > 2e8 units.
+            "work units over the cap",
+            (0..100).fold(
+                set(
+                    boxed(),
+                    "/cargo/0/grid",
+                    json!({"nx": 1000, "ny": 1000, "nz": 2}),
+                ),
+                |body, index| {
+                    push(
+                        body,
+                        "/load_cases",
+                        json!({"id": format!("heel-{index}"), "type": "instant"}),
+                    )
+                },
+            ),
+            &["/cargo"],
+        ),
         // Ids and labels.
         case(
             "duplicate cargo ids",
@@ -800,6 +849,42 @@ async fn a_body_over_16_mib_is_a_413() {
     let answer = post_raw(ANALYSES, Some("application/json"), body).await;
     let detail = problem_detail(&answer, StatusCode::PAYLOAD_TOO_LARGE);
     assert!(detail.contains(&(16 * 1024 * 1024).to_string()), "{detail}");
+}
+
+#[tokio::test]
+async fn a_declared_content_length_over_the_limit_is_a_413_before_the_body_is_read() {
+    let request = axum::http::Request::post(ANALYSES)
+        .header(header::CONTENT_TYPE, "application/json")
+        .header(header::CONTENT_LENGTH, 17 * 1024 * 1024)
+        .body(axum::body::Body::from(vec![b' '; 17 * 1024 * 1024]))
+        .unwrap();
+    let answer = crate::helpers::send_to(crate::helpers::app(), request).await;
+    problem_detail(&answer, StatusCode::PAYLOAD_TOO_LARGE);
+}
+
+#[tokio::test]
+async fn every_duplicate_id_names_the_first_one() {
+    let body = (0..2).fold(boxed(), |body, _| {
+        push(
+            body,
+            "/load_cases",
+            json!({"id": "still-water", "type": "instant"}),
+        )
+    });
+    let answer = post_json(ANALYSES, &body).await;
+    let messages: Vec<&str> = answer.body["errors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|error| error["message"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        messages,
+        [
+            "duplicates the id of /load_cases/0/id",
+            "duplicates the id of /load_cases/0/id"
+        ]
+    );
 }
 
 #[tokio::test]
