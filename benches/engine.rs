@@ -6,14 +6,15 @@
 mod support;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use seafast::engine::ShipPoint;
 use seafast::engine::analysis::{LabelledField, LoadCase, LoadCaseSource, analyse, expand};
 use seafast::engine::cargo::Cargo;
 use seafast::engine::distribution::{MassDistribution, UniformBox};
+use seafast::engine::instant::RigidBodyState;
 use seafast::engine::motion_case::{
     CombinationFactors, LongitudinalFactors, TransverseFactors, VerticalFactors,
 };
 use seafast::engine::quantities::{CombinationFactor, FrictionCoefficient, Gravity, GridCounts};
+use seafast::engine::{ShipPoint, ShipVector};
 use support::{block, paper_statistics};
 
 fn paper_box() -> UniformBox {
@@ -52,6 +53,22 @@ fn twelve_fields() -> Vec<LabelledField> {
                     statistics: statistics.clone(),
                 },
             }
+        })
+        .collect();
+    expand(&cases, ShipPoint::origin(), Gravity::STANDARD)
+}
+
+/// Twelve instants in which the lift-off plane crosses the paper's bow cargo
+/// (f_z = −0.81 − α_x·y at heave −9 m/s², y from −30.75 to −8.25 m): the worst case.
+fn twelve_lifting_fields() -> Vec<LabelledField> {
+    let cases: Vec<LoadCase> = (0..12)
+        .map(|index| LoadCase {
+            id: format!("lift-{index}"),
+            source: LoadCaseSource::Instant(RigidBodyState {
+                linear_acceleration: ShipVector::new(0.0, 0.0, -9.0),
+                angular_acceleration: ShipVector::new(0.04 + 0.002 * f64::from(index), 0.0, 0.0),
+                ..RigidBodyState::default()
+            }),
         })
         .collect();
     expand(&cases, ShipPoint::origin(), Gravity::STANDARD)
@@ -98,6 +115,25 @@ fn benchmarks(criterion: &mut Criterion) {
                     &fields,
                     Gravity::STANDARD,
                     include_mass_points,
+                )
+            })
+        });
+    }
+    let lifting = twelve_lifting_fields();
+    for (name, cargo) in [
+        ("1 cargo x 12 load cases with partial lift-off", &continuum),
+        (
+            "1 cargo of 10 000 mass points x 12 load cases with partial lift-off",
+            &gridded,
+        ),
+    ] {
+        group.bench_function(name, |bench| {
+            bench.iter(|| {
+                analyse(
+                    std::hint::black_box(cargo),
+                    &lifting,
+                    Gravity::STANDARD,
+                    false,
                 )
             })
         });

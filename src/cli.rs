@@ -42,7 +42,7 @@ struct LimitArgs {
     /// Most cargo items × load cases in one request.
     #[arg(long, env = "SEAFAST_MAX_EVALUATIONS", default_value_t = Limits::default().max_evaluations)]
     max_evaluations: u64,
-    /// Most work units in one request: (mass points, or 1000 per continuum box) × load-case extremes.
+    /// Most work units in one request: (mass points, or 2500 per continuum box) × load-case extremes.
     #[arg(long, env = "SEAFAST_MAX_WORK_UNITS", default_value_t = Limits::default().max_work_units)]
     max_work_units: u64,
 }

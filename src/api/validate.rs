@@ -27,8 +27,9 @@ use super::wire::{
 const MAX_ID_CHARS: usize = 256;
 
 /// How many mass points a continuum box part counts for in the work budget: integrating a
-/// part that the lift-off plane crosses costs about as much as summing this many points.
-pub const CONTINUUM_PART_WORK: u64 = 1_000;
+/// part that the lift-off plane crosses costs about as much as summing this many points
+/// (measured: 19 µs against 7.8 ns per point, `cargo bench --bench engine -- lift-off`).
+pub const CONTINUUM_PART_WORK: u64 = 2_500;
 
 /// Caps on the work one request may ask for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -51,7 +52,7 @@ impl Default for Limits {
             max_mass_points: 2_000_000,
             max_mass_point_rows: 200_000,
             max_evaluations: 100_000,
-            max_work_units: 200_000_000,
+            max_work_units: 500_000_000,
         }
     }
 }

@@ -33,8 +33,8 @@ use super::field::SpecificForceField;
 use super::footprint::Footprint;
 use super::{ShipPoint, ShipVector};
 
-/// Deepest quadtree level of the lift-off integration (cells of 1/256 of the plan's side).
-pub(crate) const MAX_DEPTH: u32 = 8;
+/// Deepest quadtree level of the lift-off integration (cells of 1/64 of the plan's side).
+pub(crate) const MAX_DEPTH: u32 = 6;
 /// Shallowest level at which a smooth cell may be integrated by quadrature.
 const MIN_QUADRATURE_DEPTH: u32 = 3;
 

@@ -438,9 +438,9 @@ fn analysis_cases() -> Vec<Case> {
             &["/options/include_mass_points"],
         ),
         case(
-            // 1000 × 1000 × 2 = 2 000 000 points (at the cap) × 101 fields = 2.02e8 > 2e8 units.
+            // 1000 × 1000 × 2 = 2 000 000 points (at the cap) × 251 fields = 5.02e8 > 5e8 units.
             "work units over the cap",
-            (0..100).fold(
+            (0..250).fold(
                 set(
                     boxed(),
                     "/cargo/0/grid",
