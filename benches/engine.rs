@@ -93,17 +93,17 @@ fn benchmarks(criterion: &mut Criterion) {
     group.throughput(Throughput::Elements(fields.len() as u64));
     for (name, cargo, include_mass_points) in [
         (
-            "1 cargo x 12 load cases, aggregates only",
+            "1 cargo x 12 fields (6 motion cases x 2 extremes), aggregates only",
             &continuum,
             false,
         ),
         (
-            "1 cargo of 10 000 mass points x 12 load cases, aggregates only",
+            "1 cargo of 10 000 mass points x 12 fields, aggregates only",
             &gridded,
             false,
         ),
         (
-            "1 cargo of 10 000 mass points x 12 load cases, per-point output",
+            "1 cargo of 10 000 mass points x 12 fields, per-point output",
             &gridded,
             true,
         ),
@@ -121,9 +121,9 @@ fn benchmarks(criterion: &mut Criterion) {
     }
     let lifting = twelve_lifting_fields();
     for (name, cargo) in [
-        ("1 cargo x 12 load cases with partial lift-off", &continuum),
+        ("1 cargo x 12 fields with partial lift-off", &continuum),
         (
-            "1 cargo of 10 000 mass points x 12 load cases with partial lift-off",
+            "1 cargo of 10 000 mass points x 12 fields with partial lift-off",
             &gridded,
         ),
     ] {
