@@ -3,7 +3,8 @@
 use axum::Json;
 use axum::extract::State;
 
-use crate::engine::analysis::{self, Analysis, LabelledField};
+use crate::engine::analysis::{self, Analysis, CargoResult, CssResult, LabelledField};
+use crate::engine::balances::{Balance, Check};
 use crate::engine::loads::MassPointLoad;
 use crate::engine::trends::{Direction, Trend, TrendKind, TrendUnit as EngineUnit};
 
@@ -12,8 +13,10 @@ use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, Limits};
 use super::wire::{
-    AnalysisRequest, AnalysisResponse, CargoResultOutput, CargoSummaryOutput, GoverningOutput,
-    MassPointOutput, TrendDirection, TrendOutput, TrendTable, TrendUnit,
+    AnalysisRequest, AnalysisResponse, BreakdownOutput, CargoResultOutput, CargoSummaryOutput,
+    CheckComparisonOutput, CssAnnex13Output, CssFactorsOutput, DeviceContributionOutput,
+    GoverningCheckOutput, GoverningOutput, Horizontal, MassPointOutput, SecuringCheckOutput,
+    SecuringChecksOutput, SecuringOutput, TrendDirection, TrendOutput, TrendTable, TrendUnit,
 };
 use super::{AppState, on_blocking_pool};
 
@@ -29,7 +32,12 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<AnalysisResponse, ApiError> {
         valid.motions.gravity,
         valid.include_mass_points,
     );
-    Ok(respond(&valid, &fields, outcome))
+    let css = analysis::assess_css(
+        &valid.cargo,
+        &valid.motions.load_cases,
+        valid.motions.gravity,
+    );
+    Ok(respond(&valid, &fields, outcome, css))
 }
 
 /// Analyse cargo items in load cases.
@@ -57,51 +65,210 @@ fn respond(
     valid: &validate::Analysis,
     fields: &[LabelledField],
     outcome: Analysis,
+    css: Vec<CssResult>,
 ) -> AnalysisResponse {
-    let summary = outcome
-        .summary
+    let motions = &valid.motions;
+    let summary = valid
+        .cargo_ids
         .iter()
-        .map(|summary| CargoSummaryOutput {
-            cargo_id: valid.cargo_ids[summary.cargo].clone(),
-            any_occurs: summary.any_occurs,
-            governing: TrendTable::from_fn(|kind| {
-                let governing = summary.governing(kind);
-                GoverningOutput {
-                    label: fields[governing.field].label.clone(),
-                    utilization: governing.trend.utilization(),
-                    occurs: governing.trend.occurs(),
-                }
-            }),
-        })
-        .collect();
-    let results = outcome
-        .results
-        .into_iter()
-        .map(|result| {
-            let field = &fields[result.field];
-            let loads = &result.loads;
-            CargoResultOutput {
-                cargo_id: valid.cargo_ids[result.cargo].clone(),
-                load_case_id: valid.motions.load_case_id(field).to_owned(),
-                extreme: field.extreme.map(|extreme| extreme.number()),
-                label: field.label.clone(),
-                mass_t: loads.mass,
-                center_of_gravity_m: loads.center_of_gravity.into(),
-                specific_force_at_cog_m_s2: loads.specific_force_at_cog.into(),
-                force_kn: loads.force.into(),
-                moment_about_cog_knm: loads.moment_about_cog.into(),
-                normal_force_kn: loads.normal_force,
-                friction_capacity_kn: loads.friction_capacity,
-                twist_moment_knm: loads.twist_moment,
-                twist_friction_capacity_knm: loads.twist_friction_capacity,
-                trends: TrendTable::from_fn(|kind| trend_output(kind, result.trends.get(kind))),
-                mass_points: result
-                    .mass_points
-                    .map(|points| points.iter().map(mass_point_output).collect()),
+        .enumerate()
+        .map(|(cargo, cargo_id)| {
+            let direct = outcome
+                .summary
+                .iter()
+                .find(|summary| summary.cargo == cargo);
+            let checks = analysis::securing_summary(cargo, &outcome.results, &css);
+            CargoSummaryOutput {
+                cargo_id: cargo_id.clone(),
+                any_occurs: direct.is_some_and(|summary| summary.any_occurs)
+                    || checks.iter().any(|check| {
+                        [check.css, check.direct]
+                            .iter()
+                            .flatten()
+                            .any(|(_, trend)| trend.occurs())
+                    }),
+                governing: direct.map(|summary| {
+                    TrendTable::from_fn(|kind| {
+                        let governing = summary.governing(kind);
+                        GoverningOutput {
+                            label: fields[governing.field].label.clone(),
+                            utilization: governing.trend.utilization(),
+                            occurs: governing.trend.occurs(),
+                        }
+                    })
+                }),
+                securing: (!checks.is_empty()).then(|| {
+                    let mut table = SecuringChecksOutput::default();
+                    for check in &checks {
+                        let governing = |label: String, trend: &Trend| GoverningCheckOutput {
+                            label,
+                            utilization: trend.utilization(),
+                            occurs: trend.occurs(),
+                        };
+                        *table.slot(check.check) = Some(CheckComparisonOutput {
+                            css: check.css.map(|(index, trend)| {
+                                governing(
+                                    motions.load_cases[css[index].load_case].id.clone(),
+                                    &trend,
+                                )
+                            }),
+                            direct: check.direct.map(|(field, trend)| {
+                                governing(fields[field].label.clone(), &trend)
+                            }),
+                        });
+                    }
+                    table
+                }),
             }
         })
         .collect();
+    let device_ids = |cargo: usize| &valid.device_ids[cargo];
+    let mut direct_results = outcome.results.into_iter().peekable();
+    let mut css_results = css.into_iter().peekable();
+    let mut results = Vec::new();
+    for (cargo, cargo_id) in valid.cargo_ids.iter().enumerate() {
+        let moments = valid.cargo[cargo].moments();
+        let base = |load_case_id: &str, extreme: Option<u8>, label: &str| CargoResultOutput {
+            cargo_id: cargo_id.clone(),
+            load_case_id: load_case_id.to_owned(),
+            extreme,
+            label: label.to_owned(),
+            mass_t: moments.mass,
+            center_of_gravity_m: moments.center_of_gravity.into(),
+            specific_force_at_cog_m_s2: None,
+            force_kn: None,
+            moment_about_cog_knm: None,
+            normal_force_kn: None,
+            friction_capacity_kn: None,
+            twist_moment_knm: None,
+            twist_friction_capacity_knm: None,
+            trends: None,
+            mass_points: None,
+            css_annex13: None,
+            securing: None,
+        };
+        for (case_index, case) in motions.load_cases.iter().enumerate() {
+            while let Some(result) = direct_results.next_if(|result| {
+                result.cargo == cargo && fields[result.field].load_case == case_index
+            }) {
+                let field = &fields[result.field];
+                let safety_factor = valid.cargo[cargo]
+                    .securing()
+                    .map(|securing| securing.safety_factor);
+                results.push(CargoResultOutput {
+                    securing: result.securing.as_ref().zip(safety_factor).map(
+                        |(balances, safety_factor)| SecuringOutput {
+                            safety_factor,
+                            checks: checks_output(balances, device_ids(cargo)),
+                        },
+                    ),
+                    ..with_direct(
+                        &result,
+                        base(
+                            &case.id,
+                            field.extreme.map(|extreme| extreme.number()),
+                            &field.label,
+                        ),
+                    )
+                });
+            }
+            if let Some(result) = css_results
+                .next_if(|result| result.cargo == cargo && result.load_case == case_index)
+            {
+                results.push(CargoResultOutput {
+                    css_annex13: Some(css_output(&result, device_ids(cargo))),
+                    ..base(&case.id, None, &case.id)
+                });
+            }
+        }
+    }
     AnalysisResponse { results, summary }
+}
+
+/// `output` with the direct method's loads and trends of `result`.
+fn with_direct(result: &CargoResult, output: CargoResultOutput) -> CargoResultOutput {
+    let loads = &result.loads;
+    CargoResultOutput {
+        specific_force_at_cog_m_s2: Some(loads.specific_force_at_cog.into()),
+        force_kn: Some(loads.force.into()),
+        moment_about_cog_knm: Some(loads.moment_about_cog.into()),
+        normal_force_kn: Some(loads.normal_force),
+        friction_capacity_kn: Some(loads.friction_capacity),
+        twist_moment_knm: Some(loads.twist_moment),
+        twist_friction_capacity_knm: Some(loads.twist_friction_capacity),
+        trends: Some(TrendTable::from_fn(|kind| {
+            trend_output(kind, result.trends.get(kind))
+        })),
+        mass_points: result
+            .mass_points
+            .as_ref()
+            .map(|points| points.iter().map(mass_point_output).collect()),
+        ..output
+    }
+}
+
+fn css_output(result: &CssResult, device_ids: &[String]) -> CssAnnex13Output {
+    let css = &result.accelerations;
+    CssAnnex13Output {
+        position_fraction: css.position_fraction,
+        outside_table: css.outside_table,
+        basic_accelerations_m_s2: css.basic.into(),
+        factors: CssFactorsOutput {
+            length_speed: css.length_speed_factor,
+            b_over_gm: css.b_over_gm_factor,
+            weather: css.weather_factor,
+        },
+        accelerations_m_s2: css.accelerations.into(),
+        wind_kn: Horizontal {
+            x: css.wind.0,
+            y: css.wind.1,
+        },
+        sloshing_kn: Horizontal {
+            x: css.sloshing.0,
+            y: css.sloshing.1,
+        },
+        external_forces_kn: css.external_forces.into(),
+        checks: checks_output(&result.balances, device_ids),
+    }
+}
+
+fn checks_output(
+    balances: &[Balance],
+    device_ids: &[String],
+) -> SecuringChecksOutput<SecuringCheckOutput> {
+    let mut table = SecuringChecksOutput::default();
+    for balance in balances {
+        let trend = balance.trend();
+        *table.slot(balance.check) = Some(SecuringCheckOutput {
+            occurs: trend.occurs(),
+            demand: trend.demand,
+            capacity: trend.capacity,
+            utilization: trend.utilization(),
+            unit: match balance.check {
+                Check::TipPort | Check::TipStarboard | Check::TipForward | Check::TipAft => {
+                    TrendUnit::KilonewtonMetre
+                }
+                _ => TrendUnit::Kilonewton,
+            },
+            breakdown: BreakdownOutput {
+                friction: balance.friction,
+                weight: balance.weight,
+                devices: balance
+                    .devices
+                    .iter()
+                    .map(|device| DeviceContributionOutput {
+                        id: device_ids[device.device].clone(),
+                        cs_kn: device.calculated_strength,
+                        efficiency: device.efficiency,
+                        lever_m: device.lever,
+                        contribution: device.contribution,
+                    })
+                    .collect(),
+                capacity_factor: balance.capacity_factor,
+            },
+        });
+    }
+    table
 }
 
 fn trend_output(kind: TrendKind, trend: &Trend) -> TrendOutput {

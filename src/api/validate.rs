@@ -3,8 +3,12 @@
 
 use std::collections::HashMap;
 
-use crate::engine::analysis::{LabelledField, LoadCase, LoadCaseSource, expand};
-use crate::engine::cargo::Cargo;
+use crate::engine::analysis::{CssCase, LabelledField, LoadCase, LoadCaseSource, expand};
+use crate::engine::balances::{CssMethod, CssOptions};
+use crate::engine::cargo::{Cargo, Securing, Stowage};
+use crate::engine::css_accelerations::{
+    CssShip, CssShipField, ExposedAreas, Rounding, StowageLevel,
+};
 use crate::engine::distribution::{MassDistribution, MassPoint, UniformBox};
 use crate::engine::footprint::Footprint;
 use crate::engine::instant::RigidBodyState;
@@ -15,12 +19,17 @@ use crate::engine::quantities::{
     self, AngularAcceleration, AngularVelocity, CombinationFactor, Coordinate, Dimension,
     FrictionCoefficient, Gravity, GridCounts, InvalidQuantity, LinearAcceleration, Mass, TiltAngle,
 };
+use crate::engine::securing::{
+    Device, DeviceAngles, DeviceField, DeviceGeometry, DeviceKind, Longitudinal, Transverse,
+};
 use crate::engine::{ShipPoint, ShipVector};
 
 use super::error::{ApiError, Errors, Pointer};
 use super::wire::{
-    AccelerationRequest, AnalysisRequest, BoxInput, CargoInput, Coordinates, FootprintInput,
-    GeometryInput, LoadCaseInput, MotionStatisticsInput, ShipInput,
+    AccelerationRequest, AnalysisRequest, BoxInput, CargoInput, Coordinates, CssMethodInput,
+    DeviceInput, DeviceKindInput, ExposedAreasInput, FootprintInput, GeometryInput, LoadCaseInput,
+    LongitudinalWayInput, MotionStatisticsInput, RoundingInput, ShipInput, StowageLevelInput,
+    TransverseSideInput,
 };
 
 /// Longest accepted id, in characters.
@@ -87,6 +96,8 @@ pub struct Analysis {
     pub cargo_ids: Vec<String>,
     /// Cargo items, in request order.
     pub cargo: Vec<Cargo>,
+    /// The ids of each cargo item's securing devices, in request order.
+    pub device_ids: Vec<Vec<String>>,
     /// Load cases and what they need.
     pub motions: Motions,
     /// Whether to return per-point loads.
@@ -113,6 +124,24 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
         request.options.gravity_m_s2,
     );
     let include_mass_points = request.options.include_mass_points;
+    let safety_factor = errors.check(
+        &root.key("options").key("safety_factor"),
+        quantities::bounded(request.options.safety_factor, 10.0).and_then(|factor| {
+            if factor < 1.0 {
+                Err(InvalidQuantity::new("must be at least 1"))
+            } else {
+                Ok(factor)
+            }
+        }),
+    );
+    let needs = CargoNeeds {
+        include_mass_points,
+        stowage: request
+            .load_cases
+            .iter()
+            .any(|case| matches!(case, LoadCaseInput::CssAnnex13(_))),
+        safety_factor,
+    };
 
     let cargo_pointer = root.key("cargo");
     non_empty(&mut errors, &cargo_pointer, &request.cargo);
@@ -182,14 +211,7 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
             .cargo
             .iter()
             .enumerate()
-            .map(|(index, item)| {
-                cargo_item(
-                    &mut errors,
-                    &cargo_pointer.index(index),
-                    item,
-                    include_mass_points,
-                )
-            })
+            .map(|(index, item)| cargo_item(&mut errors, &cargo_pointer.index(index), item, &needs))
             .collect()
     } else {
         vec![None]
@@ -198,6 +220,17 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
     let valid = (|| {
         Some(Analysis {
             cargo_ids: request.cargo.iter().map(|item| item.id.clone()).collect(),
+            device_ids: request
+                .cargo
+                .iter()
+                .map(|item| {
+                    item.securing
+                        .iter()
+                        .flat_map(|securing| &securing.devices)
+                        .map(|device| device.id.clone())
+                        .collect()
+                })
+                .collect(),
             cargo: cargo.into_iter().collect::<Option<Vec<_>>>()?,
             motions: motions?,
             include_mass_points,
@@ -264,7 +297,15 @@ fn motions(
 ) -> Option<Motions> {
     let root = Pointer::root();
     let (motion_reference, statistics) = ship(errors, &root.key("ship"), ship_input);
-    let load_cases = load_cases(errors, &root.key("load_cases"), cases, &statistics);
+    let css = cases
+        .iter()
+        .any(|case| matches!(case, LoadCaseInput::CssAnnex13(_)))
+        .then(|| css_particulars(errors, &root.key("ship"), ship_input));
+    let context = ShipContext {
+        statistics,
+        css: css.flatten(),
+    };
+    let load_cases = load_cases(errors, &root.key("load_cases"), cases, &context);
     let gravity = errors.check(
         &root.key("options").key("gravity_m_s2"),
         Gravity::new(gravity_m_s2),
@@ -274,6 +315,49 @@ fn motions(
         load_cases: load_cases?,
         gravity: gravity?,
     })
+}
+
+/// What the ship gives the load cases.
+struct ShipContext {
+    statistics: Statistics,
+    /// The CSS particulars and the aft perpendicular's x, when a CSS case needs them and they
+    /// are valid.
+    css: Option<(CssShip, f64)>,
+}
+
+/// The particulars a CSS Annex 13 assessment needs, each required.
+fn css_particulars(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    ship: &ShipInput,
+) -> Option<(CssShip, f64)> {
+    let mut required = |name: &str, value: Option<f64>| {
+        if value.is_none() {
+            errors.push(&pointer.key(name), "is required by css_annex13 load cases");
+        }
+        value
+    };
+    let length = required("length_pp_m", ship.length_pp_m);
+    let breadth = required("breadth_m", ship.breadth_m);
+    let speed = required("speed_knots", ship.speed_knots);
+    let gm = required("gm_m", ship.gm_m);
+    let aft = required("aft_perpendicular_x_m", ship.aft_perpendicular_x_m);
+    let aft = errors.check(&pointer.key("aft_perpendicular_x_m"), Coordinate::new(aft?));
+    match CssShip::new(length?, breadth?, speed?, gm?) {
+        Ok(css) => Some((css, aft?.get())),
+        Err(problems) => {
+            for (field, problem) in problems {
+                let name = match field {
+                    CssShipField::LengthPp => "length_pp_m",
+                    CssShipField::Breadth => "breadth_m",
+                    CssShipField::SpeedKnots => "speed_knots",
+                    CssShipField::Gm => "gm_m",
+                };
+                errors.push(&pointer.key(name), problem.message());
+            }
+            None
+        }
+    }
 }
 
 /// Whether `items` × `cases` stays within the evaluation cap; records an error if not.
@@ -326,6 +410,8 @@ fn field_count(load_cases: &[LoadCaseInput]) -> u64 {
         .map(|case| match case {
             LoadCaseInput::MotionCase(_) => 2,
             LoadCaseInput::Instant(_) => 1,
+            // Assessed on the cargo's centre of gravity: no mass point is evaluated.
+            LoadCaseInput::CssAnnex13(_) => 0,
         })
         .sum()
 }
@@ -496,7 +582,7 @@ fn load_cases(
     errors: &mut Errors,
     pointer: &Pointer,
     cases: &[LoadCaseInput],
-    statistics: &Statistics,
+    context: &ShipContext,
 ) -> Option<Vec<LoadCase>> {
     non_empty(errors, pointer, cases);
     unique_ids(errors, pointer, cases.iter().map(LoadCaseInput::id));
@@ -504,7 +590,7 @@ fn load_cases(
     let converted: Vec<Option<LoadCase>> = cases
         .iter()
         .enumerate()
-        .map(|(index, case)| load_case(errors, &pointer.index(index), case, statistics))
+        .map(|(index, case)| load_case(errors, &pointer.index(index), case, context))
         .collect();
     converted.into_iter().collect()
 }
@@ -517,7 +603,7 @@ fn unique_labels(errors: &mut Errors, pointer: &Pointer, cases: &[LoadCaseInput]
             LoadCaseInput::MotionCase(_) => {
                 vec![format!("{}_1", case.id()), format!("{}_2", case.id())]
             }
-            LoadCaseInput::Instant(_) => vec![case.id().to_owned()],
+            LoadCaseInput::Instant(_) | LoadCaseInput::CssAnnex13(_) => vec![case.id().to_owned()],
         };
         for label in own {
             match labels.get(&label) {
@@ -540,9 +626,44 @@ fn load_case(
     errors: &mut Errors,
     pointer: &Pointer,
     case: &LoadCaseInput,
-    statistics: &Statistics,
+    context: &ShipContext,
 ) -> Option<LoadCase> {
+    let statistics = &context.statistics;
     let source = match case {
+        LoadCaseInput::CssAnnex13(css) => {
+            let vertical_factor = errors.check(
+                &pointer.key("vertical_factor"),
+                quantities::non_negative(css.vertical_factor, 1.0),
+            );
+            let significant_wave_height = css
+                .significant_wave_height_m
+                .map(|height| {
+                    errors.check(
+                        &pointer.key("significant_wave_height_m"),
+                        quantities::positive(height, 0.01, 30.0),
+                    )
+                })
+                .map_or(Some(None), |height| height.map(Some));
+            // The particulars' errors are reported at /ship by css_particulars.
+            let (ship, aft_perpendicular_x) = context.css?;
+            Some(LoadCaseSource::CssAnnex13(CssCase {
+                ship,
+                aft_perpendicular_x,
+                options: CssOptions {
+                    method: match css.method {
+                        CssMethodInput::BalanceOfForces => CssMethod::BalanceOfForces,
+                        CssMethodInput::Alternative => CssMethod::Alternative,
+                    },
+                    vertical_factor: vertical_factor?,
+                    short_voyage: css.short_voyage,
+                },
+                significant_wave_height: significant_wave_height?,
+                rounding: match css.rounding {
+                    RoundingInput::Table => Rounding::Table,
+                    RoundingInput::Exact => Rounding::Exact,
+                },
+            }))
+        }
         LoadCaseInput::Instant(instant) => {
             let roll = errors.check(
                 &pointer.key("roll_deg"),
@@ -707,7 +828,252 @@ fn footprint(
     Some(Footprint::new(center?, length?, breadth?))
 }
 
+/// What the rest of a request asks of each cargo item.
+struct CargoNeeds {
+    include_mass_points: bool,
+    /// Some load case is a CSS Annex 13 assessment: a stowage level is required.
+    stowage: bool,
+    /// CS = MSL / safety factor on direct loads.
+    safety_factor: Option<f64>,
+}
+
 fn cargo_item(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    item: &CargoInput,
+    needs: &CargoNeeds,
+) -> Option<Cargo> {
+    let cargo = bare_cargo(errors, pointer, item, needs.include_mass_points);
+    let stowage = match (item.stowage_level, needs.stowage) {
+        (None, true) => {
+            errors.push(
+                &pointer.key("stowage_level"),
+                "is required by css_annex13 load cases",
+            );
+            None
+        }
+        (None, false) => None,
+        (Some(level), _) => Some(stowage_level(level)),
+    };
+    let areas = item
+        .exposed_areas_m2
+        .as_ref()
+        .map(|areas| exposed_areas(errors, &pointer.key("exposed_areas_m2"), areas));
+    let cargo = cargo?;
+    let cargo = match stowage {
+        Some(level) => {
+            let exposed_areas = match areas {
+                Some(given) => given?,
+                None => {
+                    let (low, high) = cargo.distribution().bounds();
+                    let size = high - low;
+                    ExposedAreas::of_bounding_box(level, size.x, size.y, size.z)
+                }
+            };
+            cargo.with_stowage(Stowage {
+                level,
+                exposed_areas,
+            })
+        }
+        None => cargo,
+    };
+    match &item.securing {
+        None => Some(cargo),
+        Some(securing) => {
+            let devices_pointer = pointer.key("securing").key("devices");
+            unique_ids(
+                errors,
+                &devices_pointer,
+                securing.devices.iter().map(|device| device.id.as_str()),
+            );
+            let devices: Vec<Option<Device>> = securing
+                .devices
+                .iter()
+                .enumerate()
+                .map(|(index, device)| {
+                    securing_device(
+                        errors,
+                        &devices_pointer.index(index),
+                        device,
+                        cargo.footprint(),
+                    )
+                })
+                .collect();
+            let devices = devices.into_iter().collect::<Option<Vec<_>>>()?;
+            Some(cargo.with_securing(Securing {
+                devices,
+                safety_factor: needs.safety_factor?,
+            }))
+        }
+    }
+}
+
+fn stowage_level(level: StowageLevelInput) -> StowageLevel {
+    match level {
+        StowageLevelInput::OnDeckHigh => StowageLevel::OnDeckHigh,
+        StowageLevelInput::OnDeckLow => StowageLevel::OnDeckLow,
+        StowageLevelInput::TweenDeck => StowageLevel::TweenDeck,
+        StowageLevelInput::LowerHold => StowageLevel::LowerHold,
+    }
+}
+
+fn exposed_areas(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    areas: &ExposedAreasInput,
+) -> Option<ExposedAreas> {
+    let [wind_side, wind_end, sloshing_side, sloshing_end] = [
+        ("wind_side", areas.wind_side),
+        ("wind_end", areas.wind_end),
+        ("sloshing_side", areas.sloshing_side),
+        ("sloshing_end", areas.sloshing_end),
+    ]
+    .map(|(name, value)| {
+        errors.check(
+            &pointer.key(name),
+            quantities::non_negative(value, quantities::MAX_DIMENSION_M.powi(2)),
+        )
+    });
+    Some(ExposedAreas {
+        wind_side: wind_side?,
+        wind_end: wind_end?,
+        sloshing_side: sloshing_side?,
+        sloshing_end: sloshing_end?,
+    })
+}
+
+fn securing_device(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    device: &DeviceInput,
+    footprint: &Footprint,
+) -> Option<Device> {
+    let geometry = match (&device.cargo_point_m, &device.deck_point_m, &device.angles) {
+        (Some(cargo_point), Some(deck_point), None) => {
+            let cargo_point = coordinates(errors, &pointer.key("cargo_point_m"), cargo_point);
+            let deck_point = coordinates(errors, &pointer.key("deck_point_m"), deck_point);
+            Some(DeviceGeometry::Points {
+                cargo_point: cargo_point?,
+                deck_point: deck_point?,
+            })
+        }
+        (None, None, Some(angles)) => Some(DeviceGeometry::Angles(DeviceAngles {
+            vertical_deg: angles.vertical_deg,
+            horizontal_deg: angles.horizontal_deg,
+            pulls_transverse: angles.pulls_toward.transverse.map(|side| match side {
+                TransverseSideInput::Port => Transverse::Port,
+                TransverseSideInput::Starboard => Transverse::Starboard,
+            }),
+            pulls_longitudinal: angles.pulls_toward.longitudinal.map(|way| match way {
+                LongitudinalWayInput::Forward => Longitudinal::Forward,
+                LongitudinalWayInput::Aft => Longitudinal::Aft,
+            }),
+            tipping_lever_m: angles.tipping_lever_m,
+        })),
+        (None, None, None) => {
+            errors.push(
+                pointer,
+                "needs its geometry: cargo_point_m with deck_point_m, or angles",
+            );
+            None
+        }
+        (Some(_), None, None) => {
+            errors.push(
+                &pointer.key("deck_point_m"),
+                "is required with cargo_point_m",
+            );
+            None
+        }
+        (None, Some(_), None) => {
+            errors.push(
+                &pointer.key("cargo_point_m"),
+                "is required with deck_point_m",
+            );
+            None
+        }
+        (_, _, Some(_)) => {
+            errors.push(
+                &pointer.key("angles"),
+                "give either angles or cargo_point_m with deck_point_m, not both",
+            );
+            None
+        }
+    };
+    let strength = match (device.msl_kn, device.breaking_strength_kn, device.kind) {
+        (Some(msl), None, None) => Some(Strength::Msl(msl)),
+        (None, Some(breaking), Some(kind)) => Some(Strength::Breaking(breaking, device_kind(kind))),
+        (None, Some(_), None) => {
+            errors.push(
+                &pointer.key("kind"),
+                "is required with breaking_strength_kn",
+            );
+            None
+        }
+        (None, None, Some(_)) => {
+            errors.push(
+                &pointer.key("breaking_strength_kn"),
+                "is required with kind",
+            );
+            None
+        }
+        (None, None, None) => {
+            errors.push(
+                pointer,
+                "needs its strength: msl_kn, or breaking_strength_kn with kind",
+            );
+            None
+        }
+        (Some(_), _, _) => {
+            errors.push(
+                &pointer.key("msl_kn"),
+                "give either msl_kn or breaking_strength_kn with kind, not both",
+            );
+            None
+        }
+    };
+    let built = match (strength?, geometry?) {
+        (Strength::Msl(msl), geometry) => Device::new(msl, geometry, footprint),
+        (Strength::Breaking(breaking, kind), geometry) => {
+            Device::from_breaking_strength(breaking, kind, geometry, footprint)
+        }
+    };
+    built
+        .map_err(|error| {
+            let field = match error.field {
+                DeviceField::Msl => pointer.key("msl_kn"),
+                DeviceField::BreakingStrength => pointer.key("breaking_strength_kn"),
+                DeviceField::CargoPoint => pointer.key("cargo_point_m"),
+                DeviceField::DeckPoint => pointer.key("deck_point_m"),
+                DeviceField::VerticalAngle => pointer.key("angles").key("vertical_deg"),
+                DeviceField::HorizontalAngle => pointer.key("angles").key("horizontal_deg"),
+                DeviceField::TippingLever => pointer.key("angles").key("tipping_lever_m"),
+            };
+            errors.push(&field, error.problem.message());
+        })
+        .ok()
+}
+
+/// How a device's strength is given.
+enum Strength {
+    Msl(f64),
+    Breaking(f64, DeviceKind),
+}
+
+fn device_kind(kind: DeviceKindInput) -> DeviceKind {
+    match kind {
+        DeviceKindInput::ShacklesRingsDeckEyesTurnbuckles => {
+            DeviceKind::ShacklesRingsDeckEyesTurnbuckles
+        }
+        DeviceKindInput::FibreRope => DeviceKind::FibreRope,
+        DeviceKindInput::WebLashing => DeviceKind::WebLashing,
+        DeviceKindInput::WireRopeSingleUse => DeviceKind::WireRopeSingleUse,
+        DeviceKindInput::WireRopeReusable => DeviceKind::WireRopeReusable,
+        DeviceKindInput::SteelBandSingleUse => DeviceKind::SteelBandSingleUse,
+        DeviceKindInput::Chains => DeviceKind::Chains,
+    }
+}
+
+fn bare_cargo(
     errors: &mut Errors,
     pointer: &Pointer,
     item: &CargoInput,

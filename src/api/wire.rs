@@ -45,6 +45,13 @@ pub struct ShipInput {
     /// Service speed, in knots.
     #[serde(default)]
     pub speed_knots: Option<f64>,
+    /// Metacentric height GM, in m (CSS Annex 13: B/GM factor).
+    #[serde(default)]
+    pub gm_m: Option<f64>,
+    /// x of the aft perpendicular in the request's frame, in m (CSS Annex 13: the cargo's
+    /// position is (x_cog − aft_perpendicular_x_m) / length_pp_m).
+    #[serde(default)]
+    pub aft_perpendicular_x_m: Option<f64>,
     /// The point the ship's motions refer to (its centre of gravity in Han et al.), in m;
     /// default the origin of the request's frame.
     #[serde(default)]
@@ -122,6 +129,146 @@ pub struct CargoInput {
     /// Split each box into a grid of mass points; absent: exact continuum integration.
     #[serde(default)]
     pub grid: Option<GridInput>,
+    /// Where it is stowed; required by CSS Annex 13 load cases.
+    #[serde(default)]
+    pub stowage_level: Option<StowageLevelInput>,
+    /// Areas exposed to wind and sea sloshing (CSS Annex 13); default from the bounding box
+    /// on deck (sloshing up to 2 m above its base), none below deck.
+    #[serde(default)]
+    pub exposed_areas_m2: Option<ExposedAreasInput>,
+    /// Its securing devices.
+    #[serde(default)]
+    pub securing: Option<SecuringInput>,
+}
+
+/// Stowage level (CSS Annex 13, Table 2 rows).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum StowageLevelInput {
+    /// On deck, high.
+    OnDeckHigh,
+    /// On deck, low.
+    OnDeckLow,
+    /// Tween deck.
+    TweenDeck,
+    /// Lower hold.
+    LowerHold,
+}
+
+/// Areas exposed to wind and sea sloshing, in m².
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ExposedAreasInput {
+    /// Side area (length × height) exposed to wind: gives F_wind,y, in m².
+    pub wind_side: f64,
+    /// End area (breadth × height) exposed to wind: gives F_wind,x, in m².
+    pub wind_end: f64,
+    /// Side area exposed to sloshing (up to 2 m above the deck): gives F_sloshing,y, in m².
+    pub sloshing_side: f64,
+    /// End area exposed to sloshing: gives F_sloshing,x, in m².
+    pub sloshing_end: f64,
+}
+
+/// A cargo item's securing arrangement.
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SecuringInput {
+    /// The devices (lashings, chocks' lashings, chains, …).
+    pub devices: Vec<DeviceInput>,
+}
+
+/// A securing device: its strength (`msl_kn`, or `breaking_strength_kn` with `kind`) and its
+/// geometry (`cargo_point_m` with `deck_point_m`, or `angles`).
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DeviceInput {
+    /// Unique, non-empty id within the cargo item.
+    pub id: String,
+    /// Maximum securing load MSL, in kN.
+    #[serde(default)]
+    pub msl_kn: Option<f64>,
+    /// Breaking strength, in kN (with `kind`: MSL by Table 1).
+    #[serde(default)]
+    pub breaking_strength_kn: Option<f64>,
+    /// Device type of Table 1 (with `breaking_strength_kn`).
+    #[serde(default)]
+    pub kind: Option<DeviceKindInput>,
+    /// Where the device is attached to the cargo, in m (with `deck_point_m`).
+    #[serde(default)]
+    pub cargo_point_m: Option<Coordinates>,
+    /// Where the device is attached to the deck, in m; the device pulls the cargo toward it.
+    #[serde(default)]
+    pub deck_point_m: Option<Coordinates>,
+    /// The device's angles as read off a drawing (instead of the two points).
+    #[serde(default)]
+    pub angles: Option<DeviceAnglesInput>,
+}
+
+/// Device types of CSS Annex 13 Table 1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum DeviceKindInput {
+    /// Shackles, rings, deck eyes, turnbuckles of mild steel: 50 % of breaking strength.
+    ShacklesRingsDeckEyesTurnbuckles,
+    /// Fibre rope: 33 %.
+    FibreRope,
+    /// Web lashing: 50 %.
+    WebLashing,
+    /// Wire rope, single use: 80 %.
+    WireRopeSingleUse,
+    /// Wire rope, re-useable: 30 %.
+    WireRopeReusable,
+    /// Steel band, single use: 70 %.
+    SteelBandSingleUse,
+    /// Chains: 50 %.
+    Chains,
+}
+
+/// A device's angles.
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DeviceAnglesInput {
+    /// Vertical angle α to the deck plane, in degrees, pulling down.
+    pub vertical_deg: f64,
+    /// Horizontal angle β from the transverse direction, in degrees (0–90).
+    pub horizontal_deg: f64,
+    /// Which way it pulls the cargo.
+    pub pulls_toward: PullsTowardInput,
+    /// Lever arm about the tipping edge it holds, in m; null: not counted against tipping.
+    #[serde(default)]
+    pub tipping_lever_m: Option<f64>,
+}
+
+/// Which way a device pulls the cargo; null where it has no component that way.
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PullsTowardInput {
+    /// `port` or `starboard`.
+    #[serde(default)]
+    pub transverse: Option<TransverseSideInput>,
+    /// `forward` or `aft`.
+    #[serde(default)]
+    pub longitudinal: Option<LongitudinalWayInput>,
+}
+
+/// A transverse side.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum TransverseSideInput {
+    /// +y.
+    Port,
+    /// −y.
+    Starboard,
+}
+
+/// A longitudinal way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum LongitudinalWayInput {
+    /// +x.
+    Forward,
+    /// −x.
+    Aft,
 }
 
 /// A mass distribution.
@@ -210,6 +357,58 @@ pub enum LoadCaseInput {
     MotionCase(MotionCaseInput),
     /// A rigid-body state at one instant; gives one result.
     Instant(InstantInput),
+    /// The IMO CSS Code Annex 13 assessment; gives one result per cargo item.
+    CssAnnex13(CssCaseInput),
+}
+
+/// Method of a CSS Annex 13 assessment.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum CssMethodInput {
+    /// §7.2: CS = MSL/1.5, Table 6.
+    #[default]
+    BalanceOfForces,
+    /// §7.3: CS = MSL/1.35, Table 7.
+    Alternative,
+}
+
+/// Whether the Code's factors are rounded to two decimals as in its tables.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum RoundingInput {
+    /// Two decimals, as the Code's examples.
+    #[default]
+    Table,
+    /// The unrounded formulas.
+    Exact,
+}
+
+/// A CSS Annex 13 assessment (needs ship.gm_m, length_pp_m, breadth_m, speed_knots,
+/// aft_perpendicular_x_m and each cargo item's stowage_level).
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CssCaseInput {
+    /// Unique, non-empty id.
+    pub id: String,
+    /// Balance of forces (default) or the alternative method.
+    #[serde(default)]
+    pub method: CssMethodInput,
+    /// Significant wave height the voyage is planned for, in m; null: no reduction (f_R = 1).
+    #[serde(default)]
+    pub significant_wave_height_m: Option<f64>,
+    /// A voyage of at most 72 h: capacities × 1.15 by the alternative method (Appendix 4).
+    #[serde(default)]
+    pub short_voyage: bool,
+    /// f_z of the longitudinal balance (0–1; default 1.0).
+    #[serde(default = "default_vertical_factor")]
+    pub vertical_factor: f64,
+    /// Table (default) or exact factors.
+    #[serde(default)]
+    pub rounding: RoundingInput,
+}
+
+fn default_vertical_factor() -> f64 {
+    1.0
 }
 
 impl LoadCaseInput {
@@ -218,6 +417,7 @@ impl LoadCaseInput {
         match self {
             LoadCaseInput::MotionCase(case) => &case.id,
             LoadCaseInput::Instant(case) => &case.id,
+            LoadCaseInput::CssAnnex13(case) => &case.id,
         }
     }
 }
@@ -347,6 +547,8 @@ pub struct AnalysisOptions {
     pub gravity_m_s2: f64,
     /// Return every mass point's load (needs a grid or a points geometry).
     pub include_mass_points: bool,
+    /// Safety factor of the securing checks on direct loads: CS = MSL / safety_factor (≥ 1).
+    pub safety_factor: f64,
 }
 
 impl Default for AnalysisOptions {
@@ -354,6 +556,7 @@ impl Default for AnalysisOptions {
         Self {
             gravity_m_s2: 9.81,
             include_mass_points: false,
+            safety_factor: 1.5,
         }
     }
 }
@@ -498,39 +701,243 @@ pub struct MassPointOutput {
     pub force_kn: Coordinates,
 }
 
-/// One cargo item in one load case (one extreme of a motion case).
+/// One cargo item in one load case (one extreme of a motion case). A CSS Annex 13 case fills
+/// `css_annex13` and omits the direct method's fields.
 #[derive(Debug, Clone, Serialize, ToSchema)]
 pub struct CargoResultOutput {
     /// The cargo item's id.
     pub cargo_id: String,
     /// The load case's id.
     pub load_case_id: String,
-    /// 1 or 2 for a motion case's extremes; null for an instant.
+    /// 1 or 2 for a motion case's extremes; null otherwise.
     pub extreme: Option<u8>,
-    /// `<id>_1`, `<id>_2` for motion cases, `<id>` for instants.
+    /// `<id>_1`, `<id>_2` for motion cases, `<id>` otherwise.
     pub label: String,
     /// Mass, in t.
     pub mass_t: f64,
     /// Centre of gravity, in m.
     pub center_of_gravity_m: Coordinates,
-    /// Specific force at the centre of gravity, in m/s².
-    pub specific_force_at_cog_m_s2: Coordinates,
-    /// Resultant force, in kN.
-    pub force_kn: Coordinates,
-    /// Moment about the centre of gravity, in kN·m.
-    pub moment_about_cog_knm: Coordinates,
-    /// Normal force on the footprint max(−F_z, 0), in kN.
-    pub normal_force_kn: f64,
-    /// μ·N, in kN.
-    pub friction_capacity_kn: f64,
-    /// Moment about the vertical through the footprint centre, counterclockwise positive, in kN·m.
-    pub twist_moment_knm: f64,
-    /// μ·Σ max(−F_zi, 0)·d_i, in kN·m.
-    pub twist_friction_capacity_knm: f64,
-    /// Every motion trend.
-    pub trends: TrendTable<TrendOutput>,
+    /// Specific force at the centre of gravity, in m/s² (direct method; absent for CSS cases).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub specific_force_at_cog_m_s2: Option<Coordinates>,
+    /// Resultant force, in kN (direct method).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub force_kn: Option<Coordinates>,
+    /// Moment about the centre of gravity, in kN·m (direct method).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub moment_about_cog_knm: Option<Coordinates>,
+    /// Normal force on the footprint max(−F_z, 0), in kN (direct method).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub normal_force_kn: Option<f64>,
+    /// μ·N, in kN (direct method).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub friction_capacity_kn: Option<f64>,
+    /// Moment about the vertical through the footprint centre, counterclockwise positive, in
+    /// kN·m (direct method).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub twist_moment_knm: Option<f64>,
+    /// μ·Σ max(−F_zi, 0)·d_i, in kN·m (direct method).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub twist_friction_capacity_knm: Option<f64>,
+    /// Every motion trend (direct method).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trends: Option<TrendTable<TrendOutput>>,
     /// Per-point loads when `options.include_mass_points` is true; else null.
     pub mass_points: Option<Vec<MassPointOutput>>,
+    /// The CSS Annex 13 numbers and balances, for a css_annex13 case; else absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub css_annex13: Option<CssAnnex13Output>,
+    /// Securing checks on the direct loads, when the cargo item has devices; else absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub securing: Option<SecuringOutput>,
+}
+
+/// One device's share of a securing capacity.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct DeviceContributionOutput {
+    /// The device's id.
+    pub id: String,
+    /// Its calculated strength CS (MSL for the rule of thumb), in kN.
+    pub cs_kn: f64,
+    /// Its efficiency f (sliding checks); null for tipping checks.
+    pub efficiency: Option<f64>,
+    /// Its lever arm about the tipping edge, in m (tipping checks); null for sliding checks.
+    pub lever_m: Option<f64>,
+    /// What it adds to the capacity, in the check's unit.
+    pub contribution: f64,
+}
+
+/// What a securing capacity is made of.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct BreakdownOutput {
+    /// Friction part (sliding checks), in kN.
+    pub friction: Option<f64>,
+    /// Weight part (tipping checks: the restoring moment, in kN·m).
+    pub weight: Option<f64>,
+    /// Each counted device.
+    pub devices: Vec<DeviceContributionOutput>,
+    /// The factor on the whole capacity (1.15 for short voyages by the alternative method).
+    pub capacity_factor: f64,
+}
+
+/// One securing check: the trend shape plus its breakdown.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct SecuringCheckOutput {
+    /// Whether demand exceeds capacity.
+    pub occurs: bool,
+    /// What the load asks, in `unit`.
+    pub demand: f64,
+    /// What friction, weight and devices can give, in `unit`.
+    pub capacity: f64,
+    /// demand / capacity; null when capacity ≤ 0.
+    pub utilization: Option<f64>,
+    /// `kN` or `kN·m`.
+    pub unit: TrendUnit,
+    /// What the capacity is made of.
+    pub breakdown: BreakdownOutput,
+}
+
+/// Securing checks by name; a check that does not apply is absent.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct SecuringChecksOutput<T> {
+    /// Sliding toward port (held by devices pulling to starboard).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub slide_port: Option<T>,
+    /// Sliding toward starboard.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub slide_starboard: Option<T>,
+    /// Sliding forward.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub slide_forward: Option<T>,
+    /// Sliding aft.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub slide_aft: Option<T>,
+    /// Tipping over the port edge.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tip_port: Option<T>,
+    /// Tipping over the starboard edge.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tip_starboard: Option<T>,
+    /// Tipping over the forward edge (direct method only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tip_forward: Option<T>,
+    /// Tipping over the aft edge (direct method only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tip_aft: Option<T>,
+    /// Rule of thumb against moving to port (CSS only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rule_of_thumb_port: Option<T>,
+    /// Rule of thumb against moving to starboard (CSS only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rule_of_thumb_starboard: Option<T>,
+}
+
+impl<T> Default for SecuringChecksOutput<T> {
+    fn default() -> Self {
+        Self {
+            slide_port: None,
+            slide_starboard: None,
+            slide_forward: None,
+            slide_aft: None,
+            tip_port: None,
+            tip_starboard: None,
+            tip_forward: None,
+            tip_aft: None,
+            rule_of_thumb_port: None,
+            rule_of_thumb_starboard: None,
+        }
+    }
+}
+
+impl<T> SecuringChecksOutput<T> {
+    /// The slot of one check.
+    pub fn slot(&mut self, check: crate::engine::balances::Check) -> &mut Option<T> {
+        use crate::engine::balances::Check;
+        match check {
+            Check::SlidePort => &mut self.slide_port,
+            Check::SlideStarboard => &mut self.slide_starboard,
+            Check::SlideForward => &mut self.slide_forward,
+            Check::SlideAft => &mut self.slide_aft,
+            Check::TipPort => &mut self.tip_port,
+            Check::TipStarboard => &mut self.tip_starboard,
+            Check::TipForward => &mut self.tip_forward,
+            Check::TipAft => &mut self.tip_aft,
+            Check::RuleOfThumbPort => &mut self.rule_of_thumb_port,
+            Check::RuleOfThumbStarboard => &mut self.rule_of_thumb_starboard,
+        }
+    }
+}
+
+/// The securing checks of a cargo item on one direct result.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct SecuringOutput {
+    /// CS = MSL / safety_factor.
+    pub safety_factor: f64,
+    /// The checks.
+    pub checks: SecuringChecksOutput<SecuringCheckOutput>,
+}
+
+/// A horizontal vector, in the unit of the field that holds it.
+#[derive(Debug, Clone, Copy, Serialize, ToSchema)]
+pub struct Horizontal {
+    /// Longitudinal component.
+    pub x: f64,
+    /// Transverse component.
+    pub y: f64,
+}
+
+/// The Code's factors.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct CssFactorsOutput {
+    /// Table 3, on a_x, a_y, a_z.
+    pub length_speed: f64,
+    /// Table 4, on a_y.
+    pub b_over_gm: f64,
+    /// f_R, the weather factor.
+    pub weather: f64,
+}
+
+/// The CSS Annex 13 numbers of one cargo item, line by line.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct CssAnnex13Output {
+    /// The cargo's longitudinal position x/L from the aft perpendicular.
+    pub position_fraction: f64,
+    /// Whether x/L lies outside 0.1–0.9 (the end column of Table 2 is used).
+    pub outside_table: bool,
+    /// Table 2: basic accelerations, in m/s².
+    pub basic_accelerations_m_s2: Coordinates,
+    /// Tables 3 and 4 and the weather factor.
+    pub factors: CssFactorsOutput,
+    /// Corrected accelerations, in m/s² (a_z dynamic only).
+    pub accelerations_m_s2: Coordinates,
+    /// Wind forces, in kN.
+    pub wind_kn: Horizontal,
+    /// Sea-sloshing forces, in kN.
+    pub sloshing_kn: Horizontal,
+    /// F_x, F_y, F_z, in kN.
+    pub external_forces_kn: Coordinates,
+    /// The balances.
+    pub checks: SecuringChecksOutput<SecuringCheckOutput>,
+}
+
+/// The governing result of a securing check by one method.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct GoverningCheckOutput {
+    /// The label of the governing result.
+    pub label: String,
+    /// Its utilisation (null when its capacity ≤ 0).
+    pub utilization: Option<f64>,
+    /// Whether the check fails there.
+    pub occurs: bool,
+}
+
+/// A securing check by the CSS method and by the direct method, side by side.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct CheckComparisonOutput {
+    /// By the CSS Annex 13 method (null without a css_annex13 load case).
+    pub css: Option<GoverningCheckOutput>,
+    /// By the direct method (null without devices or direct load cases).
+    pub direct: Option<GoverningCheckOutput>,
 }
 
 /// The governing result of one trend.
@@ -552,8 +959,11 @@ pub struct CargoSummaryOutput {
     /// Whether any trend occurs in any load case.
     pub any_occurs: bool,
     /// The result with the highest utilisation per trend (an occurring trend with null
-    /// utilisation ranks highest).
-    pub governing: TrendTable<GoverningOutput>,
+    /// utilisation ranks highest), over the direct load cases; null with only CSS cases.
+    pub governing: Option<TrendTable<GoverningOutput>>,
+    /// Each securing check by the CSS method and by the direct method, side by side; null
+    /// when neither applies.
+    pub securing: Option<SecuringChecksOutput<CheckComparisonOutput>>,
 }
 
 /// The response of `POST /v1/analyses`.

@@ -2,13 +2,30 @@
 //! of each trend per cargo item.
 
 use super::ShipPoint;
+use super::balances::{Balance, Check, CssOptions, css_balances, direct_balances};
 use super::cargo::Cargo;
+use super::css_accelerations::{CssAccelerations, CssShip, Rounding, css_accelerations};
 use super::field::SpecificForceField;
 use super::instant::RigidBodyState;
 use super::loads::{CargoLoads, MassPointLoad, mass_point_loads};
 use super::motion_case::{CombinationFactors, Extreme, MotionStatistics};
 use super::quantities::Gravity;
 use super::trends::{Trend, TrendKind, Trends};
+
+/// A CSS Annex 13 assessment: the ship's particulars and the assessment's options.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CssCase {
+    /// The ship's particulars.
+    pub ship: CssShip,
+    /// x of the aft perpendicular, in m.
+    pub aft_perpendicular_x: f64,
+    /// Method, vertical factor, voyage length.
+    pub options: CssOptions,
+    /// The planned significant wave height, in m; `None`: f_R = 1.
+    pub significant_wave_height: Option<f64>,
+    /// Table or exact factors.
+    pub rounding: Rounding,
+}
 
 /// Where a load case's field comes from.
 #[derive(Debug, Clone, PartialEq)]
@@ -22,6 +39,8 @@ pub enum LoadCaseSource {
         /// The ship's long-term motion statistics they apply to.
         statistics: MotionStatistics,
     },
+    /// The CSS Annex 13 rule method: no field, one assessment per cargo item.
+    CssAnnex13(CssCase),
 }
 
 /// A load case as requested.
@@ -75,6 +94,7 @@ pub fn expand(
                     field: factors.field(statistics, extreme, reference, gravity),
                 })
                 .collect(),
+            LoadCaseSource::CssAnnex13(_) => Vec::new(),
         })
         .collect()
 }
@@ -92,6 +112,8 @@ pub struct CargoResult {
     pub trends: Trends,
     /// Per-point loads, when asked for and the cargo has mass points.
     pub mass_points: Option<Vec<MassPointLoad>>,
+    /// The securing checks on these loads, when the cargo has devices.
+    pub securing: Option<Vec<Balance>>,
 }
 
 /// The most severe result of one trend for one cargo item.
@@ -144,6 +166,9 @@ pub fn analyse(
         for (field_index, labelled) in fields.iter().enumerate() {
             let loads = CargoLoads::new(item, &labelled.field);
             let trends = Trends::evaluate(&loads, gravity);
+            let securing = item.securing().map(|securing| {
+                direct_balances(item, &securing.devices, &loads, securing.safety_factor)
+            });
             results.push(CargoResult {
                 cargo: cargo_index,
                 field: field_index,
@@ -152,6 +177,7 @@ pub fn analyse(
                 mass_points: include_mass_points
                     .then(|| mass_point_loads(item, &labelled.field))
                     .flatten(),
+                securing,
             });
         }
         summary.extend(summarise(cargo_index, &results[first..]));
@@ -183,6 +209,138 @@ fn summarise(cargo: usize, results: &[CargoResult]) -> Option<CargoSummary> {
         any_occurs: results.iter().any(|result| result.trends.any_occurs()),
         governing,
     })
+}
+
+/// The CSS Annex 13 assessment of one cargo item in one CSS load case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CssResult {
+    /// Index of the cargo item.
+    pub cargo: usize,
+    /// Index of the load case.
+    pub load_case: usize,
+    /// The Code's accelerations and forces, line by line.
+    pub accelerations: CssAccelerations,
+    /// Its balances.
+    pub balances: Vec<Balance>,
+}
+
+/// Assesses every stowed cargo item in every CSS Annex 13 load case, cargo-major.
+pub fn assess_css(cargo: &[Cargo], load_cases: &[LoadCase], gravity: Gravity) -> Vec<CssResult> {
+    let mut results = Vec::new();
+    for (cargo_index, item) in cargo.iter().enumerate() {
+        let Some(stowage) = item.stowage() else {
+            continue;
+        };
+        let moments = item.moments();
+        let devices = item
+            .securing()
+            .map_or(&[][..], |securing| &securing.devices);
+        for (case_index, case) in load_cases.iter().enumerate() {
+            let LoadCaseSource::CssAnnex13(css) = &case.source else {
+                continue;
+            };
+            let position_fraction =
+                (moments.center_of_gravity.x - css.aft_perpendicular_x) / css.ship.length_pp();
+            let accelerations = css_accelerations(
+                &css.ship,
+                stowage.level,
+                position_fraction,
+                moments.mass,
+                &stowage.exposed_areas,
+                css.significant_wave_height,
+                css.rounding,
+            );
+            let balances = css_balances(item, devices, &accelerations, &css.options, gravity);
+            results.push(CssResult {
+                cargo: cargo_index,
+                load_case: case_index,
+                accelerations,
+                balances,
+            });
+        }
+    }
+    results
+}
+
+/// The governing result of one securing check by each method.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CheckSummary {
+    /// The check.
+    pub check: Check,
+    /// Index of the governing CSS result and its trend, if any CSS case checks it.
+    pub css: Option<(usize, Trend)>,
+    /// Index of the governing direct field and its trend, if any direct result checks it.
+    pub direct: Option<(usize, Trend)>,
+}
+
+/// The most severe of `(index, balance)` pairs for each check, in order of first appearance.
+fn governing_balances<'a>(
+    balances: impl Iterator<Item = (usize, &'a Balance)>,
+) -> Vec<(Check, usize, Trend)> {
+    let mut governing: Vec<(Check, usize, Trend)> = Vec::new();
+    for (index, balance) in balances {
+        let trend = balance.trend();
+        match governing
+            .iter_mut()
+            .find(|(check, ..)| *check == balance.check)
+        {
+            Some(best) if trend.more_severe_than(&best.2) => *best = (balance.check, index, trend),
+            Some(_) => {}
+            None => governing.push((balance.check, index, trend)),
+        }
+    }
+    governing
+}
+
+/// The securing checks of one cargo item by the CSS method and by the direct method, side by
+/// side; empty when neither applies.
+pub fn securing_summary(
+    cargo: usize,
+    direct: &[CargoResult],
+    css: &[CssResult],
+) -> Vec<CheckSummary> {
+    let by_css = governing_balances(
+        css.iter()
+            .enumerate()
+            .filter(|(_, result)| result.cargo == cargo)
+            .flat_map(|(index, result)| {
+                result.balances.iter().map(move |balance| (index, balance))
+            }),
+    );
+    let by_direct = governing_balances(
+        direct
+            .iter()
+            .filter(|result| result.cargo == cargo)
+            .flat_map(|result| {
+                result
+                    .securing
+                    .iter()
+                    .flatten()
+                    .map(move |balance| (result.field, balance))
+            }),
+    );
+    let mut checks: Vec<Check> = by_css
+        .iter()
+        .chain(&by_direct)
+        .map(|(check, ..)| *check)
+        .collect();
+    checks.sort_by_key(|check| *check as usize);
+    checks.dedup();
+    checks
+        .into_iter()
+        .map(|check| {
+            let find = |list: &[(Check, usize, Trend)]| {
+                list.iter()
+                    .find(|(candidate, ..)| *candidate == check)
+                    .map(|(_, index, trend)| (*index, *trend))
+            };
+            CheckSummary {
+                check,
+                css: find(&by_css),
+                direct: find(&by_direct),
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]

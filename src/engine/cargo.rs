@@ -1,10 +1,30 @@
 //! A cargo item as the engine sees it: its mass distribution, its footprint and the friction
 //! of its contact, with the per-cargo precomputations every load case reuses.
 
+use super::css_accelerations::{ExposedAreas, StowageLevel};
 use super::distribution::{MassDistribution, MassMoments};
 use super::footprint::Footprint;
 use super::quantities::{FrictionCoefficient, InvalidQuantity};
+use super::securing::Device;
 use super::twist::TwistFriction;
+
+/// Where a cargo item is stowed, for the CSS Annex 13 assessment.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stowage {
+    /// Its stowage level.
+    pub level: StowageLevel,
+    /// Its areas exposed to wind and sloshing, in m².
+    pub exposed_areas: ExposedAreas,
+}
+
+/// A cargo item's securing devices and the safety factor of their checks on direct loads.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Securing {
+    /// The devices, in request order.
+    pub devices: Vec<Device>,
+    /// CS = MSL / safety factor on direct loads (≥ 1).
+    pub safety_factor: f64,
+}
 
 /// A validated cargo item, ready to be evaluated in any number of load cases.
 #[derive(Debug, Clone, PartialEq)]
@@ -14,6 +34,8 @@ pub struct Cargo {
     friction: FrictionCoefficient,
     moments: MassMoments,
     twist: TwistFriction,
+    stowage: Option<Stowage>,
+    securing: Option<Securing>,
 }
 
 impl Cargo {
@@ -41,7 +63,36 @@ impl Cargo {
             friction,
             moments,
             twist,
+            stowage: None,
+            securing: None,
         })
+    }
+
+    /// The same cargo item, stowed as given.
+    pub fn with_stowage(self, stowage: Stowage) -> Self {
+        Self {
+            stowage: Some(stowage),
+            ..self
+        }
+    }
+
+    /// The same cargo item, secured by `securing` (its devices are validated against this
+    /// cargo's footprint).
+    pub fn with_securing(self, securing: Securing) -> Self {
+        Self {
+            securing: Some(securing),
+            ..self
+        }
+    }
+
+    /// Where it is stowed, when given.
+    pub fn stowage(&self) -> Option<&Stowage> {
+        self.stowage.as_ref()
+    }
+
+    /// Its securing arrangement, when given.
+    pub fn securing(&self) -> Option<&Securing> {
+        self.securing.as_ref()
     }
 
     /// Its mass distribution.

@@ -285,6 +285,32 @@ impl MassDistribution {
         }
     }
 
+    /// The corners (lowest, highest) of the axis-aligned box that bounds all its parts or
+    /// points, in m.
+    pub fn bounds(&self) -> (ShipPoint, ShipPoint) {
+        let corners: Vec<(ShipPoint, ShipPoint)> = match &self.kind {
+            DistributionKind::Continuum(parts) | DistributionKind::Grid(parts, _) => parts
+                .iter()
+                .map(|part| {
+                    (
+                        part.center - part.extents / 2.0,
+                        part.center + part.extents / 2.0,
+                    )
+                })
+                .collect(),
+            DistributionKind::Points(points) => points
+                .iter()
+                .map(|point| (point.position, point.position))
+                .collect(),
+        };
+        corners
+            .into_iter()
+            .reduce(|(low, high), (other_low, other_high)| {
+                (low.inf(&other_low), high.sup(&other_high))
+            })
+            .unwrap_or((ShipPoint::origin(), ShipPoint::origin()))
+    }
+
     /// Boxes that together hold every bit of its mass, so that a linear function is known to
     /// be negative on the whole distribution when it is negative at their corners.
     pub fn support(&self) -> Vec<SupportBox> {

@@ -10,7 +10,9 @@
 //! moments in kN·m, specific forces in m/s².
 
 pub mod analysis;
+pub mod balances;
 pub mod cargo;
+pub mod css_accelerations;
 pub mod distribution;
 pub mod field;
 pub mod footprint;
@@ -18,6 +20,7 @@ pub mod instant;
 pub mod loads;
 pub mod motion_case;
 pub mod quantities;
+pub mod securing;
 pub mod trends;
 pub mod twist;
 

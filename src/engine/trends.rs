@@ -52,7 +52,8 @@ pub struct Trend {
 }
 
 impl Trend {
-    fn new(demand: f64, capacity: f64) -> Self {
+    /// A trend of `demand` against `capacity`, without a direction.
+    pub fn new(demand: f64, capacity: f64) -> Self {
         Self {
             demand,
             capacity,
