@@ -388,3 +388,240 @@ pub fn direct_balances(
         edge(Check::TipAft, loads.tip_aft, TippingEdge::Aft),
     ]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::ShipPoint;
+    use crate::engine::css_accelerations::{
+        CssShip, ExposedAreas, Rounding, StowageLevel, css_accelerations,
+    };
+    use crate::engine::distribution::MassDistribution;
+    use crate::engine::distribution::tests::block;
+    use crate::engine::instant::RigidBodyState;
+    use crate::engine::quantities::{FrictionCoefficient, TiltAngle};
+    use crate::engine::securing::{DeviceAngles, DeviceGeometry};
+    use approx::assert_relative_eq;
+
+    /// A 20 t crate of 4 × 2 × 2 m on deck low, CoG 1 m above the deck (z_b = 10) at
+    /// x = 107.2 m = 0.8·134 m from the aft perpendicular, μ = 0.3.
+    fn crate_on_deck() -> Cargo {
+        Cargo::new(
+            MassDistribution::continuum(vec![block(20.0, [107.2, 0.0, 11.0], [4.0, 2.0, 2.0])])
+                .unwrap(),
+            None,
+            FrictionCoefficient::new(0.3).unwrap(),
+        )
+        .unwrap()
+    }
+
+    /// A 100 kN lashing from (107.2, ±1, 12) on the crate's side to (107.2, ±3, 10) on deck:
+    /// d = (0, ±2, −2), α = 45°, β = 0, pulling to port (+) or starboard (−).
+    fn side_lashing(cargo: &Cargo, side: f64) -> Device {
+        Device::new(
+            100.0,
+            DeviceGeometry::Points {
+                cargo_point: ShipPoint::new(107.2, side, 12.0),
+                deck_point: ShipPoint::new(107.2, 3.0 * side, 10.0),
+            },
+            cargo.footprint(),
+        )
+        .unwrap()
+    }
+
+    /// The same lashing as a surveyor reads it: α = 45°, β = 0, and the lever arm about the
+    /// far edge: r − e = (0, 2, 2), u = (0, ∓0.7071, −0.7071) ⇒ |(r − e) × u|_x = 2√2 m.
+    fn side_lashing_by_angles(cargo: &Cargo, pulls: Transverse) -> Device {
+        Device::new(
+            100.0,
+            DeviceGeometry::Angles(DeviceAngles {
+                vertical_deg: 45.0,
+                horizontal_deg: 0.0,
+                pulls_transverse: Some(pulls),
+                pulls_longitudinal: None,
+                tipping_lever_m: Some(2.0 * 2f64.sqrt()),
+            }),
+            cargo.footprint(),
+        )
+        .unwrap()
+    }
+
+    /// L = 134 m, B = 20 m, 14.5 kn, GM = 1.5 m (B/GM = 13.3 ≥ 13): the TDC Code ship.
+    fn css_forces(cargo: &Cargo) -> CssAccelerations {
+        let ship = CssShip::new(134.0, 20.0, 14.5, 1.5).unwrap();
+        css_accelerations(
+            &ship,
+            StowageLevel::OnDeckLow,
+            0.8,
+            20.0,
+            &ExposedAreas::of_bounding_box(StowageLevel::OnDeckLow, 4.0, 2.0, 2.0),
+            None,
+            Rounding::Table,
+        )
+    }
+
+    fn find(balances: &[Balance], check: Check) -> &Balance {
+        balances
+            .iter()
+            .find(|balance| balance.check == check)
+            .unwrap()
+    }
+
+    fn options(method: CssMethod) -> CssOptions {
+        CssOptions {
+            method,
+            vertical_factor: 1.0,
+            short_voyage: false,
+        }
+    }
+
+    #[test]
+    fn balance_of_forces_worked_by_hand() {
+        // a_y = 6.5·0.81·1.00 = 5.265 m/s² (deck low, 0.8L, Table 3 at 134 m/14.5 kn = 0.81);
+        // wind_y = L·H = 8 kN, sloshing_y = L·min(H, 2) = 8 kN ⇒ F_y = 20·5.265 + 16 = 121.3 kN.
+        // Slide to port: μ·m·g = 0.3·196.2 = 58.86 kN, plus the starboard lashing:
+        // CS = 100/1.5 = 66.667 kN, f = 0.3·sin 45° + cos 45° = 0.919239 ⇒ 61.283 kN;
+        // capacity 120.143 kN < 121.3 kN: it slides (utilisation 1.00963).
+        let cargo = crate_on_deck();
+        let devices = vec![side_lashing(&cargo, 1.0), side_lashing(&cargo, -1.0)];
+        let css = css_forces(&cargo);
+        assert_relative_eq!(css.external_forces.y, 121.3, epsilon = 1e-9);
+        let balances = css_balances(
+            &cargo,
+            &devices,
+            &css,
+            &options(CssMethod::BalanceOfForces),
+            Gravity::STANDARD,
+        );
+        let port = find(&balances, Check::SlidePort);
+        assert_eq!(port.devices.len(), 1);
+        assert_eq!(
+            port.devices[0].device, 1,
+            "only the lashing pulling to starboard holds"
+        );
+        assert_relative_eq!(
+            port.capacity(),
+            58.86 + 100.0 / 1.5 * 0.919_238_815_5,
+            epsilon = 1e-6
+        );
+        assert!(port.trend().occurs());
+        // Tip over the port edge: a = 1 m, b = 1 m: demand 121.3 kN·m;
+        // capacity 1·196.2 + 0.9·66.667·2.828427 = 196.2 + 169.706 = 365.906 kN·m.
+        let tip = find(&balances, Check::TipPort);
+        assert_relative_eq!(tip.demand, 121.3, epsilon = 1e-9);
+        assert_relative_eq!(
+            tip.capacity(),
+            196.2 + 0.9 * 100.0 / 1.5 * 2.0 * 2f64.sqrt(),
+            epsilon = 1e-6
+        );
+        // Longitudinal: a_x = 2.9·0.81 = 2.349, F_x = 46.98 + wind 4 + sloshing 4 = 54.98 kN;
+        // a_z = 7.6·0.81 = 6.156, F_z = 123.12 kN; no device pulls lengthwise:
+        // capacity 0.3·(196.2 − 1.0·123.12) = 21.924 kN.
+        let forward = find(&balances, Check::SlideForward);
+        assert_relative_eq!(forward.demand, 54.98, epsilon = 1e-9);
+        assert_relative_eq!(forward.capacity(), 21.924, epsilon = 1e-9);
+        // Rule of thumb: 100 kN of MSL against m·g = 196.2 kN per side: fails.
+        let rule = find(&balances, Check::RuleOfThumbPort);
+        assert_relative_eq!(rule.demand, 196.2, epsilon = 1e-9);
+        assert_relative_eq!(rule.capacity(), 100.0);
+    }
+
+    #[test]
+    fn alternative_method_and_short_voyage() {
+        // CS = 100/1.35 = 74.074 kN, f_y = 0.3·sin 45° + cos 45°·cos 0° = 0.919239 ⇒ 68.092 kN;
+        // capacity (58.86 + 68.092) = 126.952 kN; a short voyage multiplies it by 1.15 = 145.995.
+        let cargo = crate_on_deck();
+        let devices = vec![side_lashing(&cargo, -1.0)];
+        let css = css_forces(&cargo);
+        let long = css_balances(
+            &cargo,
+            &devices,
+            &css,
+            &options(CssMethod::Alternative),
+            Gravity::STANDARD,
+        );
+        let expected = 58.86 + 100.0 / 1.35 * 0.919_238_815_5;
+        assert_relative_eq!(
+            find(&long, Check::SlidePort).capacity(),
+            expected,
+            epsilon = 1e-6
+        );
+        let short = CssOptions {
+            short_voyage: true,
+            ..options(CssMethod::Alternative)
+        };
+        let short = css_balances(&cargo, &devices, &css, &short, Gravity::STANDARD);
+        assert_relative_eq!(
+            find(&short, Check::SlidePort).capacity(),
+            1.15 * expected,
+            epsilon = 1e-6
+        );
+    }
+
+    #[test]
+    fn both_geometry_forms_give_the_same_balances() {
+        let cargo = crate_on_deck();
+        let css = css_forces(&cargo);
+        let by_points = vec![side_lashing(&cargo, 1.0), side_lashing(&cargo, -1.0)];
+        let by_angles = vec![
+            side_lashing_by_angles(&cargo, Transverse::Port),
+            side_lashing_by_angles(&cargo, Transverse::Starboard),
+        ];
+        for method in [CssMethod::BalanceOfForces, CssMethod::Alternative] {
+            let a = css_balances(
+                &cargo,
+                &by_points,
+                &css,
+                &options(method),
+                Gravity::STANDARD,
+            );
+            let b = css_balances(
+                &cargo,
+                &by_angles,
+                &css,
+                &options(method),
+                Gravity::STANDARD,
+            );
+            for (x, y) in a.iter().zip(&b) {
+                assert_eq!(x.check, y.check);
+                assert_relative_eq!(x.capacity(), y.capacity(), epsilon = 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn direct_securing_on_a_static_heel() {
+        // Heel 20° (starboard down): F_y = −196.2·sin 20° = −67.104 kN (toward starboard),
+        // N = 196.2·cos 20° = 184.368 kN, μ·N = 55.310 kN. The port-pulling lashing holds the
+        // starboard slide: CS = 66.667 kN × f_y 0.919239 = 61.283 kN ⇒ capacity 116.593 kN.
+        let cargo = crate_on_deck();
+        let devices = vec![side_lashing(&cargo, 1.0)];
+        let field = RigidBodyState {
+            roll: TiltAngle::from_degrees(20.0).unwrap(),
+            ..RigidBodyState::default()
+        }
+        .field(ShipPoint::origin(), Gravity::STANDARD);
+        let loads = CargoLoads::new(&cargo, &field);
+        let balances = direct_balances(&cargo, &devices, &loads, 1.5);
+        let starboard = find(&balances, Check::SlideStarboard);
+        assert_relative_eq!(
+            starboard.demand,
+            196.2 * 20f64.to_radians().sin(),
+            epsilon = 1e-9
+        );
+        assert_relative_eq!(
+            starboard.capacity(),
+            0.3 * 196.2 * 20f64.to_radians().cos() + 100.0 / 1.5 * 0.919_238_815_5,
+            epsilon = 1e-6
+        );
+        // Tip over the starboard edge: overturning 67.104·1 m, restoring N·1 m = 184.368 plus
+        // the lashing's CS·c = 66.667·2.828427 = 188.562 kN·m.
+        let tip = find(&balances, Check::TipStarboard);
+        assert_relative_eq!(
+            tip.capacity(),
+            196.2 * 20f64.to_radians().cos() + 100.0 / 1.5 * 2.0 * 2f64.sqrt(),
+            epsilon = 1e-6
+        );
+        assert!(find(&balances, Check::SlidePort).devices.is_empty());
+    }
+}
