@@ -447,7 +447,7 @@ mod tests {
     }
 
     /// L = 134 m, B = 20 m, 14.5 kn, GM = 1.5 m (B/GM = 13.3 ≥ 13): the TDC Code ship.
-    fn css_forces(cargo: &Cargo) -> CssAccelerations {
+    fn css_forces() -> CssAccelerations {
         let ship = CssShip::new(134.0, 20.0, 14.5, 1.5).unwrap();
         css_accelerations(
             &ship,
@@ -484,7 +484,7 @@ mod tests {
         // capacity 120.143 kN < 121.3 kN: it slides (utilisation 1.00963).
         let cargo = crate_on_deck();
         let devices = vec![side_lashing(&cargo, 1.0), side_lashing(&cargo, -1.0)];
-        let css = css_forces(&cargo);
+        let css = css_forces();
         assert_relative_eq!(css.external_forces.y, 121.3, epsilon = 1e-9);
         let balances = css_balances(
             &cargo,
@@ -532,7 +532,7 @@ mod tests {
         // capacity (58.86 + 68.092) = 126.952 kN; a short voyage multiplies it by 1.15 = 145.995.
         let cargo = crate_on_deck();
         let devices = vec![side_lashing(&cargo, -1.0)];
-        let css = css_forces(&cargo);
+        let css = css_forces();
         let long = css_balances(
             &cargo,
             &devices,
@@ -561,7 +561,7 @@ mod tests {
     #[test]
     fn both_geometry_forms_give_the_same_balances() {
         let cargo = crate_on_deck();
-        let css = css_forces(&cargo);
+        let css = css_forces();
         let by_points = vec![side_lashing(&cargo, 1.0), side_lashing(&cargo, -1.0)];
         let by_angles = vec![
             side_lashing_by_angles(&cargo, Transverse::Port),
