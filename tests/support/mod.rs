@@ -1,4 +1,7 @@
-//! Fixtures shared by the engine's property tests and the benchmarks.
+//! Fixtures shared by the property tests and the benchmarks.
+
+// Each test crate that includes this module uses only some of the fixtures.
+#![allow(dead_code)]
 
 use seafast::engine::ShipPoint;
 use seafast::engine::distribution::UniformBox;
