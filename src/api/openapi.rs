@@ -28,25 +28,59 @@ struct ApiDoc;
 /// The paper's worked case (Han et al. 2024): nine deck positions of a 300 t cargo item on a
 /// 21000 TEU ship, two motion cases and still water.
 pub const PAPER_EXAMPLE: &str = include_str!("../../openapi/examples/paper-21000teu.json");
+/// A CSS Annex 13 assessment of a lashed transformer, side by side with a direct heel case.
+pub const CSS_EXAMPLE: &str = include_str!("../../openapi/examples/css-annex13.json");
 /// A small `/v1/accelerations` request.
 pub const ACCELERATIONS_EXAMPLE: &str = include_str!("../../openapi/examples/accelerations.json");
+
+/// An example request: its name, a one-line summary and its JSON text.
+type NamedExample = (&'static str, &'static str, &'static str);
 
 /// The OpenAPI document as JSON.
 pub fn document() -> Value {
     let mut document = serde_json::to_value(ApiDoc::openapi()).unwrap_or(Value::Null);
-    for (path, example) in [
-        ("/v1/analyses", PAPER_EXAMPLE),
-        ("/v1/accelerations", ACCELERATIONS_EXAMPLE),
-    ] {
+    let examples: [(&str, &[NamedExample]); 2] = [
+        (
+            "/v1/analyses",
+            &[
+                (
+                    "paper",
+                    "Han et al. (2024): 21000 TEU ship, nine deck positions",
+                    PAPER_EXAMPLE,
+                ),
+                (
+                    "css_annex13",
+                    "CSS Annex 13 with lashings, and a direct heel case",
+                    CSS_EXAMPLE,
+                ),
+            ],
+        ),
+        (
+            "/v1/accelerations",
+            &[(
+                "points",
+                "Two deck points in a motion case and a heel",
+                ACCELERATIONS_EXAMPLE,
+            )],
+        ),
+    ];
+    for (path, named) in examples {
         let content = format!(
             "/paths/{}/post/requestBody/content/application~1json",
             path.replace('/', "~1")
         );
-        if let (Some(Value::Object(media)), Ok(example)) = (
-            document.pointer_mut(&content),
-            serde_json::from_str::<Value>(example),
-        ) {
-            media.insert("example".to_owned(), example);
+        let values: serde_json::Map<String, Value> = named
+            .iter()
+            .filter_map(|(name, summary, text)| {
+                let value = serde_json::from_str::<Value>(text).ok()?;
+                Some((
+                    (*name).to_owned(),
+                    serde_json::json!({"summary": summary, "value": value}),
+                ))
+            })
+            .collect();
+        if let Some(Value::Object(media)) = document.pointer_mut(&content) {
+            media.insert("examples".to_owned(), Value::Object(values));
         }
     }
     document

@@ -5,6 +5,7 @@ mod helpers;
 
 mod accelerations;
 mod analyses;
+mod css;
 mod errors;
 mod meta;
 mod openapi;

@@ -21,15 +21,20 @@ async fn served_document_is_openapi_3_1_with_the_paper_example() {
     let answer = helpers::get("/openapi.json").await;
     assert_eq!(answer.status, StatusCode::OK);
     assert!(answer.body["openapi"].as_str().unwrap().starts_with("3.1"));
-    let example = &answer.body["paths"]["/v1/analyses"]["post"]["requestBody"]["content"]["application/json"]
-        ["example"];
-    assert_eq!(example["ship"]["length_pp_m"], 386.0);
+    let examples = &answer.body["paths"]["/v1/analyses"]["post"]["requestBody"]["content"]["application/json"]
+        ["examples"];
+    assert_eq!(examples["paper"]["value"]["ship"]["length_pp_m"], 386.0);
+    assert_eq!(
+        examples["css_annex13"]["value"]["load_cases"][0]["type"],
+        "css_annex13"
+    );
 }
 
 #[tokio::test]
 async fn every_example_request_is_accepted() {
     for (path, name) in [
         ("/v1/analyses", "paper-21000teu.json"),
+        ("/v1/analyses", "css-annex13.json"),
         ("/v1/accelerations", "accelerations.json"),
     ] {
         let answer = helpers::post_json(path, &helpers::example(name)).await;

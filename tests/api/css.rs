@@ -1,0 +1,198 @@
+//! The CSS Annex 13 load case and securing checks through the API.
+
+use axum::http::StatusCode;
+use serde_json::{Value, json};
+
+use crate::helpers::{example, post_json};
+
+fn close(actual: &Value, expected: f64, tolerance: f64) {
+    let actual = actual
+        .as_f64()
+        .unwrap_or_else(|| panic!("not a number: {actual}"));
+    assert!(
+        (actual - expected).abs() <= tolerance,
+        "{actual} vs {expected}"
+    );
+}
+
+fn css_example() -> Value {
+    example("css-annex13.json")
+}
+
+#[tokio::test]
+async fn css_result_prints_the_codes_numbers_line_by_line() {
+    let answer = post_json("/v1/analyses", &css_example()).await;
+    assert_eq!(answer.status, StatusCode::OK, "{}", answer.body);
+    // One result per cargo per CSS case, then the instant: 3 results.
+    let results = answer.body["results"].as_array().unwrap();
+    assert_eq!(results.len(), 3);
+    let css = &results[0];
+    assert_eq!(css["label"], "css");
+    assert_eq!(css["extreme"], Value::Null);
+    assert!(
+        css.get("force_kn").is_none(),
+        "CSS results carry no direct loads"
+    );
+    let block = &css["css_annex13"];
+    // CoG x = 107.2 m from the aft perpendicular, L = 134 m: x/L = 0.8 (deck low: basic
+    // a_y 6.5, a_x 2.9, a_z 7.6). Table 3 at 134 m, 14.5 kn: 0.81 (TDC Code). B/GM = 20/1.5
+    // = 13.3 ≥ 13: 1.00. Hs 5.5 m: f_R = 1 − 7.5²/240 = 0.765625 → 0.77.
+    close(&block["position_fraction"], 0.8, 1e-12);
+    close(&block["basic_accelerations_m_s2"]["y"], 6.5, 1e-12);
+    close(&block["factors"]["length_speed"], 0.81, 1e-12);
+    close(&block["factors"]["b_over_gm"], 1.0, 1e-12);
+    close(&block["factors"]["weather"], 0.77, 1e-12);
+    // a_y = 6.5·0.81·1.00·0.77 = 4.054 m/s²; F_y = 20·4.054 + wind (L·H = 4·2) + sloshing
+    // (4·min(2, 2)) = 81.081 + 8 + 8 = 97.081 kN.
+    close(&block["accelerations_m_s2"]["y"], 4.054_05, 1e-5);
+    close(&block["external_forces_kn"]["y"], 97.081, 1e-3);
+    // Slide to port, held by the two starboard wires: MSL = 0.8·125 = 100 kN, CS = 66.667 kN,
+    // f = 0.3·sin 30° + cos 30° = 1.016025 ⇒ 2·67.735 = 135.470 kN, plus μ·m·g = 58.86 kN.
+    let slide = &block["checks"]["slide_port"];
+    close(&slide["breakdown"]["friction"], 58.86, 1e-9);
+    let devices = slide["breakdown"]["devices"].as_array().unwrap();
+    let ids: Vec<&str> = devices
+        .iter()
+        .map(|device| device["id"].as_str().unwrap())
+        .collect();
+    assert_eq!(ids, ["stbd-fwd", "stbd-aft"]);
+    close(&devices[0]["cs_kn"], 66.6667, 1e-4);
+    close(&devices[0]["efficiency"], 1.016_025, 1e-6);
+    close(
+        &slide["capacity"],
+        58.86 + 2.0 * 66.666_667 * 1.016_025,
+        1e-3,
+    );
+    assert_eq!(slide["unit"], "kN");
+    assert_eq!(block["checks"]["tip_port"]["unit"], "kN·m");
+}
+
+#[tokio::test]
+async fn direct_results_carry_a_securing_block_and_the_summary_compares_methods() {
+    let answer = post_json("/v1/analyses", &css_example()).await;
+    let heel = &answer.body["results"][2];
+    assert_eq!(heel["label"], "heel-25");
+    let securing = &heel["securing"];
+    close(&securing["safety_factor"], 1.5, 0.0);
+    // Heel 25° to starboard: F_y = −196.2·sin 25° = −82.918 kN, so slide_starboard's demand
+    // is +82.918 and slide_port's is −82.918.
+    close(
+        &securing["checks"]["slide_starboard"]["demand"],
+        82.918,
+        1e-3,
+    );
+    close(&securing["checks"]["slide_port"]["demand"], -82.918, 1e-3);
+    let summary = &answer.body["summary"][0]["securing"]["slide_port"];
+    assert!(summary["css"]["label"].is_string());
+    assert_eq!(summary["direct"]["label"], "heel-25");
+}
+
+#[tokio::test]
+async fn css_cases_need_their_particulars_with_pointers() {
+    let mut request = css_example();
+    let ship = request["ship"].as_object_mut().unwrap();
+    ship.remove("gm_m");
+    ship.remove("aft_perpendicular_x_m");
+    request["cargo"][0]
+        .as_object_mut()
+        .unwrap()
+        .remove("stowage_level");
+    let answer = post_json("/v1/analyses", &request).await;
+    assert_eq!(answer.status, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(answer.content_type, "application/problem+json");
+    let mut pointers = answer.pointers();
+    pointers.sort();
+    assert_eq!(
+        pointers,
+        [
+            "/cargo/0/stowage_level",
+            "/ship/aft_perpendicular_x_m",
+            "/ship/gm_m"
+        ]
+    );
+}
+
+/// A change to a valid request.
+type Edit = Box<dyn Fn(&mut Value)>;
+
+#[tokio::test]
+async fn out_of_table_particulars_and_bad_devices_are_422_at_their_fields() {
+    let cases: Vec<(&str, Edit, &str)> = vec![
+        // B/GM = 20/3 = 6.67 < 7, the lower limit of Table 4.
+        (
+            "B/GM below the table",
+            Box::new(|r| r["ship"]["gm_m"] = json!(3.0)),
+            "/ship/gm_m",
+        ),
+        (
+            "ship longer than 300 m",
+            Box::new(|r| r["ship"]["length_pp_m"] = json!(301.0)),
+            "/ship/length_pp_m",
+        ),
+        (
+            "ship shorter than 50 m",
+            Box::new(|r| r["ship"]["length_pp_m"] = json!(49.0)),
+            "/ship/length_pp_m",
+        ),
+        (
+            "zero-length device",
+            Box::new(|r| {
+                r["cargo"][0]["securing"]["devices"][0]["deck_point_m"] =
+                    r["cargo"][0]["securing"]["devices"][0]["cargo_point_m"].clone()
+            }),
+            "/cargo/0/securing/devices/0/deck_point_m",
+        ),
+        (
+            "deck point above the cargo point",
+            Box::new(|r| {
+                r["cargo"][0]["securing"]["devices"][1]["deck_point_m"]["z"] = json!(12.0)
+            }),
+            "/cargo/0/securing/devices/1/deck_point_m",
+        ),
+        (
+            "both msl and breaking strength",
+            Box::new(|r| r["cargo"][0]["securing"]["devices"][2]["msl_kn"] = json!(90.0)),
+            "/cargo/0/securing/devices/2/msl_kn",
+        ),
+        (
+            "horizontal angle of 95°",
+            Box::new(|r| {
+                r["cargo"][0]["securing"]["devices"][3]["angles"]["horizontal_deg"] = json!(95.0)
+            }),
+            "/cargo/0/securing/devices/3/angles/horizontal_deg",
+        ),
+        (
+            "duplicate device ids",
+            Box::new(|r| r["cargo"][0]["securing"]["devices"][1]["id"] = json!("port-fwd")),
+            "/cargo/0/securing/devices/1/id",
+        ),
+        (
+            "vertical factor above 1",
+            Box::new(|r| r["load_cases"][0]["vertical_factor"] = json!(1.2)),
+            "/load_cases/0/vertical_factor",
+        ),
+        (
+            "safety factor below 1",
+            Box::new(|r| r["options"]["safety_factor"] = json!(0.9)),
+            "/options/safety_factor",
+        ),
+        (
+            "unknown device kind",
+            Box::new(|r| r["cargo"][0]["securing"]["devices"][2]["kind"] = json!("rope")),
+            "/cargo/0/securing/devices/2/kind",
+        ),
+    ];
+    let mut failures = Vec::new();
+    for (name, edit, pointer) in cases {
+        let mut request = css_example();
+        edit(&mut request);
+        let answer = post_json("/v1/analyses", &request).await;
+        if answer.status != StatusCode::UNPROCESSABLE_ENTITY || answer.pointers() != [pointer] {
+            failures.push(format!(
+                "{name}: {} {:?}",
+                answer.status, answer.body["errors"]
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
