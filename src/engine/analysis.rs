@@ -10,6 +10,7 @@ use super::instant::RigidBodyState;
 use super::loads::{CargoLoads, MassPointLoad, mass_point_loads};
 use super::motion_case::{CombinationFactors, Extreme, MotionStatistics};
 use super::quantities::Gravity;
+use super::securing::Device;
 use super::trends::{Trend, TrendKind, Trends};
 
 /// A CSS Annex 13 assessment: the ship's particulars and the assessment's options.
@@ -228,38 +229,49 @@ pub struct CssResult {
 pub fn assess_css(cargo: &[Cargo], load_cases: &[LoadCase], gravity: Gravity) -> Vec<CssResult> {
     let mut results = Vec::new();
     for (cargo_index, item) in cargo.iter().enumerate() {
-        let Some(stowage) = item.stowage() else {
-            continue;
-        };
-        let moments = item.moments();
-        let devices = item
-            .securing()
-            .map_or(&[][..], |securing| &securing.devices);
         for (case_index, case) in load_cases.iter().enumerate() {
             let LoadCaseSource::CssAnnex13(css) = &case.source else {
                 continue;
             };
-            let position_fraction =
-                (moments.center_of_gravity.x - css.aft_perpendicular_x) / css.ship.length_pp();
-            let accelerations = css_accelerations(
-                &css.ship,
-                stowage.level,
-                position_fraction,
-                moments.mass,
-                &stowage.exposed_areas,
-                css.significant_wave_height,
-                css.rounding,
-            );
-            let balances = css_balances(item, devices, &accelerations, &css.options, gravity);
-            results.push(CssResult {
-                cargo: cargo_index,
-                load_case: case_index,
-                accelerations,
-                balances,
-            });
+            let devices = item
+                .securing()
+                .map_or(&[][..], |securing| &securing.devices);
+            if let Some((accelerations, balances)) = assess_one(item, devices, css, gravity) {
+                results.push(CssResult {
+                    cargo: cargo_index,
+                    load_case: case_index,
+                    accelerations,
+                    balances,
+                });
+            }
         }
     }
     results
+}
+
+/// The CSS Annex 13 assessment of one cargo item with `devices`; `None` when it has no
+/// stowage level.
+pub fn assess_one(
+    item: &Cargo,
+    devices: &[Device],
+    css: &CssCase,
+    gravity: Gravity,
+) -> Option<(CssAccelerations, Vec<Balance>)> {
+    let stowage = item.stowage()?;
+    let moments = item.moments();
+    let position_fraction =
+        (moments.center_of_gravity.x - css.aft_perpendicular_x) / css.ship.length_pp();
+    let accelerations = css_accelerations(
+        &css.ship,
+        stowage.level,
+        position_fraction,
+        moments.mass,
+        &stowage.exposed_areas,
+        css.significant_wave_height,
+        css.rounding,
+    );
+    let balances = css_balances(item, devices, &accelerations, &css.options, gravity);
+    Some((accelerations, balances))
 }
 
 /// The governing result of one securing check by each method.

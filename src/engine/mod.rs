@@ -17,6 +17,7 @@ pub mod distribution;
 pub mod field;
 pub mod footprint;
 pub mod instant;
+pub mod limits;
 pub mod loads;
 pub mod motion_case;
 pub mod quantities;

@@ -1,0 +1,293 @@
+//! Inverse questions of a CSS Annex 13 assessment: how rough a sea an arrangement passes, and
+//! how many more identical devices it needs.
+//!
+//! Every corrected acceleration of the Code scales with the weather factor
+//! `f_R = 1 − (Hs − 13)²/240`, which grows with the significant wave height Hs up to 13 m;
+//! the demands grow with it and the longitudinal capacity (μ·(m·g − f_z·F_z)) shrinks, so
+//! "every balance passes" holds for all Hs below a limit. The limit is found by bisection on
+//! the assessment itself, with the case's rounding, to [`WAVE_HEIGHT_TOLERANCE_M`].
+
+use super::analysis::{CssCase, assess_one};
+use super::balances::Check;
+use super::cargo::Cargo;
+use super::footprint::Footprint;
+use super::quantities::Gravity;
+use super::securing::{
+    Device, DeviceAngles, DeviceError, DeviceGeometry, Longitudinal, Transverse,
+};
+
+/// Accuracy of the wave-height limit, in m.
+pub const WAVE_HEIGHT_TOLERANCE_M: f64 = 1e-4;
+/// The wave height from which f_R = 1, in m.
+const FULL_WEATHER_M: f64 = 13.0;
+
+/// The largest significant wave height an arrangement passes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WaveHeightLimit {
+    /// It passes whatever the sea (f_R = 1).
+    Unlimited,
+    /// It passes up to this Hs, in m; beyond, `governing` fails first.
+    UpTo {
+        /// The limit, in m (within [`WAVE_HEIGHT_TOLERANCE_M`] below the exact one).
+        significant_wave_height: f64,
+        /// The check that fails just beyond it.
+        governing: Check,
+    },
+    /// It fails even in calm water (Hs → 0), at `governing`; or a check that does not depend
+    /// on the sea (the rule of thumb) fails.
+    Never {
+        /// A failing check.
+        governing: Check,
+    },
+}
+
+/// The first failing check of `cargo` with `devices` at wave height `height` (m), if any.
+fn failing(
+    cargo: &Cargo,
+    devices: &[Device],
+    case: &CssCase,
+    height: Option<f64>,
+    gravity: Gravity,
+) -> Option<Check> {
+    let case = CssCase {
+        significant_wave_height: height,
+        ..case.clone()
+    };
+    let (_, balances) = assess_one(cargo, devices, &case, gravity)?;
+    balances
+        .iter()
+        .find(|balance| balance.trend().occurs())
+        .map(|balance| balance.check)
+}
+
+/// The largest significant wave height for which every CSS balance of `cargo` with `devices`
+/// passes (`None` when the cargo has no stowage level).
+pub fn wave_height_limit(
+    cargo: &Cargo,
+    devices: &[Device],
+    case: &CssCase,
+    gravity: Gravity,
+) -> Option<WaveHeightLimit> {
+    cargo.stowage()?;
+    if failing(cargo, devices, case, None, gravity).is_none() {
+        return Some(WaveHeightLimit::Unlimited);
+    }
+    // A tiny Hs rather than 0: f_R is smallest there.
+    let calm = WAVE_HEIGHT_TOLERANCE_M;
+    if let Some(governing) = failing(cargo, devices, case, Some(calm), gravity) {
+        return Some(WaveHeightLimit::Never { governing });
+    }
+    let (mut passing, mut failing_at) = (calm, FULL_WEATHER_M);
+    while failing_at - passing > WAVE_HEIGHT_TOLERANCE_M {
+        let middle = (passing + failing_at) / 2.0;
+        if failing(cargo, devices, case, Some(middle), gravity).is_some() {
+            failing_at = middle;
+        } else {
+            passing = middle;
+        }
+    }
+    let governing = failing(cargo, devices, case, Some(failing_at), gravity)
+        .or_else(|| failing(cargo, devices, case, None, gravity))?;
+    Some(WaveHeightLimit::UpTo {
+        significant_wave_height: passing,
+        governing,
+    })
+}
+
+/// An identical device added to each side: its MSL (kN) and its angles. It is mirrored to
+/// both transverse sides and, when it pulls lengthwise, to both longitudinal ways, so one
+/// "per side" means 2 devices, or 4 (one at each corner) for a template with a lengthwise pull.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DeviceTemplate {
+    /// MSL, in kN.
+    pub msl: f64,
+    /// Its angles; `pulls_transverse` is replaced by each side's.
+    pub angles: DeviceAngles,
+}
+
+impl DeviceTemplate {
+    /// `count` devices per side, mirrored as described on the type.
+    fn mirrored(&self, count: u32, footprint: &Footprint) -> Result<Vec<Device>, DeviceError> {
+        let ways: &[Option<Longitudinal>] = match self.angles.pulls_longitudinal {
+            Some(_) => &[Some(Longitudinal::Forward), Some(Longitudinal::Aft)],
+            None => &[None],
+        };
+        let mut devices = Vec::new();
+        for _ in 0..count {
+            for side in [Transverse::Port, Transverse::Starboard] {
+                for way in ways {
+                    let angles = DeviceAngles {
+                        pulls_transverse: Some(side),
+                        pulls_longitudinal: *way,
+                        ..self.angles
+                    };
+                    devices.push(Device::new(
+                        self.msl,
+                        DeviceGeometry::Angles(angles),
+                        footprint,
+                    )?);
+                }
+            }
+        }
+        Ok(devices)
+    }
+}
+
+/// The smallest number of `template` devices per side, added to `devices`, for which every
+/// CSS balance passes at the case's wave height; `None` when `most` per side do not suffice
+/// (or the cargo has no stowage level).
+pub fn devices_per_side(
+    cargo: &Cargo,
+    devices: &[Device],
+    template: &DeviceTemplate,
+    case: &CssCase,
+    gravity: Gravity,
+    most: u32,
+) -> Result<Option<u32>, DeviceError> {
+    for count in 0..=most {
+        let mut all = devices.to_vec();
+        all.extend(template.mirrored(count, cargo.footprint())?);
+        if assess_one(cargo, &all, case, gravity).is_none() {
+            return Ok(None);
+        }
+        if failing(cargo, &all, case, case.significant_wave_height, gravity).is_none() {
+            return Ok(Some(count));
+        }
+    }
+    Ok(None)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::balances::{CssMethod, CssOptions};
+    use crate::engine::cargo::Stowage;
+    use crate::engine::css_accelerations::{CssShip, ExposedAreas, Rounding, StowageLevel};
+    use crate::engine::distribution::MassDistribution;
+    use crate::engine::distribution::tests::block;
+    use crate::engine::quantities::FrictionCoefficient;
+
+    /// The 20 t crate of the balances tests (4 × 2 × 2 m, deck low, x/L = 0.8, μ = 0.3) on the
+    /// TDC Code ship (134 m, 14.5 kn, B/GM 13.3).
+    fn crate_on_deck() -> Cargo {
+        Cargo::new(
+            MassDistribution::continuum(vec![block(20.0, [107.2, 0.0, 11.0], [4.0, 2.0, 2.0])])
+                .unwrap(),
+            None,
+            FrictionCoefficient::new(0.3).unwrap(),
+        )
+        .unwrap()
+        .with_stowage(Stowage {
+            level: StowageLevel::OnDeckLow,
+            exposed_areas: ExposedAreas::of_bounding_box(StowageLevel::OnDeckLow, 4.0, 2.0, 2.0),
+        })
+    }
+
+    fn case(rounding: Rounding, height: Option<f64>) -> CssCase {
+        CssCase {
+            ship: CssShip::new(134.0, 20.0, 14.5, 1.5).unwrap(),
+            aft_perpendicular_x: 0.0,
+            options: CssOptions {
+                method: CssMethod::BalanceOfForces,
+                vertical_factor: 1.0,
+                short_voyage: false,
+            },
+            significant_wave_height: height,
+            rounding,
+        }
+    }
+
+    fn side_lashings(cargo: &Cargo, per_side: u32) -> Vec<Device> {
+        let template = DeviceTemplate {
+            msl: 100.0,
+            angles: DeviceAngles {
+                vertical_deg: 45.0,
+                horizontal_deg: 0.0,
+                pulls_transverse: None,
+                pulls_longitudinal: None,
+                tipping_lever_m: Some(2.0 * 2f64.sqrt()),
+            },
+        };
+        template.mirrored(per_side, cargo.footprint()).unwrap()
+    }
+
+    #[test]
+    fn wave_height_limit_solves_the_longitudinal_balance() {
+        // Two 100 kN side lashings per side (α = 45°) satisfy the rule of thumb (200 ≥ 196.2 kN)
+        // and the transverse balances at f_R = 1; nothing holds lengthwise. With the exact
+        // factors k = 0.345·14.5/√134 + (58.62·134 − 1034.5)/134² = 0.8120:
+        // F_x = 20·2.9·k·f_R + 8 kN, capacity 0.3·(196.2 − 20·7.6·k·f_R) kN ⇒
+        // f_R ≤ (58.86 − 8)/(20·2.9·k + 0.3·20·7.6·k) = 0.604590 ⇒
+        // Hs = 13 − √(240·(1 − 0.604590)) = 3.258414 m.
+        let cargo = crate_on_deck();
+        let devices = side_lashings(&cargo, 2);
+        let limit = wave_height_limit(
+            &cargo,
+            &devices,
+            &case(Rounding::Exact, None),
+            Gravity::STANDARD,
+        )
+        .unwrap();
+        match limit {
+            WaveHeightLimit::UpTo {
+                significant_wave_height,
+                governing,
+            } => {
+                assert!(
+                    (significant_wave_height - 3.258_414).abs() < 2.0 * WAVE_HEIGHT_TOLERANCE_M,
+                    "{significant_wave_height}"
+                );
+                assert!(matches!(governing, Check::SlideForward | Check::SlideAft));
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn too_little_msl_per_side_never_passes() {
+        // One lashing per side: 100 kN of MSL < m·g = 196.2 kN, whatever the sea.
+        let cargo = crate_on_deck();
+        let limit = wave_height_limit(
+            &cargo,
+            &side_lashings(&cargo, 1),
+            &case(Rounding::Table, None),
+            Gravity::STANDARD,
+        );
+        assert_eq!(
+            limit,
+            Some(WaveHeightLimit::Never {
+                governing: Check::RuleOfThumbPort
+            })
+        );
+    }
+
+    #[test]
+    fn devices_per_side_counts_corner_lashings() {
+        // A 50 kN template at α = 30°, β = 45°, pulling lengthwise, mirrored to the 4 corners.
+        // CS·f = 50/1.5·(0.3·sin 30° + cos 30°) = 33.868 kN each (Table 6).
+        // n per side: transverse 58.86 + 2n·33.868 ≥ 121.3 ⇒ n ≥ 0.92;
+        // longitudinal 21.924 + 2n·33.868 ≥ 54.98 ⇒ n ≥ 0.49;
+        // rule of thumb 2n·50 ≥ 196.2 ⇒ n ≥ 1.96: two per side.
+        let cargo = crate_on_deck();
+        let template = DeviceTemplate {
+            msl: 50.0,
+            angles: DeviceAngles {
+                vertical_deg: 30.0,
+                horizontal_deg: 45.0,
+                pulls_transverse: None,
+                pulls_longitudinal: Some(Longitudinal::Forward),
+                tipping_lever_m: Some(1.5),
+            },
+        };
+        let count = devices_per_side(
+            &cargo,
+            &[],
+            &template,
+            &case(Rounding::Table, None),
+            Gravity::STANDARD,
+            50,
+        )
+        .unwrap();
+        assert_eq!(count, Some(2));
+    }
+}
