@@ -212,10 +212,12 @@ pub struct Errors(Vec<FieldError>);
 impl Errors {
     /// Records a problem with the field at `pointer`.
     pub fn push(&mut self, pointer: &Pointer, message: impl Into<String>) {
-        self.0.push(FieldError {
-            pointer: pointer.as_str().to_owned(),
-            message: message.into(),
-        });
+        self.push_raw(pointer.as_str().to_owned(), message.into());
+    }
+
+    /// Records a problem at a pointer already rendered as text.
+    pub fn push_raw(&mut self, pointer: String, message: String) {
+        self.0.push(FieldError { pointer, message });
     }
 
     /// The value of a validation, or `None` after recording its error at `pointer`.

@@ -9,6 +9,7 @@ pub mod accelerations;
 pub mod analyses;
 pub mod body;
 pub mod error;
+pub mod limits;
 pub mod meta;
 pub mod openapi;
 pub mod parse;
@@ -76,6 +77,7 @@ pub fn router(config: &ApiConfig) -> Router {
     let api = Router::new()
         .route("/v1/analyses", post(analyses::create))
         .route("/v1/accelerations", post(accelerations::create))
+        .route("/v1/limits", post(limits::create))
         .route("/healthz", get(meta::health))
         .route("/openapi.json", get(meta::openapi_document))
         .with_state(state)

@@ -5,7 +5,7 @@ use serde_json::Value;
 use utoipa::OpenApi;
 
 use super::error::{FieldError, Problem};
-use super::{accelerations, analyses, meta};
+use super::{accelerations, analyses, limits, meta};
 
 #[derive(OpenApi)]
 #[openapi(
@@ -16,7 +16,13 @@ use super::{accelerations, analyses, meta};
             Ship axes: x forward, y to port, z up; units in every field name.",
         license(name = "Proprietary")
     ),
-    paths(analyses::create, accelerations::create, meta::health, meta::openapi_document),
+    paths(
+        analyses::create,
+        accelerations::create,
+        limits::create,
+        meta::health,
+        meta::openapi_document
+    ),
     components(schemas(Problem, FieldError)),
     tags(
         (name = "analysis", description = "Calculations"),
@@ -30,6 +36,8 @@ struct ApiDoc;
 pub const PAPER_EXAMPLE: &str = include_str!("../../openapi/examples/paper-21000teu.json");
 /// A CSS Annex 13 assessment of a lashed transformer, side by side with a direct heel case.
 pub const CSS_EXAMPLE: &str = include_str!("../../openapi/examples/css-annex13.json");
+/// The inverse questions for a heavier transformer: wave-height limit and chains per side.
+pub const LIMITS_EXAMPLE: &str = include_str!("../../openapi/examples/limits.json");
 /// A small `/v1/accelerations` request.
 pub const ACCELERATIONS_EXAMPLE: &str = include_str!("../../openapi/examples/accelerations.json");
 
@@ -39,7 +47,7 @@ type NamedExample = (&'static str, &'static str, &'static str);
 /// The OpenAPI document as JSON.
 pub fn document() -> Value {
     let mut document = serde_json::to_value(ApiDoc::openapi()).unwrap_or(Value::Null);
-    let examples: [(&str, &[NamedExample]); 2] = [
+    let examples: [(&str, &[NamedExample]); 3] = [
         (
             "/v1/analyses",
             &[
@@ -54,6 +62,14 @@ pub fn document() -> Value {
                     CSS_EXAMPLE,
                 ),
             ],
+        ),
+        (
+            "/v1/limits",
+            &[(
+                "chains",
+                "How many chains per side a 60 t transformer needs",
+                LIMITS_EXAMPLE,
+            )],
         ),
         (
             "/v1/accelerations",

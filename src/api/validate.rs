@@ -12,6 +12,7 @@ use crate::engine::css_accelerations::{
 use crate::engine::distribution::{MassDistribution, MassPoint, UniformBox};
 use crate::engine::footprint::Footprint;
 use crate::engine::instant::RigidBodyState;
+use crate::engine::limits::DeviceTemplate;
 use crate::engine::motion_case::{
     CombinationFactors, LongitudinalFactors, MotionStatistics, TransverseFactors, VerticalFactors,
 };
@@ -26,10 +27,10 @@ use crate::engine::{ShipPoint, ShipVector};
 
 use super::error::{ApiError, Errors, Pointer};
 use super::wire::{
-    AccelerationRequest, AnalysisRequest, BoxInput, CargoInput, Coordinates, CssMethodInput,
-    DeviceInput, DeviceKindInput, ExposedAreasInput, FootprintInput, GeometryInput, LoadCaseInput,
-    LongitudinalWayInput, MotionStatisticsInput, RoundingInput, ShipInput, StowageLevelInput,
-    TransverseSideInput,
+    AccelerationRequest, AnalysisOptions, AnalysisRequest, BoxInput, CargoInput, Coordinates,
+    CssMethodInput, DeviceInput, DeviceKindInput, ExposedAreasInput, FootprintInput, GeometryInput,
+    LimitsRequest, LoadCaseInput, LongitudinalWayInput, MotionStatisticsInput, RoundingInput,
+    ShipInput, StowageLevelInput, TransverseSideInput,
 };
 
 /// Longest accepted id, in characters.
@@ -285,6 +286,118 @@ pub fn accelerations(
         })
     })();
     errors.finish(valid)
+}
+
+/// A validated `POST /v1/limits` request.
+#[derive(Debug)]
+pub struct LimitsQuestion {
+    /// The cargo items and the assessment as a one-case analysis.
+    pub analysis: Analysis,
+    /// The device to add, if any.
+    pub added_device: Option<DeviceTemplate>,
+    /// Most added devices per side to try.
+    pub max_devices_per_side: u32,
+}
+
+/// Most added devices per side a limits request may ask to try.
+const MAX_DEVICES_PER_SIDE: u32 = 500;
+
+/// Validates a limits request: the assessment is checked as the only load case of an analysis
+/// (its errors point at `/assessment`), the added device as a device given by angles.
+pub fn limits(request: &LimitsRequest, limits: &Limits) -> Result<LimitsQuestion, ApiError> {
+    let as_analysis = AnalysisRequest {
+        ship: request.ship.clone(),
+        cargo: request.cargo.clone(),
+        load_cases: vec![LoadCaseInput::CssAnnex13(request.assessment.clone())],
+        options: AnalysisOptions {
+            gravity_m_s2: request.options.gravity_m_s2,
+            ..AnalysisOptions::default()
+        },
+    };
+    let mut errors = Errors::default();
+    let root = Pointer::root();
+    let analysis = match analysis(&as_analysis, limits) {
+        Ok(valid) => Some(valid),
+        Err(ApiError::InvalidRequest(found)) => {
+            for error in found {
+                let pointer = match error.pointer.strip_prefix("/load_cases/0") {
+                    Some(rest) => format!("/assessment{rest}"),
+                    None => error.pointer,
+                };
+                errors.push_raw(pointer, error.message);
+            }
+            None
+        }
+        Err(other) => return Err(other),
+    };
+    let max_devices_per_side = request.options.max_devices_per_side;
+    if max_devices_per_side > MAX_DEVICES_PER_SIDE {
+        errors.push(
+            &root.key("options").key("max_devices_per_side"),
+            format!("must be at most {MAX_DEVICES_PER_SIDE}"),
+        );
+    }
+    let added_pointer = root.key("added_device");
+    if let Some(device) = &request.added_device
+        && device.angles.is_none()
+    {
+        errors.push(
+            &added_pointer.key("angles"),
+            "is required: an added device is given by its angles",
+        );
+    }
+    let added_device = match (&request.added_device, &analysis) {
+        (Some(device), Some(valid)) => {
+            within_evaluation_cap(
+                &mut errors,
+                (request.cargo.len(), "cargo items"),
+                max_devices_per_side as usize,
+                limits,
+            );
+            device_template(&mut errors, &added_pointer, device, valid)
+        }
+        _ => None,
+    };
+    let question = match (analysis, &request.added_device, added_device) {
+        (Some(analysis), None, _) => Some((analysis, None)),
+        (Some(analysis), Some(_), Some(template)) => Some((analysis, Some(template))),
+        _ => None,
+    };
+    errors.finish(question.map(|(analysis, added_device)| LimitsQuestion {
+        analysis,
+        added_device,
+        max_devices_per_side,
+    }))
+}
+
+fn device_template(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    device: &DeviceInput,
+    valid: &Analysis,
+) -> Option<DeviceTemplate> {
+    let Some(angles) = &device.angles else {
+        errors.push(
+            &pointer.key("angles"),
+            "is required: an added device is given by its angles",
+        );
+        return None;
+    };
+    let footprint = valid.cargo.first()?.footprint();
+    let checked = securing_device(errors, pointer, device, footprint)?;
+    Some(DeviceTemplate {
+        msl: checked.msl(),
+        angles: DeviceAngles {
+            vertical_deg: angles.vertical_deg,
+            horizontal_deg: angles.horizontal_deg,
+            pulls_transverse: None,
+            pulls_longitudinal: angles.pulls_toward.longitudinal.map(|way| match way {
+                LongitudinalWayInput::Forward => Longitudinal::Forward,
+                LongitudinalWayInput::Aft => Longitudinal::Aft,
+            }),
+            tipping_lever_m: angles.tipping_lever_m,
+        },
+    })
 }
 
 /// The ship, load cases and gravity, validated together (motion cases need the ship's

@@ -849,6 +849,23 @@ impl<T> Default for SecuringChecksOutput<T> {
     }
 }
 
+/// The JSON name of a securing check.
+pub fn check_name(check: crate::engine::balances::Check) -> &'static str {
+    use crate::engine::balances::Check;
+    match check {
+        Check::SlidePort => "slide_port",
+        Check::SlideStarboard => "slide_starboard",
+        Check::SlideForward => "slide_forward",
+        Check::SlideAft => "slide_aft",
+        Check::TipPort => "tip_port",
+        Check::TipStarboard => "tip_starboard",
+        Check::TipForward => "tip_forward",
+        Check::TipAft => "tip_aft",
+        Check::RuleOfThumbPort => "rule_of_thumb_port",
+        Check::RuleOfThumbStarboard => "rule_of_thumb_starboard",
+    }
+}
+
 impl<T> SecuringChecksOutput<T> {
     /// The slot of one check.
     pub fn slot(&mut self, check: crate::engine::balances::Check) -> &mut Option<T> {
@@ -997,6 +1014,71 @@ pub struct FieldPointOutput {
 pub struct AccelerationResponse {
     /// One per point × load case × extreme, point-major, in request order.
     pub results: Vec<FieldPointOutput>,
+}
+
+/// Options of `POST /v1/limits`.
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct LimitsOptions {
+    /// Gravity, in m/s² (default 9.81).
+    pub gravity_m_s2: f64,
+    /// Most added devices per side to try (default 50, at most 500).
+    pub max_devices_per_side: u32,
+}
+
+impl Default for LimitsOptions {
+    fn default() -> Self {
+        Self {
+            gravity_m_s2: 9.81,
+            max_devices_per_side: 50,
+        }
+    }
+}
+
+/// The body of `POST /v1/limits`: the inverse questions of a CSS Annex 13 assessment.
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct LimitsRequest {
+    /// The ship (with the particulars of a css_annex13 case).
+    pub ship: ShipInput,
+    /// The cargo items (at least one), each with its stowage level and present devices.
+    pub cargo: Vec<CargoInput>,
+    /// The assessment (a css_annex13 load case without `type`).
+    pub assessment: CssCaseInput,
+    /// A device to add in identical copies, given by `angles`: mirrored to both sides and,
+    /// when it pulls lengthwise, to both ways (its `pulls_toward.transverse` is ignored).
+    #[serde(default)]
+    pub added_device: Option<DeviceInput>,
+    /// Options.
+    #[serde(default)]
+    pub options: LimitsOptions,
+}
+
+/// The answers for one cargo item.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct CargoLimitsOutput {
+    /// The cargo item's id.
+    pub cargo_id: String,
+    /// The largest significant wave height for which every balance passes, in m (within
+    /// 1e-4 m); null when it passes in any sea or fails even in calm water.
+    pub max_significant_wave_height_m: Option<f64>,
+    /// Every balance passes with f_R = 1 (any sea).
+    pub passes_in_any_sea: bool,
+    /// Some balance fails even as Hs → 0 (or one that does not depend on the sea fails).
+    pub fails_in_calm_water: bool,
+    /// The check that fails first beyond the limit (or in calm water); null when it passes in any sea.
+    pub governing_check: Option<String>,
+    /// The smallest number of `added_device` per side that makes every balance pass at the
+    /// assessment's wave height; null without `added_device` or when `max_devices_per_side`
+    /// do not suffice.
+    pub devices_per_side: Option<u32>,
+}
+
+/// The response of `POST /v1/limits`.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct LimitsResponse {
+    /// One per cargo item, in request order.
+    pub results: Vec<CargoLimitsOutput>,
 }
 
 /// The response of `GET /healthz`.

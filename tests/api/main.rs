@@ -7,5 +7,6 @@ mod accelerations;
 mod analyses;
 mod css;
 mod errors;
+mod limits;
 mod meta;
 mod openapi;

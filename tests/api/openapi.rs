@@ -35,6 +35,7 @@ async fn every_example_request_is_accepted() {
     for (path, name) in [
         ("/v1/analyses", "paper-21000teu.json"),
         ("/v1/analyses", "css-annex13.json"),
+        ("/v1/limits", "limits.json"),
         ("/v1/accelerations", "accelerations.json"),
     ] {
         let answer = helpers::post_json(path, &helpers::example(name)).await;
