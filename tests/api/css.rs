@@ -91,8 +91,15 @@ async fn direct_results_carry_a_securing_block_and_the_summary_compares_methods(
 async fn css_cases_need_their_particulars_with_pointers() {
     let mut request = css_example();
     let ship = request["ship"].as_object_mut().unwrap();
-    ship.remove("gm_m");
-    ship.remove("aft_perpendicular_x_m");
+    for name in [
+        "gm_m",
+        "length_pp_m",
+        "speed_knots",
+        "aft_perpendicular_x_m",
+        "breadth_m",
+    ] {
+        ship.remove(name);
+    }
     request["cargo"][0]
         .as_object_mut()
         .unwrap()
@@ -107,7 +114,10 @@ async fn css_cases_need_their_particulars_with_pointers() {
         [
             "/cargo/0/stowage_level",
             "/ship/aft_perpendicular_x_m",
-            "/ship/gm_m"
+            "/ship/breadth_m",
+            "/ship/gm_m",
+            "/ship/length_pp_m",
+            "/ship/speed_knots"
         ]
     );
 }
