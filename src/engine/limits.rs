@@ -135,7 +135,8 @@ impl DeviceTemplate {
 
 /// The smallest number of `template` devices per side, added to `devices`, for which every
 /// CSS balance passes at the case's wave height; `None` when `most` per side do not suffice
-/// (or the cargo has no stowage level).
+/// (or the cargo has no stowage level). Adding a device never lowers a capacity and leaves
+/// the demands as they are, so passing is monotone in the count: a binary search finds it.
 pub fn devices_per_side(
     cargo: &Cargo,
     devices: &[Device],
@@ -144,17 +145,27 @@ pub fn devices_per_side(
     gravity: Gravity,
     most: u32,
 ) -> Result<Option<u32>, DeviceError> {
-    for count in 0..=most {
-        let mut all = devices.to_vec();
-        all.extend(template.mirrored(count, cargo.footprint())?);
-        if assess_one(cargo, &all, case, gravity).is_none() {
+    cargo.stowage().map_or(Ok(None), |_| {
+        let passes = |count: u32| -> Result<bool, DeviceError> {
+            let mut all = devices.to_vec();
+            all.extend(template.mirrored(count, cargo.footprint())?);
+            Ok(failing(cargo, &all, case, case.significant_wave_height, gravity).is_none())
+        };
+        if !passes(most)? {
             return Ok(None);
         }
-        if failing(cargo, &all, case, case.significant_wave_height, gravity).is_none() {
-            return Ok(Some(count));
+        // The answer lies in [lower, upper], and `upper` passes.
+        let (mut lower, mut upper) = (0, most);
+        while lower < upper {
+            let middle = lower + (upper - lower) / 2;
+            if passes(middle)? {
+                upper = middle;
+            } else {
+                lower = middle + 1;
+            }
         }
-    }
-    Ok(None)
+        Ok(Some(upper))
+    })
 }
 
 #[cfg(test)]
