@@ -215,6 +215,11 @@ impl Errors {
         self.push_raw(pointer.as_str().to_owned(), message.into());
     }
 
+    /// Whether a problem is already recorded at `pointer`.
+    pub fn has(&self, pointer: &Pointer) -> bool {
+        self.0.iter().any(|error| error.pointer == pointer.as_str())
+    }
+
     /// Records a problem at a pointer already rendered as text.
     pub fn push_raw(&mut self, pointer: String, message: String) {
         self.0.push(FieldError { pointer, message });

@@ -376,13 +376,8 @@ fn device_template(
     device: &DeviceInput,
     valid: &Analysis,
 ) -> Option<DeviceTemplate> {
-    let Some(angles) = &device.angles else {
-        errors.push(
-            &pointer.key("angles"),
-            "is required: an added device is given by its angles",
-        );
-        return None;
-    };
+    // Without angles the error is already recorded.
+    let angles = device.angles.as_ref()?;
     let footprint = valid.cargo.first()?.footprint();
     let checked = securing_device(errors, pointer, device, footprint)?;
     Some(DeviceTemplate {
@@ -454,8 +449,8 @@ fn css_particulars(
     let breadth = required("breadth_m", ship.breadth_m);
     let speed = required("speed_knots", ship.speed_knots);
     let gm = required("gm_m", ship.gm_m);
-    let aft = required("aft_perpendicular_x_m", ship.aft_perpendicular_x_m);
-    let aft = errors.check(&pointer.key("aft_perpendicular_x_m"), Coordinate::new(aft?));
+    let aft = required("aft_perpendicular_x_m", ship.aft_perpendicular_x_m)
+        .and_then(|aft| errors.check(&pointer.key("aft_perpendicular_x_m"), Coordinate::new(aft)));
     match CssShip::new(length?, breadth?, speed?, gm?) {
         Ok(css) => Some((css, aft?.get())),
         Err(problems) => {
@@ -466,7 +461,10 @@ fn css_particulars(
                     CssShipField::SpeedKnots => "speed_knots",
                     CssShipField::Gm => "gm_m",
                 };
-                errors.push(&pointer.key(name), problem.message());
+                // A value the ship's own checks rejected needs no second message.
+                if !errors.has(&pointer.key(name)) {
+                    errors.push(&pointer.key(name), problem.message());
+                }
             }
             None
         }
@@ -480,13 +478,31 @@ fn within_evaluation_cap(
     cases: usize,
     limits: &Limits,
 ) -> bool {
-    let evaluations = items as u64 * cases as u64;
+    within_cap(
+        errors,
+        &Pointer::root().key("load_cases"),
+        (items, noun),
+        (cases, "load cases"),
+        limits,
+    )
+}
+
+/// Whether `items` × `per_item` stays within the evaluation cap; records an error at
+/// `pointer` if not.
+fn within_cap(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    (items, noun): (usize, &str),
+    (per_item, per_item_noun): (usize, &str),
+    limits: &Limits,
+) -> bool {
+    let evaluations = items as u64 * per_item as u64;
     let within = evaluations <= limits.max_evaluations;
     if !within {
         errors.push(
-            &Pointer::root().key("load_cases"),
+            pointer,
             format!(
-                "{items} {noun} × {cases} load cases = {evaluations} evaluations; at most {} are allowed",
+                "{items} {noun} × {per_item} {per_item_noun} = {evaluations} evaluations; at most {} are allowed",
                 limits.max_evaluations
             ),
         );

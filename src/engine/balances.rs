@@ -71,7 +71,8 @@ pub struct Balance {
     pub demand: f64,
     /// The friction part of the capacity, in kN (sliding checks).
     pub friction: Option<f64>,
-    /// The weight part of the capacity, in kN·m (tipping checks) or kN (rule of thumb demand).
+    /// The weight part of the capacity: the restoring moment of the weight, in kN·m (tipping
+    /// checks).
     pub weight: Option<f64>,
     /// Each counted device's share.
     pub devices: Vec<DeviceContribution>,
@@ -229,7 +230,8 @@ pub fn css_balances(
         CssMethod::Alternative => device.efficiency_longitudinal(mu),
     };
     let transverse_friction = mu * weight;
-    let longitudinal_friction = mu * (weight - options.vertical_factor * forces.z);
+    // A vertical acceleration beyond g leaves no normal force, not a negative one.
+    let longitudinal_friction = mu * (weight - options.vertical_factor * forces.z).max(0.0);
     let height = cog.z - footprint.contact_z();
     let mut balances = vec![
         sliding(

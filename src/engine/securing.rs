@@ -292,7 +292,7 @@ impl Device {
     /// rejected: the tables cover pulling down). A vertical device (`α = 90°`) is accepted.
     ///
     /// Angles form: `0 ≤ vertical_deg ≤ 90` (a level lashing, α = 0, is common on a drawing;
-    /// at α = 90° the device only adds friction), `0 ≤ horizontal_deg ≤ 90`, and
+    /// at α = 90° its efficiency is μ in the directions it is said to pull), `0 ≤ horizontal_deg ≤ 90`, and
     /// `0 ≤ tipping_lever_m ≤ 1000` when given.
     pub fn new(
         msl_kn: f64,
@@ -358,7 +358,7 @@ impl Device {
                 DeviceField::DeckPoint,
                 InvalidQuantity::new(
                     "the deck point must be below the cargo point \
-                     (the tables cover pulling down, 0° < α < 90°)",
+                     (the tables cover devices pulling down, 0° < α ≤ 90°)",
                 ),
             ));
         }
@@ -851,7 +851,7 @@ mod tests {
             "the cargo point and the deck point coincide"
         );
         let below = "the deck point must be below the cargo point \
-                     (the tables cover pulling down, 0° < α < 90°)";
+                     (the tables cover devices pulling down, 0° < α ≤ 90°)";
         for deck in [[0.0, 6.0, 3.0], [0.0, 6.0, 4.0], [0.0, 2.0, 5.0]] {
             let error = reject(10.0, points([0.0, 2.0, 3.0], deck));
             assert_eq!(error.field, DeviceField::DeckPoint);

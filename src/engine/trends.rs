@@ -54,9 +54,10 @@ pub struct Trend {
 impl Trend {
     /// A trend of `demand` against `capacity`, without a direction.
     pub fn new(demand: f64, capacity: f64) -> Self {
+        // Adding +0.0 turns a −0.0 (a reversed zero) into +0.0, so reports show no "-0".
         Self {
-            demand,
-            capacity,
+            demand: demand + 0.0,
+            capacity: capacity + 0.0,
             direction: None,
         }
     }
