@@ -161,22 +161,115 @@ fn tipping(
     }
 }
 
-/// The device efficiency of one sliding direction: `None` when the device does not pull
-/// against a slide toward `side` / `way`.
-fn against_transverse(device: &Device, slide_toward: Transverse) -> bool {
-    matches!(
-        (device.pulls_transverse(), slide_toward),
-        (Some(Transverse::Starboard), Transverse::Port)
-            | (Some(Transverse::Port), Transverse::Starboard)
-    )
+/// A direction of sliding.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Slide {
+    Port,
+    Starboard,
+    Forward,
+    Aft,
 }
 
-fn against_longitudinal(device: &Device, slide_toward: Longitudinal) -> bool {
-    matches!(
-        (device.pulls_longitudinal(), slide_toward),
-        (Some(Longitudinal::Aft), Longitudinal::Forward)
-            | (Some(Longitudinal::Forward), Longitudinal::Aft)
-    )
+impl Slide {
+    const ALL: [(Slide, Check); 4] = [
+        (Slide::Port, Check::SlidePort),
+        (Slide::Starboard, Check::SlideStarboard),
+        (Slide::Forward, Check::SlideForward),
+        (Slide::Aft, Check::SlideAft),
+    ];
+
+    fn is_transverse(self) -> bool {
+        matches!(self, Slide::Port | Slide::Starboard)
+    }
+
+    /// +1 when `device` pulls against this slide, −1 when with it, 0 when it has no component
+    /// along this slide's axis.
+    fn opposition(self, device: &Device) -> f64 {
+        let against = match self {
+            Slide::Port => device
+                .pulls_transverse()
+                .map(|pull| pull == Transverse::Starboard),
+            Slide::Starboard => device
+                .pulls_transverse()
+                .map(|pull| pull == Transverse::Port),
+            Slide::Forward => device
+                .pulls_longitudinal()
+                .map(|pull| pull == Longitudinal::Aft),
+            Slide::Aft => device
+                .pulls_longitudinal()
+                .map(|pull| pull == Longitudinal::Forward),
+        };
+        match against {
+            Some(true) => 1.0,
+            Some(false) => -1.0,
+            None => 0.0,
+        }
+    }
+}
+
+/// How a device's efficiency against a slide is reckoned.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Efficiency {
+    /// Table 6, `f = μ·sin α + cos α`, for the devices that pull against the slide and mainly
+    /// along its axis (β ≤ 45° for a transverse slide, β > 45° for a longitudinal one), so
+    /// that each device counts in one direction and a slight skew changes nothing.
+    BalanceOfForces,
+    /// Resolved along the slide's axis (Table 7 and the direct method):
+    /// `f = μ·sin α ± cos α·(cos β | sin β)`, + pulling against, − pulling with, counted while
+    /// positive; continuous in the device's direction.
+    Resolved,
+}
+
+impl Efficiency {
+    /// The efficiency of `device` against `slide`, or `None` when it does not count.
+    fn of(self, device: &Device, slide: Slide, mu: f64) -> Option<f64> {
+        let beta = device.horizontal_angle();
+        match self {
+            Efficiency::BalanceOfForces => {
+                let along_axis = if slide.is_transverse() {
+                    beta <= std::f64::consts::FRAC_PI_4
+                } else {
+                    beta > std::f64::consts::FRAC_PI_4
+                };
+                (along_axis && slide.opposition(device) > 0.0)
+                    .then(|| device.efficiency_balance(mu))
+            }
+            Efficiency::Resolved => {
+                let alpha = device.vertical_angle();
+                let share = if slide.is_transverse() {
+                    beta.cos()
+                } else {
+                    beta.sin()
+                };
+                let efficiency = mu * alpha.sin() + slide.opposition(device) * alpha.cos() * share;
+                (efficiency > 0.0).then_some(efficiency)
+            }
+        }
+    }
+}
+
+/// The four sliding balances: demand per direction, friction per axis.
+fn slides(
+    demand: impl Fn(Slide) -> f64,
+    friction: impl Fn(Slide) -> f64,
+    devices: &[Device],
+    strength: impl Fn(&Device) -> f64 + Copy,
+    efficiency: Efficiency,
+    mu: f64,
+) -> Vec<Balance> {
+    Slide::ALL
+        .iter()
+        .map(|&(slide, check)| {
+            sliding(
+                check,
+                demand(slide),
+                friction(slide),
+                devices,
+                strength,
+                |device| efficiency.of(device, slide, mu),
+            )
+        })
+        .collect()
 }
 
 /// The method of a CSS Annex 13 assessment.
@@ -221,62 +314,35 @@ pub fn css_balances(
         CssMethod::Alternative => (1.35, if options.short_voyage { 1.15 } else { 1.0 }),
     };
     let strength = |device: &Device| device.msl() / divisor;
-    let transverse_efficiency = |device: &Device| match options.method {
-        CssMethod::BalanceOfForces => device.efficiency_balance(mu),
-        CssMethod::Alternative => device.efficiency_transverse(mu),
+    let efficiency = match options.method {
+        CssMethod::BalanceOfForces => Efficiency::BalanceOfForces,
+        CssMethod::Alternative => Efficiency::Resolved,
     };
-    let longitudinal_efficiency = |device: &Device| match options.method {
-        CssMethod::BalanceOfForces => device.efficiency_balance(mu),
-        CssMethod::Alternative => device.efficiency_longitudinal(mu),
-    };
-    let transverse_friction = mu * weight;
     // A vertical acceleration beyond g leaves no normal force, not a negative one.
     let longitudinal_friction = mu * (weight - options.vertical_factor * forces.z).max(0.0);
     let height = cog.z - footprint.contact_z();
-    let mut balances = vec![
-        sliding(
-            Check::SlidePort,
-            forces.y,
-            transverse_friction,
-            devices,
-            strength,
-            |device| {
-                against_transverse(device, Transverse::Port).then(|| transverse_efficiency(device))
-            },
-        ),
-        sliding(
-            Check::SlideStarboard,
-            forces.y,
-            transverse_friction,
-            devices,
-            strength,
-            |device| {
-                against_transverse(device, Transverse::Starboard)
-                    .then(|| transverse_efficiency(device))
-            },
-        ),
-        sliding(
-            Check::SlideForward,
-            forces.x,
-            longitudinal_friction,
-            devices,
-            strength,
-            |device| {
-                against_longitudinal(device, Longitudinal::Forward)
-                    .then(|| longitudinal_efficiency(device))
-            },
-        ),
-        sliding(
-            Check::SlideAft,
-            forces.x,
-            longitudinal_friction,
-            devices,
-            strength,
-            |device| {
-                against_longitudinal(device, Longitudinal::Aft)
-                    .then(|| longitudinal_efficiency(device))
-            },
-        ),
+    // The Code's forces are magnitudes: both ways along an axis have the same demand.
+    let mut balances = slides(
+        |slide| {
+            if slide.is_transverse() {
+                forces.y
+            } else {
+                forces.x
+            }
+        },
+        |slide| {
+            if slide.is_transverse() {
+                mu * weight
+            } else {
+                longitudinal_friction
+            }
+        },
+        devices,
+        strength,
+        efficiency,
+        mu,
+    );
+    balances.extend([
         tipping(
             Check::TipPort,
             forces.y * height,
@@ -295,17 +361,16 @@ pub fn css_balances(
             TippingEdge::Starboard,
             0.9,
         ),
-    ];
+    ]);
     for balance in &mut balances {
         balance.capacity_factor = capacity_factor;
     }
-    for (check, slide_toward) in [
-        (Check::RuleOfThumbPort, Transverse::Port),
-        (Check::RuleOfThumbStarboard, Transverse::Starboard),
+    for (check, slide) in [
+        (Check::RuleOfThumbPort, Slide::Port),
+        (Check::RuleOfThumbStarboard, Slide::Starboard),
     ] {
         let counted = |device: &Device| {
-            (against_transverse(device, slide_toward)
-                && device.vertical_angle() <= RULE_OF_THUMB_STEEPEST)
+            (slide.opposition(device) > 0.0 && device.vertical_angle() <= RULE_OF_THUMB_STEEPEST)
                 .then_some(1.0)
         };
         let mut balance = sliding(check, weight, 0.0, devices, Device::msl, counted);
@@ -325,70 +390,43 @@ pub fn direct_balances(
     let mu = cargo.friction().get();
     let strength = |device: &Device| device.msl() / safety_factor;
     let force = loads.force;
-    let friction = loads.friction_capacity;
-    let transverse = |slide_toward| {
-        move |device: &Device| {
-            against_transverse(device, slide_toward).then(|| device.efficiency_transverse(mu))
-        }
-    };
-    let longitudinal = |slide_toward| {
-        move |device: &Device| {
-            against_longitudinal(device, slide_toward).then(|| device.efficiency_longitudinal(mu))
-        }
-    };
-    let edge = |check, moments: super::loads::EdgeMoments, edge| {
-        tipping(
-            check,
-            moments.overturning,
-            moments.restoring,
-            devices,
-            strength,
-            edge,
-            1.0,
-        )
-    };
-    vec![
-        sliding(
-            Check::SlidePort,
-            force.y,
-            friction,
-            devices,
-            strength,
-            transverse(Transverse::Port),
-        ),
-        sliding(
-            Check::SlideStarboard,
-            -force.y,
-            friction,
-            devices,
-            strength,
-            transverse(Transverse::Starboard),
-        ),
-        sliding(
-            Check::SlideForward,
-            force.x,
-            friction,
-            devices,
-            strength,
-            longitudinal(Longitudinal::Forward),
-        ),
-        sliding(
-            Check::SlideAft,
-            -force.x,
-            friction,
-            devices,
-            strength,
-            longitudinal(Longitudinal::Aft),
-        ),
-        edge(Check::TipPort, loads.tip_port, TippingEdge::Port),
-        edge(
-            Check::TipStarboard,
-            loads.tip_starboard,
-            TippingEdge::Starboard,
-        ),
-        edge(Check::TipForward, loads.tip_forward, TippingEdge::Forward),
-        edge(Check::TipAft, loads.tip_aft, TippingEdge::Aft),
-    ]
+    let mut balances = slides(
+        |slide| match slide {
+            Slide::Port => force.y,
+            Slide::Starboard => -force.y,
+            Slide::Forward => force.x,
+            Slide::Aft => -force.x,
+        },
+        |_| loads.friction_capacity,
+        devices,
+        strength,
+        Efficiency::Resolved,
+        mu,
+    );
+    balances.extend(
+        [
+            (Check::TipPort, loads.tip_port, TippingEdge::Port),
+            (
+                Check::TipStarboard,
+                loads.tip_starboard,
+                TippingEdge::Starboard,
+            ),
+            (Check::TipForward, loads.tip_forward, TippingEdge::Forward),
+            (Check::TipAft, loads.tip_aft, TippingEdge::Aft),
+        ]
+        .map(|(check, moments, edge)| {
+            tipping(
+                check,
+                moments.overturning,
+                moments.restoring,
+                devices,
+                strength,
+                edge,
+                1.0,
+            )
+        }),
+    );
+    balances
 }
 
 #[cfg(test)]

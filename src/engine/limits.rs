@@ -274,11 +274,13 @@ mod tests {
 
     #[test]
     fn devices_per_side_counts_corner_lashings() {
-        // A 50 kN template at α = 30°, β = 45°, pulling lengthwise, mirrored to the 4 corners.
-        // CS·f = 50/1.5·(0.3·sin 30° + cos 30°) = 33.868 kN each (Table 6).
-        // n per side: transverse 58.86 + 2n·33.868 ≥ 121.3 ⇒ n ≥ 0.92;
-        // longitudinal 21.924 + 2n·33.868 ≥ 54.98 ⇒ n ≥ 0.49;
-        // rule of thumb 2n·50 ≥ 196.2 ⇒ n ≥ 1.96: two per side.
+        // A 50 kN template at α = 30°, β = 45°, pulling lengthwise, mirrored to the 4 corners,
+        // by the alternative method: CS = 50/1.35 = 37.037 kN; against a slide
+        // f = 0.3·sin 30° + cos 30°·cos 45° = 0.762372 (the same lengthwise, sin 45° = cos 45°);
+        // pulling with it, 0.15 − 0.612372 < 0: not counted. Per side count n, 2n devices hold
+        // each slide: 2n·37.037·0.762372 = 56.472·n kN.
+        // transverse 58.86 + 56.472·n ≥ 121.3 ⇒ n ≥ 1.11; longitudinal 21.924 + 56.472·n ≥
+        // 54.98 ⇒ n ≥ 0.59; rule of thumb 2n·50 ≥ 196.2 ⇒ n ≥ 1.96: two per side.
         let cargo = crate_on_deck();
         let template = DeviceTemplate {
             msl: 50.0,
@@ -290,15 +292,15 @@ mod tests {
                 tipping_lever_m: Some(1.5),
             },
         };
-        let count = devices_per_side(
-            &cargo,
-            &[],
-            &template,
-            &case(Rounding::Table, None),
-            Gravity::STANDARD,
-            50,
-        )
-        .unwrap();
+        let alternative = CssCase {
+            options: CssOptions {
+                method: CssMethod::Alternative,
+                ..case(Rounding::Table, None).options
+            },
+            ..case(Rounding::Table, None)
+        };
+        let count =
+            devices_per_side(&cargo, &[], &template, &alternative, Gravity::STANDARD, 50).unwrap();
         assert_eq!(count, Some(2));
     }
 }

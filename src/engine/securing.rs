@@ -408,12 +408,13 @@ impl Device {
             .map(|lever| non_negative(lever, MAX_DIMENSION_M))
             .transpose()
             .map_err(|p| DeviceError::new(DeviceField::TippingLever, p))?;
-        // A pull toward one side holds the cargo against tipping over the opposite edge.
+        // A pull toward one side holds the cargo against tipping over the opposite edge. The
+        // drawing's lever is about a side edge (the Code checks transverse tipping only), so it
+        // is not reused for the forward and aft edges.
         let resists = |edge: TippingEdge| match edge {
             TippingEdge::Port => angles.pulls_transverse == Some(Transverse::Starboard),
             TippingEdge::Starboard => angles.pulls_transverse == Some(Transverse::Port),
-            TippingEdge::Forward => angles.pulls_longitudinal == Some(Longitudinal::Aft),
-            TippingEdge::Aft => angles.pulls_longitudinal == Some(Longitudinal::Forward),
+            TippingEdge::Forward | TippingEdge::Aft => false,
         };
         let levers = TippingEdge::ALL.map(|edge| lever.filter(|_| resists(edge)));
         Ok(Self {
@@ -769,24 +770,21 @@ mod tests {
             );
             assert_eq!(device.tipping_lever(TippingEdge::Starboard), None);
             assert_eq!(device.tipping_lever(TippingEdge::Forward), None);
-            assert!(device.tipping_lever(TippingEdge::Aft).is_some());
         }
-        // The angles form has one lever for every edge it resists; the points form its own.
+        // The points form also knows its lever about the aft edge; the drawing's lever is about
+        // the side edge only, so the angles form does not count against the end edges.
         assert_relative_eq!(
             by_points.tipping_lever(TippingEdge::Aft).unwrap(),
             21.0 / 50.0_f64.sqrt(),
             epsilon = 1e-12
         );
-        assert_relative_eq!(
-            by_angles.tipping_lever(TippingEdge::Aft).unwrap(),
-            port_lever,
-            epsilon = 1e-12
-        );
+        assert_eq!(by_angles.tipping_lever(TippingEdge::Aft), None);
     }
 
     #[test]
     fn angles_form_resists_the_edges_opposite_its_pulls() {
-        // Pulling toward port and aft resists tipping over the starboard and forward edges.
+        // Pulling toward port (and aft) resists tipping over the starboard edge; the drawing's
+        // lever is about that side edge, not the forward one.
         let device = Device::new(
             10.0,
             angles(
@@ -800,7 +798,7 @@ mod tests {
         )
         .unwrap();
         let levers = TippingEdge::ALL.map(|edge| device.tipping_lever(edge));
-        assert_eq!(levers, [None, Some(2.5), Some(2.5), None]);
+        assert_eq!(levers, [None, Some(2.5), None, None]);
         // Without a lever the device does not count against any tip.
         let unlevered = angled(20.0, 60.0);
         assert!(
