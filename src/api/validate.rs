@@ -33,6 +33,9 @@ use super::wire::{
     ShipInput, StowageLevelInput, TransverseSideInput,
 };
 
+/// Most securing devices of one cargo item.
+const MAX_DEVICES_PER_CARGO: usize = 200;
+
 /// Longest accepted id, in characters.
 const MAX_ID_CHARS: usize = 256;
 
@@ -40,6 +43,10 @@ const MAX_ID_CHARS: usize = 256;
 /// part that the lift-off plane crosses costs about as much as summing this many points
 /// (measured: 19 µs against 7.8 ns per point, `cargo bench --bench engine -- lift-off`).
 pub const CONTINUUM_PART_WORK: u64 = 2_500;
+
+/// How many mass points one securing device counts for in each result: its share of the
+/// checks and of their breakdowns in the response.
+pub const DEVICE_WORK: u64 = 100;
 
 /// Caps on the work one request may ask for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -187,6 +194,23 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
             );
         }
     }
+    let css_cases = request
+        .load_cases
+        .iter()
+        .filter(|case| matches!(case, LoadCaseInput::CssAnnex13(_)))
+        .count() as u64;
+    // Each device is weighed, and reported, in every check of every result.
+    let device_work = request
+        .cargo
+        .iter()
+        .map(|item| {
+            item.securing
+                .as_ref()
+                .map_or(0, |securing| securing.devices.len() as u64)
+        })
+        .fold(0, u64::saturating_add)
+        .saturating_mul(fields.saturating_add(css_cases))
+        .saturating_mul(DEVICE_WORK);
     let work = request
         .cargo
         .iter()
@@ -195,14 +219,15 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
             points => points,
         })
         .fold(0, u64::saturating_add)
-        .saturating_mul(fields);
+        .saturating_mul(fields)
+        .saturating_add(device_work);
     // One complaint about size is enough: the work follows from the mass points.
     if within_caps && work > limits.max_work_units {
         within_caps = false;
         errors.push(
             &cargo_pointer,
             format!(
-                "needs up to {work} work units (mass points, or {CONTINUUM_PART_WORK} per continuum box, × load-case extremes); at most {} are allowed",
+                "needs up to {work} work units ((mass points, or {CONTINUUM_PART_WORK} per continuum box) × load-case extremes, plus {DEVICE_WORK} per device per result); at most {} are allowed",
                 limits.max_work_units
             ),
         );
@@ -764,6 +789,12 @@ fn load_case(
                 &pointer.key("vertical_factor"),
                 quantities::non_negative(css.vertical_factor, 1.0),
             );
+            if css.short_voyage && css.method == CssMethodInput::BalanceOfForces {
+                errors.push(
+                    &pointer.key("short_voyage"),
+                    "applies to the alternative method only (Appendix 4's factor 1.15)",
+                );
+            }
             let significant_wave_height = css
                 .significant_wave_height_m
                 .map(|height| {
@@ -988,6 +1019,25 @@ fn cargo_item(
         .exposed_areas_m2
         .as_ref()
         .map(|areas| exposed_areas(errors, &pointer.key("exposed_areas_m2"), areas));
+    // Points have no extent to expose: the bounding box would silently give no wind.
+    if matches!(item.geometry, GeometryInput::Points(_))
+        && stowage.is_some_and(StowageLevel::is_on_deck)
+        && item.exposed_areas_m2.is_none()
+    {
+        errors.push(
+            &pointer.key("exposed_areas_m2"),
+            "is required for a points geometry on deck (wind and sloshing act on its areas)",
+        );
+    }
+    if let Some(securing) = &item.securing
+        && securing.devices.len() > MAX_DEVICES_PER_CARGO
+    {
+        errors.push(
+            &pointer.key("securing").key("devices"),
+            format!("must hold at most {MAX_DEVICES_PER_CARGO} devices"),
+        );
+        return None;
+    }
     let cargo = cargo?;
     let cargo = match stowage {
         Some(level) => {

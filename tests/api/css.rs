@@ -187,6 +187,37 @@ async fn out_of_table_particulars_and_bad_devices_are_422_at_their_fields() {
             "/options/safety_factor",
         ),
         (
+            "short voyage with the balance of forces",
+            Box::new(|r| r["load_cases"][0]["short_voyage"] = json!(true)),
+            "/load_cases/0/short_voyage",
+        ),
+        (
+            // 201 devices: one more than the cap per cargo item.
+            "too many devices",
+            Box::new(|r| {
+                let device = r["cargo"][0]["securing"]["devices"][0].clone();
+                r["cargo"][0]["securing"]["devices"] = (0..201)
+                    .map(|index| {
+                        let mut copy = device.clone();
+                        copy["id"] = json!(format!("d{index}"));
+                        copy
+                    })
+                    .collect();
+            }),
+            "/cargo/0/securing/devices",
+        ),
+        (
+            // A points geometry has no extent: on deck its wind areas must be given.
+            "points on deck without exposed areas",
+            Box::new(|r| {
+                r["cargo"][0]["geometry"] = json!({"type": "points", "points": [
+                    {"mass_t": 20.0, "position_m": {"x": 107.2, "y": 0.0, "z": 11.0}}]});
+                r["cargo"][0]["footprint"] = json!({"center_m": {"x": 107.2, "y": 0.0, "z": 10.0},
+                                                     "length_m": 4.0, "breadth_m": 2.0});
+            }),
+            "/cargo/0/exposed_areas_m2",
+        ),
+        (
             "unknown device kind",
             Box::new(|r| r["cargo"][0]["securing"]["devices"][2]["kind"] = json!("rope")),
             "/cargo/0/securing/devices/2/kind",
