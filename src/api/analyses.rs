@@ -73,11 +73,14 @@ fn respond(
         .iter()
         .enumerate()
         .map(|(cargo, cargo_id)| {
-            let direct = outcome
-                .summary
-                .iter()
-                .find(|summary| summary.cargo == cargo);
-            let checks = analysis::securing_summary(cargo, &outcome.results, &css);
+            // Every list is cargo-major: each item's part is found by bisection, so the
+            // summary stays linear in the number of cargo items.
+            let direct =
+                analysis::of_cargo(&outcome.summary, cargo, |summary| summary.cargo).first();
+            let checks = analysis::securing_summary(
+                analysis::of_cargo(&outcome.results, cargo, |result| result.cargo),
+                analysis::of_cargo(&css, cargo, |result| result.cargo),
+            );
             CargoSummaryOutput {
                 cargo_id: cargo_id.clone(),
                 any_occurs: direct.is_some_and(|summary| summary.any_occurs)
@@ -106,11 +109,8 @@ fn respond(
                             occurs: trend.occurs(),
                         };
                         *table.slot(check.check) = Some(CheckComparisonOutput {
-                            css: check.css.map(|(index, trend)| {
-                                governing(
-                                    motions.load_cases[css[index].load_case].id.clone(),
-                                    &trend,
-                                )
+                            css: check.css.map(|(load_case, trend)| {
+                                governing(motions.load_cases[load_case].id.clone(), &trend)
                             }),
                             direct: check.direct.map(|(field, trend)| {
                                 governing(fields[field].label.clone(), &trend)

@@ -279,9 +279,9 @@ pub fn assess_one(
 pub struct CheckSummary {
     /// The check.
     pub check: Check,
-    /// Index of the governing CSS result and its trend, if any CSS case checks it.
+    /// The load case of the governing CSS result and its trend, if a CSS case checks it.
     pub css: Option<(usize, Trend)>,
-    /// Index of the governing direct field and its trend, if any direct result checks it.
+    /// The field of the governing direct result and its trend, if a direct result checks it.
     pub direct: Option<(usize, Trend)>,
 }
 
@@ -304,33 +304,29 @@ fn governing_balances<'a>(
     governing
 }
 
+/// The part of a cargo-major list that belongs to one cargo item.
+pub fn of_cargo<T>(items: &[T], cargo: usize, cargo_of: impl Fn(&T) -> usize) -> &[T] {
+    let start = items.partition_point(|item| cargo_of(item) < cargo);
+    let end = items.partition_point(|item| cargo_of(item) <= cargo);
+    &items[start..end]
+}
+
 /// The securing checks of one cargo item by the CSS method and by the direct method, side by
-/// side; empty when neither applies.
-pub fn securing_summary(
-    cargo: usize,
-    direct: &[CargoResult],
-    css: &[CssResult],
-) -> Vec<CheckSummary> {
-    let by_css = governing_balances(
-        css.iter()
-            .enumerate()
-            .filter(|(_, result)| result.cargo == cargo)
-            .flat_map(|(index, result)| {
-                result.balances.iter().map(move |balance| (index, balance))
-            }),
-    );
-    let by_direct = governing_balances(
-        direct
+/// side, from that item's direct and CSS results; empty when neither applies.
+pub fn securing_summary(direct: &[CargoResult], css: &[CssResult]) -> Vec<CheckSummary> {
+    let by_css = governing_balances(css.iter().flat_map(|result| {
+        result
+            .balances
             .iter()
-            .filter(|result| result.cargo == cargo)
-            .flat_map(|result| {
-                result
-                    .securing
-                    .iter()
-                    .flatten()
-                    .map(move |balance| (result.field, balance))
-            }),
-    );
+            .map(move |balance| (result.load_case, balance))
+    }));
+    let by_direct = governing_balances(direct.iter().flat_map(|result| {
+        result
+            .securing
+            .iter()
+            .flatten()
+            .map(move |balance| (result.field, balance))
+    }));
     let mut checks: Vec<Check> = by_css
         .iter()
         .chain(&by_direct)

@@ -82,8 +82,13 @@ async fn direct_results_carry_a_securing_block_and_the_summary_compares_methods(
         1e-3,
     );
     close(&securing["checks"]["slide_port"]["demand"], -82.918, 1e-3);
+    // The CSS side governs by the alternative case (no wave reduction, f_R = 1):
+    // F_y = 20·6.5·0.81 + 16 = 121.3 kN against 58.86 + 2·(100/1.35)·(0.3·sin 30° +
+    // cos 30°·cos 26.57°) = 58.86 + 2·74.074·0.924597 = 195.835 kN: 0.6194. The balance of
+    // forces case gives 97.081 / (58.86 + 2·66.667·1.016025) = 0.4996.
     let summary = &answer.body["summary"][0]["securing"]["slide_port"];
-    assert!(summary["css"]["label"].is_string());
+    assert_eq!(summary["css"]["label"], "css-alternative");
+    close(&summary["css"]["utilization"], 0.6194, 1e-4);
     assert_eq!(summary["direct"]["label"], "heel-25");
 }
 
