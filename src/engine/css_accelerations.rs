@@ -798,4 +798,34 @@ mod tests {
             epsilon = 1e-5
         );
     }
+
+    #[test]
+    fn annex_13_appendix_1_example_1_forces() {
+        // The Code's own worked example (Annex 13, Appendix 1, example 1, as reproduced in a
+        // public copy; to be confirmed against the Code): 62 t, 6 × 4 × 4 m, deck low at 0.7L,
+        // L = 120 m, B = 20 m, GM = 1.4 m (B/GM 14.3 ≥ 13), 15 kn: the Code prints
+        // F_x = 184, F_y = 384, F_z = 342 kN. By hand: Table 3 at (120 m, 15 kn) = 0.89;
+        // F_x = 62·2.9·0.89 + wind 4·4 + sloshing 4·2 = 160.022 + 24 = 184.022;
+        // F_y = 62·6.3·0.89·1.00 + 6·4 + 6·2 = 347.63 + 36 = 383.63; F_z = 62·6.2·0.89 = 342.12.
+        let level = StowageLevel::OnDeckLow;
+        let css = css_accelerations(
+            &ship(120.0, 20.0, 15.0, 1.4),
+            level,
+            0.7,
+            62.0,
+            &ExposedAreas::of_bounding_box(level, 6.0, 4.0, 4.0),
+            None,
+            Rounding::Table,
+        );
+        assert_relative_eq!(
+            css.external_forces,
+            ShipVector::new(184.022, 383.634, 342.116),
+            epsilon = 1e-3
+        );
+        // Printed to the kN: (184, 384, 342).
+        assert_eq!(
+            css.external_forces.map(f64::round),
+            ShipVector::new(184.0, 384.0, 342.0)
+        );
+    }
 }
