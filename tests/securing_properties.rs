@@ -5,18 +5,21 @@ mod support;
 
 use proptest::prelude::*;
 use seafast::engine::ShipPoint;
+use seafast::engine::analysis::CssCase;
 use seafast::engine::balances::{
     Balance, Check, CssMethod, CssOptions, css_balances, direct_balances,
 };
 use seafast::engine::cargo::Cargo;
+use seafast::engine::cargo::Stowage;
 use seafast::engine::css_accelerations::{
     CssShip, ExposedAreas, Rounding, StowageLevel, css_accelerations,
 };
 use seafast::engine::distribution::MassDistribution;
 use seafast::engine::instant::RigidBodyState;
+use seafast::engine::limits::{WAVE_HEIGHT_TOLERANCE_M, WaveHeightLimit, wave_height_limit};
 use seafast::engine::loads::CargoLoads;
 use seafast::engine::quantities::{FrictionCoefficient, Gravity, TiltAngle};
-use seafast::engine::securing::{Device, DeviceGeometry};
+use seafast::engine::securing::{Device, DeviceAngles, DeviceGeometry, Longitudinal, Transverse};
 use support::block;
 
 /// A 30 t box of 6 × 3 × 2.5 m centred on the centre line, on deck at z_b = 0.
@@ -88,29 +91,95 @@ fn arb_device() -> impl Strategy<Value = (f64, [f64; 3], [f64; 3])> {
         .prop_map(|(msl, (x, y, z), (dx, dy, dz))| (msl, [x, y, z], [dx, dy, dz]))
 }
 
+/// A device as a surveyor reads it off a drawing.
+fn arb_device_by_angles() -> impl Strategy<Value = DeviceAngles> {
+    (
+        0.0..=90.0f64,
+        0.0..=90.0f64,
+        prop::option::of(prop::bool::ANY),
+        prop::option::of(prop::bool::ANY),
+        prop::option::of(0.0..3.0f64),
+    )
+        .prop_map(
+            |(vertical_deg, horizontal_deg, transverse, longitudinal, lever)| DeviceAngles {
+                vertical_deg,
+                horizontal_deg,
+                pulls_transverse: transverse.map(|port| {
+                    if port {
+                        Transverse::Port
+                    } else {
+                        Transverse::Starboard
+                    }
+                }),
+                pulls_longitudinal: longitudinal.map(|forward| {
+                    if forward {
+                        Longitudinal::Forward
+                    } else {
+                        Longitudinal::Aft
+                    }
+                }),
+                tipping_lever_m: lever,
+            },
+        )
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
     #[test]
-    fn adding_a_device_never_lowers_a_capacity(
+    fn adding_a_device_never_lowers_a_capacity_nor_raises_a_utilization(
         mu in 0.0..1.0f64,
         heel in -30.0..30.0f64,
         existing in prop::collection::vec(arb_device(), 0..4),
-        added in arb_device(),
+        added_by_points in prop::option::of(arb_device()),
+        added_by_angles in arb_device_by_angles(),
     ) {
         let cargo = centred_cargo(mu);
-        let build = |specs: &[(f64, [f64; 3], [f64; 3])]| -> Vec<Device> {
-            specs.iter().map(|(msl, from, to)| device(&cargo, *msl, *from, *to)).collect()
-        };
-        let before = build(&existing);
-        let mut more = existing.clone();
-        more.push(added);
-        let after = build(&more);
+        let before: Vec<Device> = existing.iter().map(|(msl, from, to)| device(&cargo, *msl, *from, *to)).collect();
+        let mut after = before.clone();
+        after.push(match added_by_points {
+            Some((msl, from, to)) => device(&cargo, msl, from, to),
+            None => Device::new(120.0, DeviceGeometry::Angles(added_by_angles), cargo.footprint()).unwrap(),
+        });
         for (a, b) in all_balances(&cargo, &before, heel).iter().zip(&all_balances(&cargo, &after, heel)) {
             prop_assert_eq!(a.check, b.check);
             prop_assert!(b.capacity() >= a.capacity() - 1e-9, "{:?}: {} → {}", a.check, a.capacity(), b.capacity());
             prop_assert_eq!(a.demand, b.demand);
+            if let (Some(x), Some(y)) = (a.trend().utilization(), b.trend().utilization()) {
+                prop_assert!(y.abs() <= x.abs() + 1e-12, "{:?}: utilisation {} → {}", a.check, x, y);
+            }
         }
+    }
+
+    #[test]
+    fn adding_a_device_never_lowers_the_wave_height_limit(
+        mu in 0.1..0.6f64,
+        existing in prop::collection::vec(arb_device(), 2..6),
+        added in arb_device(),
+    ) {
+        let cargo = centred_cargo(mu).with_stowage(Stowage {
+            level: StowageLevel::OnDeckHigh,
+            exposed_areas: ExposedAreas::of_bounding_box(StowageLevel::OnDeckHigh, 6.0, 3.0, 2.5),
+        });
+        let case = CssCase {
+            ship: CssShip::new(150.0, 25.0, 16.0, 2.0).unwrap(),
+            aft_perpendicular_x: 0.0,
+            options: CssOptions { method: CssMethod::Alternative, vertical_factor: 1.0, short_voyage: false },
+            significant_wave_height: None,
+            rounding: Rounding::Exact,
+        };
+        let before: Vec<Device> = existing.iter().map(|(msl, from, to)| device(&cargo, *msl, *from, *to)).collect();
+        let mut after = before.clone();
+        after.push(device(&cargo, added.0, added.1, added.2));
+        // Unlimited > any finite limit > never.
+        let rank = |limit: WaveHeightLimit| match limit {
+            WaveHeightLimit::Never { .. } => -1.0,
+            WaveHeightLimit::UpTo { significant_wave_height, .. } => significant_wave_height,
+            WaveHeightLimit::Unlimited => f64::INFINITY,
+        };
+        let a = rank(wave_height_limit(&cargo, &before, &case, Gravity::STANDARD).unwrap());
+        let b = rank(wave_height_limit(&cargo, &after, &case, Gravity::STANDARD).unwrap());
+        prop_assert!(b >= a - 2.0 * WAVE_HEIGHT_TOLERANCE_M, "{a} → {b}");
     }
 
     #[test]
