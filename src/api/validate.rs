@@ -411,10 +411,7 @@ fn device_template(
             vertical_deg: angles.vertical_deg,
             horizontal_deg: angles.horizontal_deg,
             pulls_transverse: None,
-            pulls_longitudinal: angles.pulls_toward.longitudinal.map(|way| match way {
-                LongitudinalWayInput::Forward => Longitudinal::Forward,
-                LongitudinalWayInput::Aft => Longitudinal::Aft,
-            }),
+            pulls_longitudinal: angles.pulls_toward.longitudinal.map(longitudinal_way),
             tipping_lever_m: angles.tipping_lever_m,
         },
     })
@@ -1143,10 +1140,7 @@ fn securing_device(
                 TransverseSideInput::Port => Transverse::Port,
                 TransverseSideInput::Starboard => Transverse::Starboard,
             }),
-            pulls_longitudinal: angles.pulls_toward.longitudinal.map(|way| match way {
-                LongitudinalWayInput::Forward => Longitudinal::Forward,
-                LongitudinalWayInput::Aft => Longitudinal::Aft,
-            }),
+            pulls_longitudinal: angles.pulls_toward.longitudinal.map(longitudinal_way),
             tipping_lever_m: angles.tipping_lever_m,
         })),
         (None, None, None) => {
@@ -1230,6 +1224,13 @@ fn securing_device(
             errors.push(&field, error.problem.message());
         })
         .ok()
+}
+
+fn longitudinal_way(way: LongitudinalWayInput) -> Longitudinal {
+    match way {
+        LongitudinalWayInput::Forward => Longitudinal::Forward,
+        LongitudinalWayInput::Aft => Longitudinal::Aft,
+    }
 }
 
 /// How a device's strength is given.

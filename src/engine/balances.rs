@@ -430,7 +430,7 @@ pub fn direct_balances(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::engine::ShipPoint;
     use crate::engine::css_accelerations::{
@@ -445,7 +445,7 @@ mod tests {
 
     /// A 20 t crate of 4 × 2 × 2 m on deck low, CoG 1 m above the deck (z_b = 10) at
     /// x = 107.2 m = 0.8·134 m from the aft perpendicular, μ = 0.3.
-    fn crate_on_deck() -> Cargo {
+    pub(crate) fn crate_on_deck() -> Cargo {
         Cargo::new(
             MassDistribution::continuum(vec![block(20.0, [107.2, 0.0, 11.0], [4.0, 2.0, 2.0])])
                 .unwrap(),

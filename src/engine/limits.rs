@@ -10,6 +10,7 @@
 use super::analysis::{CssCase, assess_one};
 use super::balances::Check;
 use super::cargo::Cargo;
+use super::css_accelerations::WEATHER_FACTOR_WAVE_HEIGHT_M;
 use super::footprint::Footprint;
 use super::quantities::Gravity;
 use super::securing::{
@@ -18,8 +19,6 @@ use super::securing::{
 
 /// Accuracy of the wave-height limit, in m.
 pub const WAVE_HEIGHT_TOLERANCE_M: f64 = 1e-4;
-/// The wave height from which f_R = 1, in m.
-const FULL_WEATHER_M: f64 = 13.0;
 
 /// The largest significant wave height an arrangement passes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,7 +76,7 @@ pub fn wave_height_limit(
     if let Some(governing) = failing(cargo, devices, case, Some(calm), gravity) {
         return Some(WaveHeightLimit::Never { governing });
     }
-    let (mut passing, mut failing_at) = (calm, FULL_WEATHER_M);
+    let (mut passing, mut failing_at) = (calm, WEATHER_FACTOR_WAVE_HEIGHT_M);
     while failing_at - passing > WAVE_HEIGHT_TOLERANCE_M {
         let middle = (passing + failing_at) / 2.0;
         if failing(cargo, devices, case, Some(middle), gravity).is_some() {
@@ -171,24 +170,14 @@ pub fn devices_per_side(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::balances::{CssMethod, CssOptions};
+    use crate::engine::balances::{self, CssMethod, CssOptions};
     use crate::engine::cargo::Stowage;
     use crate::engine::css_accelerations::{CssShip, ExposedAreas, Rounding, StowageLevel};
-    use crate::engine::distribution::MassDistribution;
-    use crate::engine::distribution::tests::block;
-    use crate::engine::quantities::FrictionCoefficient;
 
     /// The 20 t crate of the balances tests (4 × 2 × 2 m, deck low, x/L = 0.8, μ = 0.3) on the
     /// TDC Code ship (134 m, 14.5 kn, B/GM 13.3).
     fn crate_on_deck() -> Cargo {
-        Cargo::new(
-            MassDistribution::continuum(vec![block(20.0, [107.2, 0.0, 11.0], [4.0, 2.0, 2.0])])
-                .unwrap(),
-            None,
-            FrictionCoefficient::new(0.3).unwrap(),
-        )
-        .unwrap()
-        .with_stowage(Stowage {
+        balances::tests::crate_on_deck().with_stowage(Stowage {
             level: StowageLevel::OnDeckLow,
             exposed_areas: ExposedAreas::of_bounding_box(StowageLevel::OnDeckLow, 4.0, 2.0, 2.0),
         })

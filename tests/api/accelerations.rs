@@ -3,12 +3,7 @@
 use axum::http::StatusCode;
 use serde_json::Value;
 
-use crate::helpers::{example, post_json};
-
-fn close(actual: &Value, expected: f64) {
-    let actual = actual.as_f64().unwrap();
-    assert!((actual - expected).abs() < 1e-6, "{actual} vs {expected}");
-}
+use crate::helpers::{close, example, post_json};
 
 #[tokio::test]
 async fn specific_force_and_gravity_part_at_points() {
@@ -25,14 +20,14 @@ async fn specific_force_and_gravity_part_at_points() {
     // At (128, −19.5, 35.5), factors y: roll 1, gravity 1; z: heave 0.3, roll 1; Φ = 27.502°:
     // f_y = −1·0.05·35.5 + 9.81·sin Φ = −1.775 + 4.530058 = 2.755058
     // f_z = 0.3·3.33 + 1·0.05·(−19.5) − 9.81·cos Φ = 0.999 − 0.975 − 8.701418 = −8.677418
-    close(&bow["specific_force_m_s2"]["y"], 2.755058);
-    close(&bow["specific_force_m_s2"]["z"], -8.677418);
-    close(&bow["gravity_m_s2"]["y"], 4.530058);
+    close(&bow["specific_force_m_s2"]["y"], 2.755058, 1e-6);
+    close(&bow["specific_force_m_s2"]["z"], -8.677418, 1e-6);
+    close(&bow["gravity_m_s2"]["y"], 4.530058, 1e-6);
     // Heel 20° (instant, no motion): f = g_ship = (0, −9.81·sin 20°, −9.81·cos 20°).
     let heel = &results[2];
     assert_eq!(heel["label"], "heel-20");
     assert_eq!(heel["extreme"], Value::Null);
-    close(&heel["specific_force_m_s2"]["y"], -3.355218);
-    close(&heel["specific_force_m_s2"]["z"], -9.218385);
-    close(&heel["gravity_m_s2"]["z"], -9.218385);
+    close(&heel["specific_force_m_s2"]["y"], -3.355218, 1e-6);
+    close(&heel["specific_force_m_s2"]["z"], -9.218385, 1e-6);
+    close(&heel["gravity_m_s2"]["z"], -9.218385, 1e-6);
 }

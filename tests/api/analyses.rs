@@ -3,7 +3,7 @@
 use axum::http::StatusCode;
 use serde_json::{Value, json};
 
-use crate::helpers::{one_box, paper_example, post_json};
+use crate::helpers::{close, one_box, paper_example, post_json};
 
 fn result<'a>(body: &'a Value, cargo_id: &str, label: &str) -> &'a Value {
     body["results"]
@@ -12,16 +12,6 @@ fn result<'a>(body: &'a Value, cargo_id: &str, label: &str) -> &'a Value {
         .iter()
         .find(|result| result["cargo_id"] == cargo_id && result["label"] == label)
         .unwrap_or_else(|| panic!("no result {cargo_id} {label}"))
-}
-
-fn close(actual: &Value, expected: f64, tolerance: f64) {
-    let actual = actual
-        .as_f64()
-        .unwrap_or_else(|| panic!("not a number: {actual}"));
-    assert!(
-        (actual - expected).abs() <= tolerance,
-        "{actual} vs {expected}"
-    );
 }
 
 #[tokio::test]

@@ -3,17 +3,7 @@
 use axum::http::StatusCode;
 use serde_json::{Value, json};
 
-use crate::helpers::{example, post_json};
-
-fn close(actual: &Value, expected: f64, tolerance: f64) {
-    let actual = actual
-        .as_f64()
-        .unwrap_or_else(|| panic!("not a number: {actual}"));
-    assert!(
-        (actual - expected).abs() <= tolerance,
-        "{actual} vs {expected}"
-    );
-}
+use crate::helpers::{close, example, post_json};
 
 fn css_example() -> Value {
     example("css-annex13.json")

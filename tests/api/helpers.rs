@@ -105,3 +105,14 @@ pub fn one_box(load_cases: Value) -> Value {
         "load_cases": load_cases
     })
 }
+
+/// Asserts that a JSON number is within `tolerance` of `expected`.
+pub fn close(actual: &Value, expected: f64, tolerance: f64) {
+    let actual = actual
+        .as_f64()
+        .unwrap_or_else(|| panic!("not a number: {actual}"));
+    assert!(
+        (actual - expected).abs() <= tolerance,
+        "{actual} vs {expected}"
+    );
+}
