@@ -21,6 +21,7 @@ pub mod limits;
 pub mod loads;
 pub mod motion_case;
 pub mod quantities;
+pub mod rules;
 pub mod securing;
 pub mod trends;
 pub mod twist;

@@ -1,0 +1,1312 @@
+//! Load-case source: DNV-RU-SHIP Pt.3 Ch.4, the ship motions of Sec.3 and the dynamic load
+//! cases of Sec.2 (`/work/shared/spec/rule-motions.md` §2).
+//!
+//! Inputs are the rule length `L`, breadth `B`, depth `D`, block coefficient `C_B`, scantling
+//! draught `T_SC` and draught of the loading condition `T_LC` (m), the roll radius of gyration
+//! `k_r` and `GM` (m), bilge keels (`f_BK` = 1.0 with, 1.2 without), the load scenario factor
+//! `f_ps` and the service restriction factor `f_r`. With `f_T = T_LC/T_SC` limited to
+//! 0.5 … 1.0, `f_p = f_ps·f_r` and `√(gL)` written out, the motions are (angles in degrees):
+//!
+//! ```text
+//! a0 = (1.58 − 0.47·C_B)·(2.4/√L + 34/L − 600/L²)
+//! R  = min(D/4 + T_LC/2, D/2)                                    roll axis height, m
+//! T_θ = 2.3·π·k_r/√(g·GM)
+//! θ   = 9000·(1.4 − 0.035·T_θ)·f_p·f_BK/((1.15·B + 55)·π)          roll, deg
+//! T_φ = √(2π·0.6·(1 + f_T)·L/g)
+//! φ   = min(920·f_p·L^−0.84·(1 + (2.57/√(gL))^1.2), 20)             pitch, deg
+//! v   = 0 (L < 100);  0.1·L − 10 (100 ≤ L < 150);  5 (L ≥ 150)     kn
+//! c   = 0.8·(0.72 + 2L/700) (L < 100);  0.4 + L/250 (100 ≤ L < 150);  1 (L ≥ 150)
+//! s_h = 1 + 0.03·v (L < 100);  1 + 0.03·v·(3 − L/50) (100 ≤ L < 150);  1 (L ≥ 150)
+//! s_p = s_h with 0.05 for 0.03
+//! a_surge = 0.2·(1.6 + 1.5/√(gL))·f_p·a0·g
+//! a_sway  = 0.3·(2.25 − 20/√(gL))·f_p·a0·g
+//! a_heave = c·s_h·(1.15 − 6.5/√(gL))·f_p·a0·g
+//! a_roll  = f_p·θ₁·(π/180)·(2π/T_θ)²                      θ₁ = θ with f_p = 1
+//! a_pitch = c·s_p·f_p·(1.75 − 22/√(gL))·φ₁·(π/180)·(2π/T_φ)²   φ₁ = φ with f_p = 1
+//! ```
+//!
+//! Beware the rule's letters: here θ is the roll and φ the pitch (the reverse of
+//! `docs/model.md`). For load case `k`, with its combination factors `C_..` (a function of
+//! `f = f_T` and `L₁ = min(L, 250)`, see [`LoadCase::factors`]) and `f_β` = 0.8 for BSR and
+//! BSP, 1.0 otherwise, a point at rule coordinates `(x, y, z)` (x from the aft end of L, y from
+//! the centre line, + port, z from the baseline) accelerates by
+//!
+//! ```text
+//! a_X = f_β·[ −C_XG·g·sin φ + C_XS·a_surge + C_XP·a_pitch·(z − R) ]
+//! a_Y = f_β·[  C_YG·g·sin θ + C_YS·a_sway  − C_YR·a_roll·(z − R) ]
+//! a_Z = f_β·[  C_ZH·a_heave + C_ZR·a_roll·y − C_ZP·a_pitch·(x − 0.45·L) ]
+//! f   = −(a_X, a_Y, g + a_Z)
+//! ```
+//!
+//! The specific force is therefore affine about the reference point `R_ref = (0.45·L, 0, R)`:
+//!
+//! ```text
+//! f(r) = gravity + inertial + J·(r − R_ref)
+//! gravity  = ( f_β·C_XG·g·sin φ,  −f_β·C_YG·g·sin θ,  −g )
+//! inertial = −f_β·( C_XS·a_surge,  C_YS·a_sway,  C_ZH·a_heave )
+//! J_xz = −f_β·C_XP·a_pitch      (from −a_X's  −f_β·C_XP·a_pitch·(z − R))
+//! J_yz =  f_β·C_YR·a_roll       (from −a_Y's  +f_β·C_YR·a_roll·(z − R))
+//! J_zy = −f_β·C_ZR·a_roll       (from −a_Z's  −f_β·C_ZR·a_roll·y)
+//! J_zx =  f_β·C_ZP·a_pitch      (from −a_Z's  +f_β·C_ZP·a_pitch·(x − 0.45·L))
+//! ```
+//!
+//! and every other entry of `J` is 0. The rules' frame differs from the request's by a
+//! translation only ([`RuleFrame`]), so `J` is the same in both and only `R_ref` moves.
+//! The gravity part keeps `−g` on z (no cos θ·cos φ): the rule's simplification.
+//!
+//! Signs check against rigid-body kinematics: a roll acceleration α about +x (starboard down)
+//! accelerates a point by `(0, −α·z, α·y)`, i.e. `α = C_YR·a_roll = C_ZR·a_roll`; a pitch
+//! acceleration α about +y (bow down) by `(α·z, 0, −α·x)`, i.e. `α = C_XP·a_pitch = C_ZP·a_pitch`.
+//! In BSR-1P, `C_YG = −1` gives `f_y = +f_β·g·sin θ` (port down) and `C_YR = C_ZR = 1` a
+//! restoring starboard-down acceleration; in HSA-1, `C_XG > 0` gives bow down and
+//! `C_XP = C_ZP = −1` a restoring bow-up acceleration.
+//!
+//! A "-2" case reverses every factor of its "-1" case, so `a₂ = −a₁` at every point and
+//! `f₁(r) + f₂(r) = (0, 0, −2g)`. An "S" case reverses C_YS, C_YR, C_YG and C_ZR of its "P"
+//! case, so `a_Y` changes sign and `a_Z(x, −y, z)` of S equals `a_Z(x, y, z)` of P:
+//! `f_S(x, −y, z) = (f_Px, −f_Py, f_Pz)(x, y, z)`.
+//!
+//! Provenance, as the spec marks it: **\[I\]** the formulas as implemented by several
+//! independent public programs that agree with each other (the rule text itself was not
+//! available); **\[C\]** the test vector, computed from those formulas. Check against your copy
+//! of the rules.
+
+use super::{GeneratedCase, Provenance, RuleFrame};
+use crate::engine::field::SpecificForceField;
+use crate::engine::quantities::{
+    Gravity, InvalidQuantity, MAX_DIMENSION_M, MIN_DIMENSION_M, positive,
+};
+use crate::engine::{ShipMatrix, ShipVector};
+use std::f64::consts::PI;
+
+/// Where every DNV load case comes from.
+pub const PROVENANCE: Provenance = Provenance {
+    standard: "DNV-RU-SHIP Pt.3 Ch.4",
+    provenance: "Ship motions (Sec.3) and dynamic load cases with their load combination \
+                 factors (Sec.2) as implemented by several independent public programs that \
+                 agree with each other [I]; the rule text itself was not available. Checked \
+                 against a test vector computed from those formulas [C] (L 170.4 m, B 30.2 m, \
+                 C_B 0.83: a0 0.431603, theta 25.9567 deg, phi 12.7284 deg). Check against \
+                 your copy of the rules.",
+};
+
+/// Smallest accepted rule length, in m.
+pub const MIN_RULE_LENGTH_M: f64 = 10.0;
+/// Largest accepted rule length, in m.
+pub const MAX_RULE_LENGTH_M: f64 = 500.0;
+/// Smallest accepted block coefficient, dimensionless.
+pub const MIN_BLOCK_COEFFICIENT: f64 = 0.3;
+/// Largest accepted block coefficient, dimensionless.
+pub const MAX_BLOCK_COEFFICIENT: f64 = 1.0;
+/// Largest pitch amplitude φ, in degrees.
+pub const MAX_PITCH_DEG: f64 = 20.0;
+/// Fraction of L from the aft end at which the pitch axis lies (x of the reference point).
+pub const PITCH_AXIS_FRACTION_OF_LENGTH: f64 = 0.45;
+/// Largest L₁ of the load combination factors, in m (`L₁ = min(L, 250)`).
+pub const MAX_FACTOR_LENGTH_M: f64 = 250.0;
+
+/// Which ship particular an error is about (so the API can point at the field).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum DnvShipField {
+    /// The rule length L.
+    RuleLength,
+    /// The moulded breadth B.
+    Breadth,
+    /// The moulded depth D.
+    Depth,
+    /// The block coefficient C_B.
+    BlockCoefficient,
+    /// The scantling draught T_SC.
+    ScantlingDraught,
+    /// The draught of the loading condition T_LC.
+    Draught,
+    /// The roll radius of gyration k_r.
+    RollRadiusOfGyration,
+    /// The metacentric height GM.
+    Gm,
+}
+
+/// The ship particulars the rules need, validated: 10 ≤ L ≤ 500 m, 0.3 ≤ C_B ≤ 1.0, and
+/// B, D, T_SC, T_LC, k_r, GM each greater than 0 m (and within the sanity limits). Defaults
+/// (k_r = 0.39·B, GM = 0.07·B but at least 0.05·B) are the caller's to apply.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DnvShip {
+    rule_length: f64,
+    breadth: f64,
+    depth: f64,
+    block_coefficient: f64,
+    scantling_draught: f64,
+    draught: f64,
+    roll_radius_of_gyration: f64,
+    gm: f64,
+    bilge_keels: bool,
+}
+
+impl DnvShip {
+    /// Accepts the rule length L, breadth B, depth D (m), block coefficient C_B, scantling
+    /// draught T_SC and draught of the loading condition T_LC (m), roll radius of gyration k_r
+    /// and metacentric height GM (m), and whether the ship has bilge keels. Every bad
+    /// particular is reported, each with its field, in the order of the arguments.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        rule_length_m: f64,
+        breadth_m: f64,
+        depth_m: f64,
+        block_coefficient: f64,
+        scantling_draught_m: f64,
+        draught_m: f64,
+        roll_radius_of_gyration_m: f64,
+        gm_m: f64,
+        bilge_keels: bool,
+    ) -> Result<Self, Vec<(DnvShipField, InvalidQuantity)>> {
+        let mut errors = Vec::new();
+        let mut check = |field, result: Result<f64, InvalidQuantity>| {
+            result.map_err(|error| errors.push((field, error))).ok()
+        };
+        let dimension = |value| positive(value, MIN_DIMENSION_M, MAX_DIMENSION_M);
+        let rule_length = check(
+            DnvShipField::RuleLength,
+            positive(rule_length_m, MIN_RULE_LENGTH_M, MAX_RULE_LENGTH_M),
+        );
+        let breadth = check(DnvShipField::Breadth, dimension(breadth_m));
+        let depth = check(DnvShipField::Depth, dimension(depth_m));
+        let block_coefficient = check(
+            DnvShipField::BlockCoefficient,
+            positive(
+                block_coefficient,
+                MIN_BLOCK_COEFFICIENT,
+                MAX_BLOCK_COEFFICIENT,
+            ),
+        );
+        let scantling_draught = check(
+            DnvShipField::ScantlingDraught,
+            dimension(scantling_draught_m),
+        );
+        let draught = check(DnvShipField::Draught, dimension(draught_m));
+        let roll_radius_of_gyration = check(
+            DnvShipField::RollRadiusOfGyration,
+            dimension(roll_radius_of_gyration_m),
+        );
+        let gm = check(DnvShipField::Gm, dimension(gm_m));
+        match (
+            rule_length,
+            breadth,
+            depth,
+            block_coefficient,
+            scantling_draught,
+            draught,
+            roll_radius_of_gyration,
+            gm,
+        ) {
+            (
+                Some(rule_length),
+                Some(breadth),
+                Some(depth),
+                Some(block_coefficient),
+                Some(scantling_draught),
+                Some(draught),
+                Some(roll_radius_of_gyration),
+                Some(gm),
+            ) => Ok(Self {
+                rule_length,
+                breadth,
+                depth,
+                block_coefficient,
+                scantling_draught,
+                draught,
+                roll_radius_of_gyration,
+                gm,
+                bilge_keels,
+            }),
+            _ => Err(errors),
+        }
+    }
+
+    /// The rule length L, in m.
+    pub fn rule_length(&self) -> f64 {
+        self.rule_length
+    }
+
+    /// The moulded breadth B, in m.
+    pub fn breadth(&self) -> f64 {
+        self.breadth
+    }
+
+    /// The moulded depth D, in m.
+    pub fn depth(&self) -> f64 {
+        self.depth
+    }
+
+    /// The block coefficient C_B, dimensionless.
+    pub fn block_coefficient(&self) -> f64 {
+        self.block_coefficient
+    }
+
+    /// The scantling draught T_SC, in m.
+    pub fn scantling_draught(&self) -> f64 {
+        self.scantling_draught
+    }
+
+    /// The draught of the loading condition T_LC, in m.
+    pub fn draught(&self) -> f64 {
+        self.draught
+    }
+
+    /// The roll radius of gyration k_r, in m.
+    pub fn roll_radius_of_gyration(&self) -> f64 {
+        self.roll_radius_of_gyration
+    }
+
+    /// The metacentric height GM, in m.
+    pub fn gm(&self) -> f64 {
+        self.gm
+    }
+
+    /// Whether the ship has bilge keels.
+    pub fn bilge_keels(&self) -> bool {
+        self.bilge_keels
+    }
+
+    /// The bilge keel factor f_BK, dimensionless: 1.0 with bilge keels, 1.2 without.
+    pub fn bilge_keel_factor(&self) -> f64 {
+        if self.bilge_keels { 1.0 } else { 1.2 }
+    }
+
+    /// The draught factor f_T = T_LC/T_SC limited to 0.5 … 1.0, dimensionless.
+    pub fn draught_factor(&self) -> f64 {
+        (self.draught / self.scantling_draught).clamp(0.5, 1.0)
+    }
+}
+
+/// The service restriction notation, with its factor f_r.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ServiceRestriction {
+    /// Unrestricted service, f_r = 1.0.
+    R0,
+    /// f_r = 0.9.
+    R1,
+    /// f_r = 0.8.
+    R2,
+    /// f_r = 0.7.
+    R3,
+    /// f_r = 0.6.
+    R4,
+    /// Enclosed waters, f_r = 0.5.
+    Re,
+}
+
+impl ServiceRestriction {
+    /// Every restriction, from the least restricted.
+    pub const ALL: [ServiceRestriction; 6] = [
+        ServiceRestriction::R0,
+        ServiceRestriction::R1,
+        ServiceRestriction::R2,
+        ServiceRestriction::R3,
+        ServiceRestriction::R4,
+        ServiceRestriction::Re,
+    ];
+
+    /// The service restriction factor f_r, dimensionless.
+    pub fn factor(self) -> f64 {
+        match self {
+            ServiceRestriction::R0 => 1.0,
+            ServiceRestriction::R1 => 0.9,
+            ServiceRestriction::R2 => 0.8,
+            ServiceRestriction::R3 => 0.7,
+            ServiceRestriction::R4 => 0.6,
+            ServiceRestriction::Re => 0.5,
+        }
+    }
+
+    /// The notation, `R0` … `R4` or `RE`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ServiceRestriction::R0 => "R0",
+            ServiceRestriction::R1 => "R1",
+            ServiceRestriction::R2 => "R2",
+            ServiceRestriction::R3 => "R3",
+            ServiceRestriction::R4 => "R4",
+            ServiceRestriction::Re => "RE",
+        }
+    }
+
+    /// The restriction of a notation as [`ServiceRestriction::name`] spells it.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|r| r.name() == name)
+    }
+}
+
+/// The rule's ship motions (Sec.3) with every intermediate value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Motions {
+    /// The acceleration parameter a0, dimensionless.
+    pub a0: f64,
+    /// The roll axis height above the baseline R, in m.
+    pub roll_axis_height_m: f64,
+    /// The roll period T_θ, in s.
+    pub roll_period_s: f64,
+    /// The roll amplitude θ (with f_p), in degrees. Not limited: negative when T_θ > 40 s.
+    pub roll_deg: f64,
+    /// The pitch period T_φ, in s.
+    pub pitch_period_s: f64,
+    /// The pitch amplitude φ (with f_p, at most 20°), in degrees.
+    pub pitch_deg: f64,
+    /// The speed v of the heave and pitch speed factors, in kn.
+    pub speed_knots: f64,
+    /// The length factor c of heave and pitch, dimensionless.
+    pub c: f64,
+    /// The heave speed factor s_h, dimensionless.
+    pub heave_speed_factor: f64,
+    /// The pitch speed factor s_p, dimensionless.
+    pub pitch_speed_factor: f64,
+    /// The draught factor f_T = T_LC/T_SC limited to 0.5 … 1.0, dimensionless.
+    pub draught_factor: f64,
+    /// The surge acceleration a_surge, in m/s².
+    pub surge_m_s2: f64,
+    /// The sway acceleration a_sway, in m/s².
+    pub sway_m_s2: f64,
+    /// The heave acceleration a_heave, in m/s².
+    pub heave_m_s2: f64,
+    /// The roll acceleration a_roll, in rad/s².
+    pub roll_rad_s2: f64,
+    /// The pitch acceleration a_pitch, in rad/s².
+    pub pitch_rad_s2: f64,
+}
+
+/// The ship motions of `ship` under a service restriction and a load scenario factor f_ps
+/// (1.0 for extreme sea loads; finite and greater than 0, validated by the caller), for
+/// gravity g in m/s².
+pub fn motions(
+    ship: &DnvShip,
+    restriction: ServiceRestriction,
+    scenario_factor: f64,
+    gravity: Gravity,
+) -> Motions {
+    let g = gravity.get();
+    let length = ship.rule_length;
+    let f_p = scenario_factor * restriction.factor();
+    let f_t = ship.draught_factor();
+    let sqrt_gl = (g * length).sqrt();
+
+    let a0 = (1.58 - 0.47 * ship.block_coefficient)
+        * (2.4 / length.sqrt() + 34.0 / length - 600.0 / length.powi(2));
+    let roll_axis_height = (ship.depth / 4.0 + ship.draught / 2.0).min(ship.depth / 2.0);
+
+    let roll_period = 2.3 * PI * ship.roll_radius_of_gyration / (g * ship.gm).sqrt();
+    // θ₁, the roll amplitude with f_p = 1, in degrees.
+    let roll_unit = 9000.0 * (1.4 - 0.035 * roll_period) * ship.bilge_keel_factor()
+        / ((1.15 * ship.breadth + 55.0) * PI);
+    let roll = f_p * roll_unit;
+
+    let pitch_period = (2.0 * PI * 0.6 * (1.0 + f_t) * length / g).sqrt();
+    // φ before its limit, without f_p.
+    let pitch_basic = 920.0 * length.powf(-0.84) * (1.0 + (2.57 / sqrt_gl).powf(1.2));
+    let pitch = (f_p * pitch_basic).min(MAX_PITCH_DEG);
+    let pitch_unit = pitch_basic.min(MAX_PITCH_DEG);
+
+    let (speed, c, heave_speed_factor, pitch_speed_factor) = if length < 100.0 {
+        let speed = 0.0;
+        (
+            speed,
+            0.8 * (0.72 + 2.0 * length / 700.0),
+            1.0 + 0.03 * speed,
+            1.0 + 0.05 * speed,
+        )
+    } else if length < 150.0 {
+        let speed = 0.1 * length - 10.0;
+        let taper = 3.0 - length / 50.0;
+        (
+            speed,
+            0.4 + length / 250.0,
+            1.0 + 0.03 * speed * taper,
+            1.0 + 0.05 * speed * taper,
+        )
+    } else {
+        (5.0, 1.0, 1.0, 1.0)
+    };
+
+    let scale = f_p * a0 * g;
+    Motions {
+        a0,
+        roll_axis_height_m: roll_axis_height,
+        roll_period_s: roll_period,
+        roll_deg: roll,
+        pitch_period_s: pitch_period,
+        pitch_deg: pitch,
+        speed_knots: speed,
+        c,
+        heave_speed_factor,
+        pitch_speed_factor,
+        draught_factor: f_t,
+        surge_m_s2: 0.2 * (1.6 + 1.5 / sqrt_gl) * scale,
+        sway_m_s2: 0.3 * (2.25 - 20.0 / sqrt_gl) * scale,
+        heave_m_s2: c * heave_speed_factor * (1.15 - 6.5 / sqrt_gl) * scale,
+        roll_rad_s2: f_p * roll_unit.to_radians() * (2.0 * PI / roll_period).powi(2),
+        pitch_rad_s2: c
+            * pitch_speed_factor
+            * f_p
+            * (1.75 - 22.0 / sqrt_gl)
+            * pitch_unit.to_radians()
+            * (2.0 * PI / pitch_period).powi(2),
+    }
+}
+
+/// The nine load combination factors of one load case, dimensionless.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LoadCombinationFactors {
+    /// C_XS, on the surge acceleration.
+    pub c_xs: f64,
+    /// C_XP, on the pitch acceleration in a_X.
+    pub c_xp: f64,
+    /// C_XG, on the gravity component of pitch.
+    pub c_xg: f64,
+    /// C_YS, on the sway acceleration.
+    pub c_ys: f64,
+    /// C_YR, on the roll acceleration in a_Y.
+    pub c_yr: f64,
+    /// C_YG, on the gravity component of roll.
+    pub c_yg: f64,
+    /// C_ZH, on the heave acceleration.
+    pub c_zh: f64,
+    /// C_ZR, on the roll acceleration in a_Z.
+    pub c_zr: f64,
+    /// C_ZP, on the pitch acceleration in a_Z.
+    pub c_zp: f64,
+}
+
+impl LoadCombinationFactors {
+    /// Every factor reversed (a "-2" case from its "-1" case).
+    fn reversed(self) -> Self {
+        Self {
+            c_xs: -self.c_xs,
+            c_xp: -self.c_xp,
+            c_xg: -self.c_xg,
+            c_ys: -self.c_ys,
+            c_yr: -self.c_yr,
+            c_yg: -self.c_yg,
+            c_zh: -self.c_zh,
+            c_zr: -self.c_zr,
+            c_zp: -self.c_zp,
+        }
+    }
+
+    /// C_YS, C_YR, C_YG and C_ZR reversed (an "S" case from its "P" case).
+    fn mirrored(self) -> Self {
+        Self {
+            c_ys: -self.c_ys,
+            c_yr: -self.c_yr,
+            c_yg: -self.c_yg,
+            c_zr: -self.c_zr,
+            ..self
+        }
+    }
+
+    /// The factors with their names, in the order C_XS, C_XP, C_XG, C_YS, C_YR, C_YG, C_ZH,
+    /// C_ZR, C_ZP.
+    pub fn named(&self) -> [(&'static str, f64); 9] {
+        [
+            ("C_XS", self.c_xs),
+            ("C_XP", self.c_xp),
+            ("C_XG", self.c_xg),
+            ("C_YS", self.c_ys),
+            ("C_YR", self.c_yr),
+            ("C_YG", self.c_yg),
+            ("C_ZH", self.c_zh),
+            ("C_ZR", self.c_zr),
+            ("C_ZP", self.c_zp),
+        ]
+    }
+}
+
+/// The seven kinds of dynamic load case (the columns of the factor table).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Family {
+    Hsm,
+    Hsa,
+    Fsm,
+    Bsr,
+    Bsp,
+    Ost,
+    Osa,
+}
+
+impl Family {
+    /// The factors of the "-1" (and, for the beam and oblique seas, "P") case, for `f = f_T`
+    /// and `L₁ = min(L, 250)` in m.
+    fn first_factors(self, f: f64, l1: f64) -> LoadCombinationFactors {
+        let factors = |c: [f64; 9]| LoadCombinationFactors {
+            c_xs: c[0],
+            c_xp: c[1],
+            c_xg: c[2],
+            c_ys: c[3],
+            c_yr: c[4],
+            c_yg: c[5],
+            c_zh: c[6],
+            c_zr: c[7],
+            c_zp: c[8],
+        };
+        #[rustfmt::skip]
+        let table = match self {
+            //                C_XS             C_XP              C_XG            C_YS             C_YR             C_YG             C_ZH             C_ZR             C_ZP
+            Family::Hsm => [0.6 - 0.2 * f,   -0.15 - l1 / 300.0, 0.6,          0.0,             0.0,             0.0,             0.5 * f - 0.15,  0.0,             -0.7],
+            Family::Hsa => [0.2,             -1.0,             0.4 * f + 0.1,  0.0,             0.0,             0.0,             0.4,             0.0,             -1.0],
+            Family::Fsm => [0.2 - 0.4 * f,   0.15,             -0.2,           0.0,             0.0,             0.0,             0.0,             0.0,             0.15],
+            Family::Bsr => [0.0,             0.0,              0.0,            0.2 - 0.2 * f,   1.0,             -1.0,            0.7 - 0.4 * f,   1.0,             0.0],
+            Family::Bsp => [0.0,             0.1 - 0.3 * f,    0.3 * f - 0.1,  -0.9,            0.3,             -0.2,            1.0,             0.3,             0.1 - 0.3 * f],
+            Family::Ost => [0.1 * f - 0.15,  0.7 - 0.3 * f,    0.2 * f - 0.45, 0.0,             0.4 * f - 0.25,  0.1 - 0.2 * f,   0.2 * f - 0.05,  0.4 * f - 0.25,  0.7 - 0.3 * f],
+            Family::Osa => [-0.45,           0.5,              -0.8,           -0.2 - 0.1 * f,  0.3 - 0.2 * f,   0.1 * f - 0.2,   -0.2 * f,        0.3 - 0.2 * f,   1.0],
+        };
+        factors(table)
+    }
+}
+
+/// The 22 dynamic load cases: head sea (HSM, HSA), following sea (FSM), beam sea (BSR, BSP)
+/// and oblique sea (OST, OSA); "-1"/"-2" the two extremes, "P"/"S" port or starboard.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum LoadCase {
+    /// HSM-1, head sea, maximum vertical bending moment.
+    Hsm1,
+    /// HSM-2.
+    Hsm2,
+    /// HSA-1, head sea, maximum vertical acceleration.
+    Hsa1,
+    /// HSA-2.
+    Hsa2,
+    /// FSM-1, following sea, maximum bending moment.
+    Fsm1,
+    /// FSM-2.
+    Fsm2,
+    /// BSR-1P, beam sea, maximum roll, port down.
+    Bsr1P,
+    /// BSR-2P.
+    Bsr2P,
+    /// BSR-1S.
+    Bsr1S,
+    /// BSR-2S.
+    Bsr2S,
+    /// BSP-1P, beam sea, maximum pressure at the waterline.
+    Bsp1P,
+    /// BSP-2P.
+    Bsp2P,
+    /// BSP-1S.
+    Bsp1S,
+    /// BSP-2S.
+    Bsp2S,
+    /// OST-1P, oblique sea, maximum torsion.
+    Ost1P,
+    /// OST-2P.
+    Ost2P,
+    /// OST-1S.
+    Ost1S,
+    /// OST-2S.
+    Ost2S,
+    /// OSA-1P, oblique sea, maximum pitch acceleration.
+    Osa1P,
+    /// OSA-2P.
+    Osa2P,
+    /// OSA-1S.
+    Osa1S,
+    /// OSA-2S.
+    Osa2S,
+}
+
+impl LoadCase {
+    /// Every load case, in the order of the rules' table.
+    pub const ALL: [LoadCase; 22] = [
+        LoadCase::Hsm1,
+        LoadCase::Hsm2,
+        LoadCase::Hsa1,
+        LoadCase::Hsa2,
+        LoadCase::Fsm1,
+        LoadCase::Fsm2,
+        LoadCase::Bsr1P,
+        LoadCase::Bsr2P,
+        LoadCase::Bsr1S,
+        LoadCase::Bsr2S,
+        LoadCase::Bsp1P,
+        LoadCase::Bsp2P,
+        LoadCase::Bsp1S,
+        LoadCase::Bsp2S,
+        LoadCase::Ost1P,
+        LoadCase::Ost2P,
+        LoadCase::Ost1S,
+        LoadCase::Ost2S,
+        LoadCase::Osa1P,
+        LoadCase::Osa2P,
+        LoadCase::Osa1S,
+        LoadCase::Osa2S,
+    ];
+
+    /// The rules' name of the case, e.g. `HSM-1`, `BSR-2S`.
+    pub fn name(self) -> &'static str {
+        match self {
+            LoadCase::Hsm1 => "HSM-1",
+            LoadCase::Hsm2 => "HSM-2",
+            LoadCase::Hsa1 => "HSA-1",
+            LoadCase::Hsa2 => "HSA-2",
+            LoadCase::Fsm1 => "FSM-1",
+            LoadCase::Fsm2 => "FSM-2",
+            LoadCase::Bsr1P => "BSR-1P",
+            LoadCase::Bsr2P => "BSR-2P",
+            LoadCase::Bsr1S => "BSR-1S",
+            LoadCase::Bsr2S => "BSR-2S",
+            LoadCase::Bsp1P => "BSP-1P",
+            LoadCase::Bsp2P => "BSP-2P",
+            LoadCase::Bsp1S => "BSP-1S",
+            LoadCase::Bsp2S => "BSP-2S",
+            LoadCase::Ost1P => "OST-1P",
+            LoadCase::Ost2P => "OST-2P",
+            LoadCase::Ost1S => "OST-1S",
+            LoadCase::Ost2S => "OST-2S",
+            LoadCase::Osa1P => "OSA-1P",
+            LoadCase::Osa2P => "OSA-2P",
+            LoadCase::Osa1S => "OSA-1S",
+            LoadCase::Osa2S => "OSA-2S",
+        }
+    }
+
+    /// The case of a name exactly as [`LoadCase::name`] spells it (upper case), if any.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|case| case.name() == name)
+    }
+
+    /// The column of the factor table, whether this is a "-2" case, whether an "S" case.
+    fn parts(self) -> (Family, bool, bool) {
+        use LoadCase::*;
+        match self {
+            Hsm1 => (Family::Hsm, false, false),
+            Hsm2 => (Family::Hsm, true, false),
+            Hsa1 => (Family::Hsa, false, false),
+            Hsa2 => (Family::Hsa, true, false),
+            Fsm1 => (Family::Fsm, false, false),
+            Fsm2 => (Family::Fsm, true, false),
+            Bsr1P => (Family::Bsr, false, false),
+            Bsr2P => (Family::Bsr, true, false),
+            Bsr1S => (Family::Bsr, false, true),
+            Bsr2S => (Family::Bsr, true, true),
+            Bsp1P => (Family::Bsp, false, false),
+            Bsp2P => (Family::Bsp, true, false),
+            Bsp1S => (Family::Bsp, false, true),
+            Bsp2S => (Family::Bsp, true, true),
+            Ost1P => (Family::Ost, false, false),
+            Ost2P => (Family::Ost, true, false),
+            Ost1S => (Family::Ost, false, true),
+            Ost2S => (Family::Ost, true, true),
+            Osa1P => (Family::Osa, false, false),
+            Osa2P => (Family::Osa, true, false),
+            Osa1S => (Family::Osa, false, true),
+            Osa2S => (Family::Osa, true, true),
+        }
+    }
+
+    /// The case's load combination factors for the draught factor `f = f_T` and the rule
+    /// length L in m (`L₁ = min(L, 250)`): the table's "-1"/"P" column, every factor reversed
+    /// for "-2", and C_YS, C_YR, C_YG, C_ZR reversed for "S".
+    pub fn factors(self, draught_factor: f64, rule_length_m: f64) -> LoadCombinationFactors {
+        let (family, second, starboard) = self.parts();
+        let l1 = rule_length_m.min(MAX_FACTOR_LENGTH_M);
+        let mut factors = family.first_factors(draught_factor, l1);
+        if second {
+            factors = factors.reversed();
+        }
+        if starboard {
+            factors = factors.mirrored();
+        }
+        factors
+    }
+
+    /// The factor f_β on all of the case's accelerations, dimensionless: 0.8 for BSR and BSP,
+    /// 1.0 otherwise.
+    pub fn f_beta(self) -> f64 {
+        match self.parts().0 {
+            Family::Bsr | Family::Bsp => 0.8,
+            _ => 1.0,
+        }
+    }
+}
+
+/// One load case's specific-force field in the request's frame (`frame` places the rule
+/// coordinates), for gravity g in m/s², with its parameters: the motions, `f_beta` and the
+/// case's nine factors.
+pub fn case(
+    ship: &DnvShip,
+    motions: &Motions,
+    case: LoadCase,
+    frame: &RuleFrame,
+    gravity: Gravity,
+) -> GeneratedCase {
+    let g = gravity.get();
+    let m = motions;
+    let k = case.factors(m.draught_factor, ship.rule_length);
+    let f_beta = case.f_beta();
+    let gravity_part = ShipVector::new(
+        f_beta * k.c_xg * g * m.pitch_deg.to_radians().sin(),
+        -f_beta * k.c_yg * g * m.roll_deg.to_radians().sin(),
+        -g,
+    );
+    let inertial = -f_beta
+        * ShipVector::new(
+            k.c_xs * m.surge_m_s2,
+            k.c_ys * m.sway_m_s2,
+            k.c_zh * m.heave_m_s2,
+        );
+    let (roll, pitch) = (m.roll_rad_s2, m.pitch_rad_s2);
+    #[rustfmt::skip]
+    let gradient = f_beta * ShipMatrix::new(
+        0.0,              0.0,               -k.c_xp * pitch,
+        0.0,              0.0,               k.c_yr * roll,
+        k.c_zp * pitch,   -k.c_zr * roll,    0.0,
+    );
+    let reference = frame.to_request(
+        PITCH_AXIS_FRACTION_OF_LENGTH * ship.rule_length,
+        0.0,
+        m.roll_axis_height_m,
+    );
+    let mut parameters = vec![
+        ("a0", m.a0),
+        ("roll_axis_height_m", m.roll_axis_height_m),
+        ("roll_period_s", m.roll_period_s),
+        ("roll_deg", m.roll_deg),
+        ("pitch_period_s", m.pitch_period_s),
+        ("pitch_deg", m.pitch_deg),
+        ("surge_m_s2", m.surge_m_s2),
+        ("sway_m_s2", m.sway_m_s2),
+        ("heave_m_s2", m.heave_m_s2),
+        ("roll_rad_s2", m.roll_rad_s2),
+        ("pitch_rad_s2", m.pitch_rad_s2),
+        ("f_beta", f_beta),
+    ];
+    parameters.extend(k.named());
+    GeneratedCase {
+        name: case.name().to_owned(),
+        field: SpecificForceField::new(reference, gravity_part, inertial, gradient),
+        parameters,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::ShipPoint;
+    use approx::assert_relative_eq;
+    use proptest::prelude::*;
+
+    const ORIGIN_FRAME: RuleFrame = RuleFrame {
+        aft_perpendicular_x: 0.0,
+        centerline_y: 0.0,
+        baseline_z: 0.0,
+    };
+
+    /// The spec's test vector ship: L 170.4, B 30.2, D 28.8, C_B 0.83, T_SC = T_LC = 8.7,
+    /// k_r = 0.35·30.2 = 10.57, GM = 0.07·30.2 = 2.114, bilge keels.
+    fn test_vector_ship() -> DnvShip {
+        DnvShip::new(
+            170.4,
+            30.2,
+            28.8,
+            0.83,
+            8.7,
+            8.7,
+            0.35 * 30.2,
+            0.07 * 30.2,
+            true,
+        )
+        .unwrap()
+    }
+
+    /// Ship A (L < 100 m): L 80, B 14, D 8, C_B 0.70, T_SC 6, T_LC 5, k_r = 0.39·14 = 5.46,
+    /// GM = 0.07·14 = 0.98, no bilge keels.
+    fn ship_a() -> DnvShip {
+        DnvShip::new(80.0, 14.0, 8.0, 0.7, 6.0, 5.0, 5.46, 0.98, false).unwrap()
+    }
+
+    /// Ship B (100 ≤ L < 150 m): L 120, B 20, D 12, C_B 0.75, T_SC = T_LC = 8, k_r = 0.39·20 =
+    /// 7.8, GM = 0.07·20 = 1.4, bilge keels.
+    fn ship_b() -> DnvShip {
+        DnvShip::new(120.0, 20.0, 12.0, 0.75, 8.0, 8.0, 7.8, 1.4, true).unwrap()
+    }
+
+    /// Ship C (L ≥ 150 m): L 200, B 32, D 18, C_B 0.80, T_SC 12, T_LC 5, k_r = 0.39·32 = 12.48,
+    /// GM = 0.07·32 = 2.24, bilge keels.
+    fn ship_c() -> DnvShip {
+        DnvShip::new(200.0, 32.0, 18.0, 0.8, 12.0, 5.0, 12.48, 2.24, true).unwrap()
+    }
+
+    fn parameter(case: &GeneratedCase, name: &str) -> f64 {
+        case.parameters
+            .iter()
+            .find(|(key, _)| *key == name)
+            .unwrap_or_else(|| panic!("no parameter {name}"))
+            .1
+    }
+
+    #[test]
+    fn the_spec_test_vector_is_reproduced() {
+        // Values of the spec [C]; f_T = 8.7/8.7 = 1, f_p = 1.
+        let m = motions(
+            &test_vector_ship(),
+            ServiceRestriction::R0,
+            1.0,
+            Gravity::STANDARD,
+        );
+        let close = |actual: f64, expected: f64| {
+            assert_relative_eq!(actual, expected, max_relative = 1e-4);
+        };
+        close(m.a0, 0.431603);
+        close(m.roll_axis_height_m, 11.55);
+        close(m.speed_knots, 5.0);
+        close(m.roll_period_s, 16.7713);
+        close(m.roll_deg, 25.9567);
+        close(m.pitch_period_s, 11.4441);
+        close(m.pitch_deg, 12.7284);
+        close(m.surge_m_s2, 1.385955);
+        close(m.sway_m_s2, 2.236618);
+        close(m.heave_m_s2, 4.196001);
+        close(m.roll_rad_s2, 0.063585);
+        close(m.pitch_rad_s2, 0.081156);
+        assert_eq!(m.draught_factor, 1.0);
+        assert_eq!(m.c, 1.0);
+    }
+
+    #[test]
+    fn the_spec_test_vector_hsa1_point_is_reproduced() {
+        // HSA-1 at (113.6, 0, 0): a = (0.1338, 0, 4.6747), f = (−0.1338, 0, −14.4847) [C].
+        // The spec prints f_x to four digits only (−0.1338 is 2e-4 relative from the value), so
+        // f_x is checked to its printed half-unit and to the value derived here:
+        // f = 1: C_XS = 0.2, C_XP = −1, C_XG = 0.4 + 0.1 = 0.5, C_ZH = 0.4, C_ZP = −1; f_β = 1.
+        // a_X = −0.5·9.81·sin 12.72839° + 0.2·1.385955 + (−1)·0.08115587·(0 − 11.55)
+        //     = −0.5·9.81·0.2203296 + 0.2771911 + 0.9373503 = −1.0807165 + 1.2145414 = 0.1338249.
+        // a_Z = 0.4·4.196001 − (−1)·0.08115587·(113.6 − 0.45·170.4)
+        //     = 1.6784005 + 0.08115587·36.92 = 1.6784005 + 2.9962749 = 4.6746754.
+        // f = (−0.1338249, 0, −(9.81 + 4.6746754)) = (−0.1338249, 0, −14.4846754).
+        let ship = test_vector_ship();
+        let m = motions(&ship, ServiceRestriction::R0, 1.0, Gravity::STANDARD);
+        let generated = case(&ship, &m, LoadCase::Hsa1, &ORIGIN_FRAME, Gravity::STANDARD);
+        assert_eq!(generated.name, "HSA-1");
+        let f = generated.field.at(&ShipPoint::new(113.6, 0.0, 0.0));
+        assert_relative_eq!(f.x, -0.1338, epsilon = 0.5e-4);
+        assert_relative_eq!(f.x, -0.1338249, max_relative = 1e-6);
+        assert_eq!(f.y, 0.0);
+        assert_relative_eq!(f.z, -14.4847, max_relative = 1e-4);
+        assert_relative_eq!(f.z, -14.4846754, max_relative = 1e-6);
+    }
+
+    #[test]
+    fn ship_below_100_m_by_hand() {
+        // Ship A, R1: f_p = 1.0·0.9 = 0.9, f_BK = 1.2 (no bilge keels), g = 9.81.
+        // f_T = 5/6 = 0.8333333.
+        // a0 = (1.58 − 0.47·0.7)·(2.4/√80 + 34/80 − 600/80²)
+        //    = 1.251·(0.2683282 + 0.425 − 0.09375) = 1.251·0.5995782 = 0.7500723.
+        // R = min(8/4 + 5/2, 8/2) = min(4.5, 4) = 4 m (the D/2 limit).
+        // T_θ = 2.3π·5.46/√(9.81·0.98) = 39.45212/3.100613 = 12.72398 s.
+        // θ = 9000·(1.4 − 0.035·12.72398)·0.9·1.2/((1.15·14 + 55)·π)
+        //   = 9000·0.9546609·1.08/(71.1·π) = 9279.304/223.3672 = 41.54282°.
+        // √(gL) = √784.8 = 28.01428; 80^−0.84 = 0.02520022; (2.57/28.01428)^1.2 = 0.05689372.
+        // φ₁ = min(920·0.02520022·1.05689372, 20) = min(24.50324, 20) = 20°;
+        // φ = min(0.9·24.50324, 20) = min(22.05292, 20) = 20°.
+        // T_φ = √(2π·0.6·(1 + 0.8333333)·80/9.81) = √56.36293 = 7.507525 s.
+        // v = 0 kn; c = 0.8·(0.72 + 2·80/700) = 0.8·0.9485714 = 0.7588571; s_h = s_p = 1.
+        // f_p·a0·g = 0.9·0.7500723·9.81 = 6.622388.
+        // a_heave = 0.7588571·1·(1.15 − 6.5/28.01428)·6.622388 = 0.7588571·0.9179755·6.622388
+        //         = 4.613237 m/s².
+        // a_pitch = 0.7588571·1·0.9·(1.75 − 22/28.01428)·(20·π/180)·(2π/7.507525)²
+        //         = 0.7588571·0.9·0.9646863·0.3490659·0.7004324 = 0.1610877 rad/s².
+        let m = motions(&ship_a(), ServiceRestriction::R1, 1.0, Gravity::STANDARD);
+        let close = |actual: f64, expected: f64| {
+            assert_relative_eq!(actual, expected, max_relative = 1e-6);
+        };
+        close(m.draught_factor, 0.8333333);
+        close(m.a0, 0.7500723);
+        close(m.roll_axis_height_m, 4.0);
+        close(m.roll_period_s, 12.72398);
+        close(m.roll_deg, 41.54282);
+        close(m.pitch_deg, 20.0);
+        close(m.pitch_period_s, 7.507525);
+        assert_eq!(m.speed_knots, 0.0);
+        close(m.c, 0.7588571);
+        assert_eq!(m.heave_speed_factor, 1.0);
+        close(m.heave_m_s2, 4.613237);
+        close(m.pitch_rad_s2, 0.1610877);
+    }
+
+    #[test]
+    fn ship_between_100_and_150_m_by_hand() {
+        // Ship B, R2: f_p = 1.0·0.8 = 0.8, f_BK = 1.0, g = 9.81. f_T = 8/8 = 1.
+        // a0 = (1.58 − 0.47·0.75)·(2.4/√120 + 34/120 − 600/120²)
+        //    = 1.2275·(0.2190890 + 0.2833333 − 0.0416667) = 1.2275·0.4607557 = 0.5655776.
+        // R = min(12/4 + 8/2, 12/2) = min(7, 6) = 6 m.
+        // T_θ = 2.3π·7.8/√(9.81·1.4) = 56.36017/3.705941 = 15.20806 s.
+        // θ = 9000·(1.4 − 0.035·15.20806)·0.8·1.0/((1.15·20 + 55)·π)
+        //   = 9000·0.8677179·0.8/(78·π) = 6247.569/245.0442 = 25.49568°.
+        // √(gL) = √1177.2 = 34.31035; 120^−0.84 = 0.01792618; (2.57/34.31035)^1.2 = 0.04460768.
+        // φ₁ = 920·0.01792618·1.04460768 = 17.22776°; φ = 0.8·17.22776 = 13.78221°.
+        // T_φ = √(2π·0.6·2·120/9.81) = √92.23024 = 9.603658 s.
+        // v = 0.1·120 − 10 = 2 kn; c = 0.4 + 120/250 = 0.88;
+        // s_h = 1 + 0.03·2·(3 − 120/50) = 1 + 0.06·0.6 = 1.036; s_p = 1 + 0.1·0.6 = 1.06.
+        // f_p·a0·g = 0.8·0.5655776·9.81 = 4.438653.
+        // a_heave = 0.88·1.036·(1.15 − 6.5/34.31035)·4.438653 = 0.88·1.036·0.9605528·4.438653
+        //         = 3.887003 m/s².
+        // a_pitch = 0.88·1.06·0.8·(1.75 − 22/34.31035)·(17.22776·π/180)·(2π/9.603658)²
+        //         = 0.88·1.06·0.8·1.108794·0.3006811·0.4280420 = 0.1064932 rad/s².
+        let m = motions(&ship_b(), ServiceRestriction::R2, 1.0, Gravity::STANDARD);
+        let close = |actual: f64, expected: f64| {
+            assert_relative_eq!(actual, expected, max_relative = 1e-6);
+        };
+        assert_eq!(m.draught_factor, 1.0);
+        close(m.a0, 0.5655776);
+        close(m.roll_axis_height_m, 6.0);
+        close(m.roll_period_s, 15.20806);
+        close(m.roll_deg, 25.49568);
+        close(m.pitch_deg, 13.78221);
+        close(m.pitch_period_s, 9.603658);
+        close(m.speed_knots, 2.0);
+        close(m.c, 0.88);
+        close(m.heave_speed_factor, 1.036);
+        close(m.pitch_speed_factor, 1.06);
+        close(m.heave_m_s2, 3.887003);
+        close(m.pitch_rad_s2, 0.1064932);
+    }
+
+    #[test]
+    fn ship_of_150_m_and_over_by_hand() {
+        // Ship C, R0: f_p = 1, f_BK = 1.0, g = 9.81.
+        // f_T = 5/12 = 0.4166667, limited to 0.5.
+        // a0 = (1.58 − 0.47·0.8)·(2.4/√200 + 34/200 − 600/200²)
+        //    = 1.204·(0.1697056 + 0.17 − 0.015) = 1.204·0.3247056 = 0.3909456.
+        // R = min(18/4 + 5/2, 18/2) = min(7, 9) = 7 m.
+        // T_θ = 2.3π·12.48/√(9.81·2.24) = 90.17628/4.687686 = 19.23684 s.
+        // θ = 9000·(1.4 − 0.035·19.23684)·1·1/((1.15·32 + 55)·π)
+        //   = 9000·0.7267105/(91.8·π) = 6540.395/288.3982 = 22.67835°.
+        // √(gL) = √1962 = 44.29447; 200^−0.84 = 0.01167172; (2.57/44.29447)^1.2 = 0.03283223.
+        // φ = 920·0.01167172·1.03283223 = 11.09053°.
+        // T_φ = √(2π·0.6·(1 + 0.5)·200/9.81) = √115.2878 = 10.73722 s.
+        // v = 5 kn; c = 1; s_h = 1.
+        // a_sway = 0.3·(2.25 − 20/44.29447)·1·0.3909456·9.81 = 0.3·1.798476·3.835176
+        //        = 2.069242 m/s².
+        // a_roll = 1·22.67835·(π/180)·(2π/19.23684)² = 0.3958118·0.1066823 = 0.04222610 rad/s².
+        let m = motions(&ship_c(), ServiceRestriction::R0, 1.0, Gravity::STANDARD);
+        let close = |actual: f64, expected: f64| {
+            assert_relative_eq!(actual, expected, max_relative = 1e-6);
+        };
+        assert_eq!(m.draught_factor, 0.5);
+        close(m.a0, 0.3909456);
+        close(m.roll_axis_height_m, 7.0);
+        close(m.roll_period_s, 19.23684);
+        close(m.roll_deg, 22.67835);
+        close(m.pitch_deg, 11.09053);
+        close(m.pitch_period_s, 10.73722);
+        assert_eq!(m.speed_knots, 5.0);
+        assert_eq!(m.c, 1.0);
+        assert_eq!(m.heave_speed_factor, 1.0);
+        close(m.sway_m_s2, 2.069242);
+        close(m.roll_rad_s2, 0.04222610);
+    }
+
+    #[test]
+    fn beam_sea_roll_case_by_hand_in_a_shifted_frame() {
+        // Ship C (motions above), BSR-1P: f = f_T = 0.5, so C_YS = 0.2 − 0.2·0.5 = 0.1,
+        // C_YR = 1, C_YG = −1, C_ZH = 0.7 − 0.4·0.5 = 0.5, C_ZR = 1, the rest 0; f_β = 0.8.
+        // Rule point (150, 12, 20), R = 7: z − R = 13, y = 12.
+        // sin θ = sin 22.67835° = 0.3855574, g·sin θ = 3.782318.
+        // a_X = 0.
+        // a_Y = 0.8·[−3.782318 + 0.1·2.069242 − 1·0.04222610·13]
+        //     = 0.8·[−3.782318 + 0.2069242 − 0.5489393] = 0.8·(−4.124333) = −3.299466.
+        // a_Z = 0.8·[0.5·3.847659 + 0.04222610·12] = 0.8·(1.923829 + 0.5067132)
+        //     = 0.8·2.430543 = 1.944434.
+        // f = (0, 3.299466, −(9.81 + 1.944434)) = (0, 3.299466, −11.754434).
+        // Frame: aft perpendicular at x = −100, centre line at y = 0.5, baseline at z = −2, so
+        // the point is (50, 12.5, 18) in the request's frame and R_ref = (90 − 100, 0.5, 5).
+        let ship = ship_c();
+        let m = motions(&ship, ServiceRestriction::R0, 1.0, Gravity::STANDARD);
+        let frame = RuleFrame {
+            aft_perpendicular_x: -100.0,
+            centerline_y: 0.5,
+            baseline_z: -2.0,
+        };
+        let generated = case(&ship, &m, LoadCase::Bsr1P, &frame, Gravity::STANDARD);
+        let f = generated.field.at(&ShipPoint::new(50.0, 12.5, 18.0));
+        assert_relative_eq!(f.x, 0.0, epsilon = 1e-12);
+        assert_relative_eq!(f.y, 3.299466, max_relative = 1e-6);
+        assert_relative_eq!(f.z, -11.754434, max_relative = 1e-6);
+        assert_relative_eq!(
+            generated.field.offset(),
+            generated.field.at(&ShipPoint::new(-10.0, 0.5, 5.0)),
+            epsilon = 1e-12
+        );
+        assert_eq!(parameter(&generated, "f_beta"), 0.8);
+        assert_relative_eq!(parameter(&generated, "C_YS"), 0.1, epsilon = 1e-15);
+        assert_relative_eq!(parameter(&generated, "C_ZH"), 0.5, epsilon = 1e-15);
+    }
+
+    #[test]
+    fn field_parts_follow_the_derived_entries() {
+        // OSA-1P of the test vector ship: f = 1, so C_XS = −0.45, C_XP = 0.5, C_XG = −0.8,
+        // C_YS = −0.3, C_YR = 0.1, C_YG = −0.1, C_ZH = −0.2, C_ZR = 0.1, C_ZP = 1; f_β = 1.
+        // gravity  = (−0.8·g·sin φ, 0.1·g·sin θ, −g);
+        // inertial = (0.45·a_surge, 0.3·a_sway, 0.2·a_heave);
+        // J_xz = −0.5·a_pitch, J_yz = 0.1·a_roll, J_zy = −0.1·a_roll, J_zx = a_pitch;
+        // reference (0.45·170.4, 0, 11.55) = (76.68, 0, 11.55).
+        let ship = test_vector_ship();
+        let m = motions(&ship, ServiceRestriction::R0, 1.0, Gravity::STANDARD);
+        let field = case(&ship, &m, LoadCase::Osa1P, &ORIGIN_FRAME, Gravity::STANDARD).field;
+        let g = 9.81;
+        assert_relative_eq!(
+            field.gravity(),
+            ShipVector::new(
+                -0.8 * g * m.pitch_deg.to_radians().sin(),
+                0.1 * g * m.roll_deg.to_radians().sin(),
+                -g
+            ),
+            epsilon = 1e-12
+        );
+        assert_relative_eq!(
+            field.offset() - field.gravity(),
+            ShipVector::new(0.45 * m.surge_m_s2, 0.3 * m.sway_m_s2, 0.2 * m.heave_m_s2),
+            epsilon = 1e-12
+        );
+        let j = field.gradient();
+        assert_relative_eq!(j[(0, 2)], -0.5 * m.pitch_rad_s2, epsilon = 1e-12);
+        assert_relative_eq!(j[(1, 2)], 0.1 * m.roll_rad_s2, epsilon = 1e-12);
+        assert_relative_eq!(j[(2, 1)], -0.1 * m.roll_rad_s2, epsilon = 1e-12);
+        assert_relative_eq!(j[(2, 0)], m.pitch_rad_s2, epsilon = 1e-12);
+        for (row, column) in [(0, 0), (0, 1), (1, 0), (1, 1), (2, 2)] {
+            assert_eq!(j[(row, column)], 0.0);
+        }
+        // f at the reference point is f0: the field is about (76.68, 0, 11.55).
+        assert_relative_eq!(
+            field.at(&ShipPoint::new(76.68, 0.0, 11.55)),
+            field.offset(),
+            epsilon = 1e-12
+        );
+    }
+
+    #[test]
+    fn parameters_are_the_motions_f_beta_and_the_nine_factors() {
+        // HSM-1 of the test vector ship: f = 1, L₁ = min(170.4, 250) = 170.4, so
+        // C_XS = 0.6 − 0.2 = 0.4, C_XP = −0.15 − 170.4/300 = −0.718, C_XG = 0.6,
+        // C_ZH = 0.5 − 0.15 = 0.35, C_ZP = −0.7, the rest 0.
+        let ship = test_vector_ship();
+        let m = motions(&ship, ServiceRestriction::R0, 1.0, Gravity::STANDARD);
+        let generated = case(&ship, &m, LoadCase::Hsm1, &ORIGIN_FRAME, Gravity::STANDARD);
+        let names: Vec<_> = generated.parameters.iter().map(|(name, _)| *name).collect();
+        assert_eq!(
+            names,
+            [
+                "a0",
+                "roll_axis_height_m",
+                "roll_period_s",
+                "roll_deg",
+                "pitch_period_s",
+                "pitch_deg",
+                "surge_m_s2",
+                "sway_m_s2",
+                "heave_m_s2",
+                "roll_rad_s2",
+                "pitch_rad_s2",
+                "f_beta",
+                "C_XS",
+                "C_XP",
+                "C_XG",
+                "C_YS",
+                "C_YR",
+                "C_YG",
+                "C_ZH",
+                "C_ZR",
+                "C_ZP",
+            ]
+        );
+        assert_eq!(parameter(&generated, "a0"), m.a0);
+        assert_eq!(parameter(&generated, "f_beta"), 1.0);
+        assert_relative_eq!(parameter(&generated, "C_XS"), 0.4, epsilon = 1e-15);
+        assert_relative_eq!(parameter(&generated, "C_XP"), -0.718, epsilon = 1e-15);
+        assert_relative_eq!(parameter(&generated, "C_ZH"), 0.35, epsilon = 1e-15);
+        // L₁ stops at 250: for L = 300, C_XP = −0.15 − 250/300 = −0.9833333.
+        assert_relative_eq!(
+            LoadCase::Hsm1.factors(1.0, 300.0).c_xp,
+            -0.15 - 250.0 / 300.0,
+            epsilon = 1e-15
+        );
+    }
+
+    #[test]
+    fn scenario_and_restriction_factors_multiply() {
+        // f_p = f_ps·f_r: R4 (0.6) with f_ps 1 equals R0 with f_ps 0.6.
+        let ship = ship_b();
+        let restricted = motions(&ship, ServiceRestriction::R4, 1.0, Gravity::STANDARD);
+        let scenario = motions(&ship, ServiceRestriction::R0, 0.6, Gravity::STANDARD);
+        assert_relative_eq!(restricted.roll_deg, scenario.roll_deg, max_relative = 1e-12);
+        assert_relative_eq!(
+            restricted.heave_m_s2,
+            scenario.heave_m_s2,
+            max_relative = 1e-12
+        );
+        assert_relative_eq!(
+            restricted.pitch_rad_s2,
+            scenario.pitch_rad_s2,
+            max_relative = 1e-12
+        );
+        let factors: Vec<_> = ServiceRestriction::ALL
+            .map(ServiceRestriction::factor)
+            .into();
+        assert_eq!(factors, [1.0, 0.9, 0.8, 0.7, 0.6, 0.5]);
+        for restriction in ServiceRestriction::ALL {
+            assert_eq!(
+                ServiceRestriction::from_name(restriction.name()),
+                Some(restriction)
+            );
+        }
+        assert_eq!(ServiceRestriction::Re.name(), "RE");
+    }
+
+    #[test]
+    fn draught_factor_is_limited_to_a_half_and_one() {
+        // T_LC/T_SC = 12/8 = 1.5 → 1; 3/8 = 0.375 → 0.5; 6/8 = 0.75 stays.
+        let with_draught = |draught| {
+            DnvShip::new(120.0, 20.0, 12.0, 0.75, 8.0, draught, 7.8, 1.4, true)
+                .unwrap()
+                .draught_factor()
+        };
+        assert_eq!(with_draught(12.0), 1.0);
+        assert_eq!(with_draught(3.0), 0.5);
+        assert_eq!(with_draught(6.0), 0.75);
+    }
+
+    #[test]
+    fn ship_particulars_are_validated_all_at_once() {
+        let bad_cb =
+            |cb| DnvShip::new(120.0, 20.0, 12.0, cb, 8.0, 8.0, 7.8, 1.4, true).unwrap_err();
+        let errors = bad_cb(0.2);
+        assert_eq!(errors.len(), 1);
+        assert_eq!(errors[0].0, DnvShipField::BlockCoefficient);
+        assert_eq!(errors[0].1.message(), "must be at least 0.3");
+        assert_eq!(bad_cb(1.1)[0].1.message(), "must be at most 1");
+        assert!(DnvShip::new(120.0, 20.0, 12.0, 1.0, 8.0, 8.0, 7.8, 1.4, true).is_ok());
+        for gm in [0.0, -1.0, f64::NAN] {
+            let errors =
+                DnvShip::new(120.0, 20.0, 12.0, 0.75, 8.0, 8.0, 7.8, gm, true).unwrap_err();
+            assert_eq!(errors.len(), 1);
+            assert_eq!(errors[0].0, DnvShipField::Gm);
+        }
+        let errors =
+            DnvShip::new(5.0, 0.0, -1.0, 0.75, 0.0, f64::INFINITY, -2.0, 0.0, false).unwrap_err();
+        let fields: Vec<_> = errors.iter().map(|(field, _)| *field).collect();
+        assert_eq!(
+            fields,
+            [
+                DnvShipField::RuleLength,
+                DnvShipField::Breadth,
+                DnvShipField::Depth,
+                DnvShipField::ScantlingDraught,
+                DnvShipField::Draught,
+                DnvShipField::RollRadiusOfGyration,
+                DnvShipField::Gm,
+            ]
+        );
+        assert_eq!(errors[0].1.message(), "must be at least 10");
+        assert!(DnvShip::new(600.0, 20.0, 12.0, 0.75, 8.0, 8.0, 7.8, 1.4, true).is_err());
+    }
+
+    #[test]
+    fn names_round_trip_and_unknown_names_are_rejected() {
+        let names: Vec<_> = LoadCase::ALL.map(LoadCase::name).into();
+        for case in LoadCase::ALL {
+            assert_eq!(LoadCase::from_name(case.name()), Some(case));
+        }
+        let mut unique = names.clone();
+        unique.sort_unstable();
+        unique.dedup();
+        assert_eq!(unique.len(), 22);
+        assert_eq!(names[0], "HSM-1");
+        assert_eq!(names[6], "BSR-1P");
+        assert_eq!(names[21], "OSA-2S");
+        assert_eq!(LoadCase::from_name("HSX-1"), None);
+        assert_eq!(LoadCase::from_name(""), None);
+        assert_eq!(LoadCase::from_name("hsa-1"), None);
+    }
+
+    #[test]
+    fn f_beta_is_reduced_for_beam_seas_only() {
+        for case in LoadCase::ALL {
+            let expected = if case.name().starts_with("BS") {
+                0.8
+            } else {
+                1.0
+            };
+            assert_eq!(case.f_beta(), expected, "{}", case.name());
+        }
+    }
+
+    /// The "-1" and "-2", and the "P" and "S" partners of each case.
+    fn partner(case: LoadCase, change: fn(&str) -> String) -> LoadCase {
+        LoadCase::from_name(&change(case.name())).unwrap()
+    }
+
+    fn second_of(name: &str) -> String {
+        name.replace("-1", "-2")
+    }
+
+    fn starboard_of(name: &str) -> String {
+        format!("{}S", name.strip_suffix('P').unwrap())
+    }
+
+    /// The cases whose name satisfies `keep`, e.g. every "-1" case.
+    fn cases_where(keep: fn(&str) -> bool) -> Vec<LoadCase> {
+        LoadCase::ALL
+            .into_iter()
+            .filter(|case| keep(case.name()))
+            .collect()
+    }
+
+    proptest! {
+        #[test]
+        fn second_extreme_reverses_every_acceleration(
+            x in -50.0..250.0f64,
+            y in -25.0..25.0f64,
+            z in -5.0..40.0f64,
+            index in 0usize..22,
+            band in 0usize..4,
+        ) {
+            // a₂ = −a₁ at every point, so f₁ + f₂ = −(a₁ + g·e_z) − (−a₁ + g·e_z) = (0, 0, −2g).
+            let ship = [test_vector_ship(), ship_a(), ship_b(), ship_c()][band];
+            let m = motions(&ship, ServiceRestriction::R1, 1.0, Gravity::STANDARD);
+            let frame = RuleFrame { aft_perpendicular_x: -20.0, centerline_y: 1.5, baseline_z: 3.0 };
+            let firsts = cases_where(|name| name.contains("-1"));
+            let first = firsts[index % firsts.len()];
+            let second = partner(first, second_of);
+            let point = ShipPoint::new(x, y, z);
+            let f1 = case(&ship, &m, first, &frame, Gravity::STANDARD).field.at(&point);
+            let f2 = case(&ship, &m, second, &frame, Gravity::STANDARD).field.at(&point);
+            let sum = f1 + f2;
+            prop_assert!((sum.x).abs() < 1e-12);
+            prop_assert!((sum.y).abs() < 1e-12);
+            prop_assert!((sum.z + 2.0 * 9.81).abs() < 1e-12);
+        }
+
+        #[test]
+        fn starboard_case_mirrors_its_port_case(
+            x in -50.0..250.0f64,
+            y in -25.0..25.0f64,
+            z in -5.0..40.0f64,
+            index in 0usize..22,
+            band in 0usize..4,
+        ) {
+            // f_S(x, −y, z) = (f_Px, −f_Py, f_Pz)(x, y, z), y about the centre line (here at
+            // request y = 1.5, so the mirror of y is 2·1.5 − y).
+            let ship = [test_vector_ship(), ship_a(), ship_b(), ship_c()][band];
+            let m = motions(&ship, ServiceRestriction::R0, 1.0, Gravity::STANDARD);
+            let frame = RuleFrame { aft_perpendicular_x: -20.0, centerline_y: 1.5, baseline_z: 3.0 };
+            let ports = cases_where(|name| name.ends_with('P'));
+            let port = ports[index % ports.len()];
+            let starboard = partner(port, starboard_of);
+            let f_p = case(&ship, &m, port, &frame, Gravity::STANDARD)
+                .field
+                .at(&ShipPoint::new(x, y, z));
+            let f_s = case(&ship, &m, starboard, &frame, Gravity::STANDARD)
+                .field
+                .at(&ShipPoint::new(x, 3.0 - y, z));
+            prop_assert!((f_s.x - f_p.x).abs() < 1e-12);
+            prop_assert!((f_s.y + f_p.y).abs() < 1e-12);
+            prop_assert!((f_s.z - f_p.z).abs() < 1e-12);
+        }
+    }
+}
