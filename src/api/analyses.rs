@@ -15,8 +15,9 @@ use super::validate::{self, Limits};
 use super::wire::{
     AnalysisRequest, AnalysisResponse, BreakdownOutput, CargoResultOutput, CargoSummaryOutput,
     CheckComparisonOutput, CssAnnex13Output, CssFactorsOutput, DeviceContributionOutput,
-    GoverningCheckOutput, GoverningOutput, Horizontal, MassPointOutput, SecuringCheckOutput,
-    SecuringChecksOutput, SecuringOutput, TrendDirection, TrendOutput, TrendTable, TrendUnit,
+    FieldDescriptionOutput, FieldOutput, GoverningCheckOutput, GoverningOutput, Horizontal,
+    MassPointOutput, SecuringCheckOutput, SecuringChecksOutput, SecuringOutput, SourceOutput,
+    TrendDirection, TrendOutput, TrendTable, TrendUnit,
 };
 use super::{AppState, on_blocking_pool};
 
@@ -182,7 +183,48 @@ fn respond(
             }
         }
     }
-    AnalysisResponse { results, summary }
+    AnalysisResponse {
+        load_cases: fields
+            .iter()
+            .map(|field| describe(field, motions))
+            .collect(),
+        results,
+        summary,
+    }
+}
+
+/// What a field is and where it comes from.
+fn describe(labelled: &LabelledField, motions: &validate::Motions) -> FieldDescriptionOutput {
+    let field = &labelled.field;
+    let (standard, provenance) = match labelled.provenance {
+        Some(source) => (source.standard, source.provenance),
+        None => match labelled.extreme {
+            Some(_) => (
+                "motion case (Han et al. 2024)",
+                "combination factors given in the request on the ship's motion statistics",
+            ),
+            None => ("instant", "rigid-body state given in the request"),
+        },
+    };
+    let gradient = field.gradient();
+    FieldDescriptionOutput {
+        label: labelled.label.clone(),
+        load_case_id: motions.load_case_id(labelled).to_owned(),
+        source: SourceOutput {
+            standard: standard.to_owned(),
+            provenance: provenance.to_owned(),
+        },
+        parameters: labelled
+            .parameters
+            .iter()
+            .map(|(name, value)| ((*name).to_owned(), *value))
+            .collect(),
+        field: FieldOutput {
+            reference_m: field.reference().into(),
+            f0_m_s2: field.offset().into(),
+            gradient_per_s2: [0, 1, 2].map(|row| [0, 1, 2].map(|column| gradient[(row, column)])),
+        },
+    }
 }
 
 /// `output` with the direct method's loads and trends of `result`.

@@ -3,7 +3,7 @@
 
 use std::collections::HashMap;
 
-use crate::engine::analysis::{CssCase, LabelledField, LoadCase, LoadCaseSource, expand};
+use crate::engine::analysis::{CssCase, LabelledField, LoadCase, LoadCaseSource, RuleCase, expand};
 use crate::engine::balances::{CssMethod, CssOptions};
 use crate::engine::cargo::{Cargo, Securing, Stowage};
 use crate::engine::css_accelerations::{
@@ -20,6 +20,8 @@ use crate::engine::quantities::{
     self, AngularAcceleration, AngularVelocity, CombinationFactor, Coordinate, Dimension,
     FrictionCoefficient, Gravity, GridCounts, InvalidQuantity, LinearAcceleration, Mass, TiltAngle,
 };
+use crate::engine::rules::dnv::{self, DnvShip, DnvShipField};
+use crate::engine::rules::{RuleFrame, noble_denton};
 use crate::engine::securing::{
     Device, DeviceAngles, DeviceField, DeviceGeometry, DeviceKind, Longitudinal, Transverse,
 };
@@ -29,8 +31,9 @@ use super::error::{ApiError, Errors, Pointer};
 use super::wire::{
     AccelerationRequest, AnalysisOptions, AnalysisRequest, BoxInput, CargoInput, Coordinates,
     CssMethodInput, DeviceInput, DeviceKindInput, ExposedAreasInput, FootprintInput, GeometryInput,
-    LimitsRequest, LoadCaseInput, LongitudinalWayInput, MotionStatisticsInput, RoundingInput,
-    ShipInput, StowageLevelInput, TransverseSideInput,
+    HeaveDirectionInput, LimitsRequest, LoadCaseInput, LongitudinalWayInput, MotionStatisticsInput,
+    RoundingInput, ServiceRestrictionInput, ShipInput, StowageLevelInput, TransverseSideInput,
+    VesselClassInput,
 };
 
 /// Most securing devices of one cargo item.
@@ -431,8 +434,14 @@ fn motions(
         .iter()
         .any(|case| matches!(case, LoadCaseInput::CssAnnex13(_)))
         .then(|| css_particulars(errors, &root.key("ship"), ship_input));
+    let dnv = cases
+        .iter()
+        .any(|case| matches!(case, LoadCaseInput::DnvRules(_)))
+        .then(|| dnv_particulars(errors, &root.key("ship"), ship_input));
     let context = ShipContext {
         statistics,
+        motion_reference,
+        dnv: dnv.flatten(),
         css: css.flatten(),
     };
     let load_cases = load_cases(errors, &root.key("load_cases"), cases, &context);
@@ -450,9 +459,89 @@ fn motions(
 /// What the ship gives the load cases.
 struct ShipContext {
     statistics: Statistics,
+    /// The motion reference point (the default rotation centre of the Noble Denton cases).
+    motion_reference: Option<ShipPoint>,
+    /// The DNV particulars and the rule frame, when a DNV case needs them and they are valid.
+    dnv: Option<(DnvShip, RuleFrame)>,
     /// The CSS particulars and the aft perpendicular's x, when a CSS case needs them and they
     /// are valid.
     css: Option<(CssShip, f64)>,
+}
+
+/// The particulars the DNV generator needs, with the rule's defaults, and the rule frame.
+fn dnv_particulars(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    ship: &ShipInput,
+) -> Option<(DnvShip, RuleFrame)> {
+    let mut required = |name: &str, value: Option<f64>| {
+        if value.is_none() {
+            errors.push(&pointer.key(name), "is required by dnv_rules load cases");
+        }
+        value
+    };
+    let length = match ship.rule_length_m {
+        Some(length) => Some(length),
+        None => required("length_pp_m", ship.length_pp_m),
+    };
+    let breadth = required("breadth_m", ship.breadth_m);
+    let depth = required("depth_m", ship.depth_m);
+    let block = required("block_coefficient", ship.block_coefficient);
+    let draught = required("draught_m", ship.draught_m);
+    let aft = required("aft_perpendicular_x_m", ship.aft_perpendicular_x_m);
+    let frame_coordinate = |errors: &mut Errors, name: &str, value: f64| {
+        errors
+            .check(&pointer.key(name), Coordinate::new(value))
+            .map(Coordinate::get)
+    };
+    let aft = aft.and_then(|aft| frame_coordinate(errors, "aft_perpendicular_x_m", aft));
+    let centerline = frame_coordinate(errors, "centerline_y_m", ship.centerline_y_m.unwrap_or(0.0));
+    let baseline = frame_coordinate(errors, "baseline_z_m", ship.baseline_z_m.unwrap_or(0.0));
+    let (length, breadth, depth, block, draught) = (length?, breadth?, depth?, block?, draught?);
+    // The rule's defaults: k_r = 0.39·B, GM = 0.07·B, and GM not below 0.05·B.
+    let gm = ship.gm_m.unwrap_or(0.07 * breadth).max(0.05 * breadth);
+    let built = DnvShip::new(
+        length,
+        breadth,
+        depth,
+        block,
+        ship.scantling_draught_m.unwrap_or(draught),
+        draught,
+        ship.roll_radius_of_gyration_m.unwrap_or(0.39 * breadth),
+        gm,
+        ship.bilge_keels.unwrap_or(true),
+    );
+    match built {
+        Ok(dnv_ship) => Some((
+            dnv_ship,
+            RuleFrame {
+                aft_perpendicular_x: aft?,
+                centerline_y: centerline?,
+                baseline_z: baseline?,
+            },
+        )),
+        Err(problems) => {
+            for (field, problem) in problems {
+                let name = match field {
+                    DnvShipField::RuleLength if ship.rule_length_m.is_some() => "rule_length_m",
+                    DnvShipField::RuleLength => "length_pp_m",
+                    DnvShipField::Breadth => "breadth_m",
+                    DnvShipField::Depth => "depth_m",
+                    DnvShipField::BlockCoefficient => "block_coefficient",
+                    DnvShipField::ScantlingDraught if ship.scantling_draught_m.is_some() => {
+                        "scantling_draught_m"
+                    }
+                    DnvShipField::ScantlingDraught | DnvShipField::Draught => "draught_m",
+                    DnvShipField::RollRadiusOfGyration => "roll_radius_of_gyration_m",
+                    DnvShipField::Gm => "gm_m",
+                };
+                if !errors.has(&pointer.key(name)) {
+                    errors.push(&pointer.key(name), problem.message());
+                }
+            }
+            None
+        }
+    }
 }
 
 /// The particulars a CSS Annex 13 assessment needs, each required.
@@ -563,8 +652,30 @@ fn field_count(load_cases: &[LoadCaseInput]) -> u64 {
             LoadCaseInput::Instant(_) => 1,
             // Assessed on the cargo's centre of gravity: no mass point is evaluated.
             LoadCaseInput::CssAnnex13(_) => 0,
+            LoadCaseInput::NobleDenton(_) | LoadCaseInput::DnvRules(_) => {
+                generated_names(case).len() as u64
+            }
         })
         .sum()
+}
+
+/// The names of the cases a generator load case asks for (unknown DNV names are kept, to be
+/// reported by the validation of the case).
+fn generated_names(case: &LoadCaseInput) -> Vec<String> {
+    match case {
+        LoadCaseInput::NobleDenton(_) => noble_denton::CASE_NAMES
+            .iter()
+            .map(|name| (*name).to_owned())
+            .collect(),
+        LoadCaseInput::DnvRules(dnv_case) => match &dnv_case.cases {
+            Some(names) => names.clone(),
+            None => dnv::LoadCase::ALL
+                .iter()
+                .map(|case| case.name().to_owned())
+                .collect(),
+        },
+        _ => Vec::new(),
+    }
 }
 
 fn non_empty<T>(errors: &mut Errors, pointer: &Pointer, items: &[T]) {
@@ -755,6 +866,10 @@ fn unique_labels(errors: &mut Errors, pointer: &Pointer, cases: &[LoadCaseInput]
                 vec![format!("{}_1", case.id()), format!("{}_2", case.id())]
             }
             LoadCaseInput::Instant(_) | LoadCaseInput::CssAnnex13(_) => vec![case.id().to_owned()],
+            LoadCaseInput::NobleDenton(_) | LoadCaseInput::DnvRules(_) => generated_names(case)
+                .iter()
+                .map(|name| format!("{}:{name}", case.id()))
+                .collect(),
         };
         for label in own {
             match labels.get(&label) {
@@ -781,6 +896,98 @@ fn load_case(
 ) -> Option<LoadCase> {
     let statistics = &context.statistics;
     let source = match case {
+        LoadCaseInput::NobleDenton(nd) => {
+            let class = match nd.vessel_class {
+                VesselClassInput::SmallCargoBarge => noble_denton::VesselClass::SmallCargoBarge,
+                VesselClassInput::LargeCargoBarge => noble_denton::VesselClass::LargeCargoBarge,
+                VesselClassInput::SmallVessel => noble_denton::VesselClass::SmallVessel,
+                VesselClassInput::LargeVessel => noble_denton::VesselClass::LargeVessel,
+            };
+            let defaults = noble_denton::Criteria::of_class(class);
+            let criteria = noble_denton::Criteria::new(
+                nd.roll_deg.unwrap_or(defaults.roll_deg),
+                nd.pitch_deg.unwrap_or(defaults.pitch_deg),
+                nd.roll_period_s.unwrap_or(defaults.roll_period_s),
+                nd.pitch_period_s.unwrap_or(defaults.pitch_period_s),
+                nd.heave_g.unwrap_or(defaults.heave_g),
+            )
+            .map_err(|problems| {
+                for (field, problem) in problems {
+                    errors.push(&pointer.key(field.name()), problem.message());
+                }
+            })
+            .ok();
+            let rotation_center = match &nd.rotation_center_m {
+                Some(center) => coordinates(errors, &pointer.key("rotation_center_m"), center),
+                None => context.motion_reference,
+            };
+            Some(LoadCaseSource::Rule(RuleCase::NobleDenton {
+                criteria: criteria?,
+                rotation_center: rotation_center?,
+                heave: match nd.heave_direction {
+                    HeaveDirectionInput::EarthVertical => {
+                        noble_denton::HeaveDirection::EarthVertical
+                    }
+                    HeaveDirectionInput::ShipZ => noble_denton::HeaveDirection::ShipZ,
+                },
+            }))
+        }
+        LoadCaseInput::DnvRules(dnv_case) => {
+            let names_pointer = pointer.key("cases");
+            let mut cases = Vec::new();
+            let mut valid = true;
+            for (index, name) in generated_names(case).iter().enumerate() {
+                match dnv::LoadCase::from_name(name) {
+                    Some(found) if cases.contains(&found) => {
+                        valid = false;
+                        errors.push(
+                            &names_pointer.index(index),
+                            format!("`{name}` is asked for twice"),
+                        );
+                    }
+                    Some(found) => cases.push(found),
+                    None => {
+                        valid = false;
+                        errors.push(
+                            &names_pointer.index(index),
+                            format!(
+                                "unknown case `{name}`; expected one of {}",
+                                dnv::LoadCase::ALL.map(dnv::LoadCase::name).join(", ")
+                            ),
+                        );
+                    }
+                }
+            }
+            if dnv_case.cases.as_ref().is_some_and(Vec::is_empty) {
+                valid = false;
+                errors.push(
+                    &names_pointer,
+                    "must not be empty (leave it out for all 22 cases)",
+                );
+            }
+            let scenario_factor = errors.check(
+                &pointer.key("scenario_factor"),
+                quantities::positive(dnv_case.scenario_factor, 0.01, 2.0),
+            );
+            let restriction = match dnv_case.service_restriction {
+                ServiceRestrictionInput::R0 => dnv::ServiceRestriction::R0,
+                ServiceRestrictionInput::R1 => dnv::ServiceRestriction::R1,
+                ServiceRestrictionInput::R2 => dnv::ServiceRestriction::R2,
+                ServiceRestrictionInput::R3 => dnv::ServiceRestriction::R3,
+                ServiceRestrictionInput::R4 => dnv::ServiceRestriction::R4,
+                ServiceRestrictionInput::RE => dnv::ServiceRestriction::Re,
+            };
+            // The particulars' errors are reported at /ship by dnv_particulars.
+            let (ship, frame) = context.dnv?;
+            valid.then_some(())?;
+            Some(LoadCaseSource::Rule(RuleCase::Dnv {
+                ship,
+                restriction,
+                scenario_factor: scenario_factor?,
+                cases,
+                frame,
+            }))
+        }
         LoadCaseInput::CssAnnex13(css) => {
             let vertical_factor = errors.check(
                 &pointer.key("vertical_factor"),

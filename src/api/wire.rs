@@ -52,6 +52,27 @@ pub struct ShipInput {
     /// position is (x_cog − aft_perpendicular_x_m) / length_pp_m).
     #[serde(default)]
     pub aft_perpendicular_x_m: Option<f64>,
+    /// Rule length L for the rule generators, in m (default `length_pp_m`).
+    #[serde(default)]
+    pub rule_length_m: Option<f64>,
+    /// Block coefficient C_B (0.3–1.0; DNV generator).
+    #[serde(default)]
+    pub block_coefficient: Option<f64>,
+    /// Scantling draught T_SC, in m (default `draught_m`; DNV generator).
+    #[serde(default)]
+    pub scantling_draught_m: Option<f64>,
+    /// Roll radius of gyration k_r, in m (default 0.39 × breadth; DNV generator).
+    #[serde(default)]
+    pub roll_radius_of_gyration_m: Option<f64>,
+    /// Whether the ship has bilge keels (default true; DNV generator).
+    #[serde(default)]
+    pub bilge_keels: Option<bool>,
+    /// z of the baseline in the request's frame, in m (default 0; rule generators).
+    #[serde(default)]
+    pub baseline_z_m: Option<f64>,
+    /// y of the centre line in the request's frame, in m (default 0; rule generators).
+    #[serde(default)]
+    pub centerline_y_m: Option<f64>,
     /// The point the ship's motions refer to (its centre of gravity in Han et al.), in m;
     /// default the origin of the request's frame.
     #[serde(default)]
@@ -359,6 +380,106 @@ pub enum LoadCaseInput {
     Instant(InstantInput),
     /// The IMO CSS Code Annex 13 assessment; gives one result per cargo item.
     CssAnnex13(CssCaseInput),
+    /// GL Noble Denton 0030/ND default motion criteria: 8 generated cases.
+    NobleDenton(NobleDentonInput),
+    /// DNV-RU-SHIP Pt.3 Ch.4 dynamic load cases: up to 22 generated cases.
+    DnvRules(DnvRulesInput),
+}
+
+/// Vessel classes of the Noble Denton default criteria.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum VesselClassInput {
+    /// L < 76 m, B < 23 m: roll 25°, pitch 15°.
+    SmallCargoBarge,
+    /// L ≥ 76 m, B ≥ 23 m (also medium vessels): roll 20°, pitch 12.5°.
+    LargeCargoBarge,
+    /// L < 76 m, B < 23 m: roll 30°, pitch 15°.
+    SmallVessel,
+    /// LOA > 140 m, B > 30 m: roll 20°, pitch 10°.
+    LargeVessel,
+}
+
+/// Direction of the heave acceleration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum HeaveDirectionInput {
+    /// The earth vertical (heave scales the whole gravity vector).
+    #[default]
+    EarthVertical,
+    /// The ship's z axis.
+    ShipZ,
+}
+
+/// Noble Denton 0030/ND default motion criteria, with optional site-specific overrides.
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct NobleDentonInput {
+    /// Unique, non-empty id; cases are labelled `<id>:roll+heave+` etc.
+    pub id: String,
+    /// The vessel class whose defaults apply.
+    pub vessel_class: VesselClassInput,
+    /// Centre of roll and pitch, in m (default the ship's motion reference point).
+    #[serde(default)]
+    pub rotation_center_m: Option<Coordinates>,
+    /// Direction of heave (default the earth vertical).
+    #[serde(default)]
+    pub heave_direction: HeaveDirectionInput,
+    /// Roll single amplitude, in degrees (overrides the class).
+    #[serde(default)]
+    pub roll_deg: Option<f64>,
+    /// Pitch single amplitude, in degrees (overrides the class).
+    #[serde(default)]
+    pub pitch_deg: Option<f64>,
+    /// Roll full-cycle period, in s (default 10).
+    #[serde(default)]
+    pub roll_period_s: Option<f64>,
+    /// Pitch full-cycle period, in s (default 10).
+    #[serde(default)]
+    pub pitch_period_s: Option<f64>,
+    /// Heave as a fraction of g (default 0.2).
+    #[serde(default)]
+    pub heave_g: Option<f64>,
+}
+
+/// Service restriction notation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, ToSchema)]
+pub enum ServiceRestrictionInput {
+    /// Unrestricted: f_r = 1.0.
+    #[default]
+    R0,
+    /// f_r = 0.9.
+    R1,
+    /// f_r = 0.8.
+    R2,
+    /// f_r = 0.7.
+    R3,
+    /// f_r = 0.6.
+    R4,
+    /// Enclosed waters: f_r = 0.5.
+    RE,
+}
+
+/// DNV-RU-SHIP Pt.3 Ch.4 dynamic load cases from the ship's particulars.
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DnvRulesInput {
+    /// Unique, non-empty id; cases are labelled `<id>:HSA-1` etc.
+    pub id: String,
+    /// The cases to generate (default all 22): HSM-1/2, HSA-1/2, FSM-1/2, and BSR, BSP, OST,
+    /// OSA each 1P, 2P, 1S, 2S.
+    #[serde(default)]
+    pub cases: Option<Vec<String>>,
+    /// Service restriction (default R0).
+    #[serde(default)]
+    pub service_restriction: ServiceRestrictionInput,
+    /// Load scenario factor f_ps (default 1.0, extreme sea loads).
+    #[serde(default = "default_scenario_factor")]
+    pub scenario_factor: f64,
+}
+
+fn default_scenario_factor() -> f64 {
+    1.0
 }
 
 /// Method of a CSS Annex 13 assessment.
@@ -418,6 +539,8 @@ impl LoadCaseInput {
             LoadCaseInput::MotionCase(case) => &case.id,
             LoadCaseInput::Instant(case) => &case.id,
             LoadCaseInput::CssAnnex13(case) => &case.id,
+            LoadCaseInput::NobleDenton(case) => &case.id,
+            LoadCaseInput::DnvRules(case) => &case.id,
         }
     }
 }
@@ -986,10 +1109,47 @@ pub struct CargoSummaryOutput {
 /// The response of `POST /v1/analyses`.
 #[derive(Debug, Clone, Serialize, ToSchema)]
 pub struct AnalysisResponse {
+    /// Every field the load cases produced (CSS cases have none), in request order.
+    pub load_cases: Vec<FieldDescriptionOutput>,
     /// One per cargo × load case × extreme, cargo-major, in request order.
     pub results: Vec<CargoResultOutput>,
     /// One per cargo item.
     pub summary: Vec<CargoSummaryOutput>,
+}
+
+/// Where a field comes from.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct SourceOutput {
+    /// The standard or method, e.g. `DNV-RU-SHIP Pt.3 Ch.4`.
+    pub standard: String,
+    /// How the implementation was established and checked.
+    pub provenance: String,
+}
+
+/// An affine specific-force field f(r) = f0 + J·(r − R).
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct FieldOutput {
+    /// R, in m.
+    pub reference_m: Coordinates,
+    /// f0, the specific force at R, in m/s².
+    pub f0_m_s2: Coordinates,
+    /// J by rows (∂f_x/∂(x, y, z), ∂f_y/…, ∂f_z/…), in 1/s².
+    pub gradient_per_s2: [[f64; 3]; 3],
+}
+
+/// One field a request produced: where it comes from and the field itself.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct FieldDescriptionOutput {
+    /// Its label in `results`.
+    pub label: String,
+    /// The load case it comes from.
+    pub load_case_id: String,
+    /// The standard or method it comes from.
+    pub source: SourceOutput,
+    /// The rule's intermediate values, by name with unit (empty for instants and motion cases).
+    pub parameters: std::collections::BTreeMap<String, f64>,
+    /// The field, so that anyone can evaluate it at any point.
+    pub field: FieldOutput,
 }
 
 /// The specific force at one point in one load case.

@@ -58,6 +58,11 @@ impl SpecificForceField {
     pub fn gradient(&self) -> &ShipMatrix {
         &self.gradient
     }
+
+    /// The reference point `R` the field is written about, in m.
+    pub fn reference(&self) -> ShipPoint {
+        self.reference
+    }
 }
 
 /// Gravity in ship axes for a roll φ and pitch θ (yaw does not matter), in m/s²:

@@ -5,8 +5,8 @@
 pub mod dnv;
 pub mod noble_denton;
 
-use super::field::SpecificForceField;
 use super::ShipPoint;
+use super::field::SpecificForceField;
 
 /// Where a standard's numbers come from, for every case it generates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
