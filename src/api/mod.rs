@@ -13,6 +13,7 @@ pub mod limits;
 pub mod meta;
 pub mod openapi;
 pub mod parse;
+pub mod rule_sets;
 pub mod validate;
 pub mod wire;
 
@@ -78,6 +79,7 @@ pub fn router(config: &ApiConfig) -> Router {
         .route("/v1/analyses", post(analyses::create))
         .route("/v1/accelerations", post(accelerations::create))
         .route("/v1/limits", post(limits::create))
+        .route("/v1/rule-sets", get(rule_sets::list))
         .route("/healthz", get(meta::health))
         .route("/openapi.json", get(meta::openapi_document))
         .with_state(state)

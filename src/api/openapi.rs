@@ -5,7 +5,7 @@ use serde_json::Value;
 use utoipa::OpenApi;
 
 use super::error::{FieldError, Problem};
-use super::{accelerations, analyses, limits, meta};
+use super::{accelerations, analyses, limits, meta, rule_sets};
 
 #[derive(OpenApi)]
 #[openapi(
@@ -20,6 +20,7 @@ use super::{accelerations, analyses, limits, meta};
         analyses::create,
         accelerations::create,
         limits::create,
+        rule_sets::list,
         meta::health,
         meta::openapi_document
     ),

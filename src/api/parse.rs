@@ -10,7 +10,10 @@ use serde::de::DeserializeOwned;
 use serde_json::Value;
 
 use super::error::{ApiError, FieldError, Pointer};
-use super::wire::{BoxInput, CompositeInput, InstantInput, MotionCaseInput, PointsInput};
+use super::wire::{
+    BoxInput, CompositeInput, CssCaseInput, DnvRulesInput, InstantInput, MotionCaseInput,
+    NobleDentonInput, PointsInput,
+};
 
 /// Parses a request body into `T`.
 pub fn parse<T: DeserializeOwned>(body: &[u8]) -> Result<T, ApiError> {
@@ -87,6 +90,9 @@ fn relocate_in_union(tree: &Value, pointer: &Pointer) -> Option<FieldError> {
         (["cargo", _, "geometry"], "points") => deserialize::<PointsInput>(&variant).err(),
         (["load_cases", _], "motion_case") => deserialize::<MotionCaseInput>(&variant).err(),
         (["load_cases", _], "instant") => deserialize::<InstantInput>(&variant).err(),
+        (["load_cases", _], "css_annex13") => deserialize::<CssCaseInput>(&variant).err(),
+        (["load_cases", _], "noble_denton") => deserialize::<NobleDentonInput>(&variant).err(),
+        (["load_cases", _], "dnv_rules") => deserialize::<DnvRulesInput>(&variant).err(),
         _ => None,
     }?;
     Some(FieldError {

@@ -497,9 +497,20 @@ fn dnv_particulars(
     let aft = aft.and_then(|aft| frame_coordinate(errors, "aft_perpendicular_x_m", aft));
     let centerline = frame_coordinate(errors, "centerline_y_m", ship.centerline_y_m.unwrap_or(0.0));
     let baseline = frame_coordinate(errors, "baseline_z_m", ship.baseline_z_m.unwrap_or(0.0));
+    // A given GM must be positive before the rule's floor of 0.05·B may raise it.
+    let given_gm = match ship.gm_m {
+        Some(gm) if !errors.has(&pointer.key("gm_m")) => errors
+            .check(&pointer.key("gm_m"), Dimension::new(gm))
+            .map(|gm| Some(gm.get())),
+        Some(_) => None,
+        None => Some(None),
+    };
     let (length, breadth, depth, block, draught) = (length?, breadth?, depth?, block?, draught?);
     // The rule's defaults: k_r = 0.39·B, GM = 0.07·B, and GM not below 0.05·B.
-    let gm = ship.gm_m.unwrap_or(0.07 * breadth).max(0.05 * breadth);
+    let gm = given_gm
+        .flatten()
+        .unwrap_or(0.07 * breadth)
+        .max(0.05 * breadth);
     let built = DnvShip::new(
         length,
         breadth,
@@ -512,6 +523,8 @@ fn dnv_particulars(
         ship.bilge_keels.unwrap_or(true),
     );
     match built {
+        // A rejected GM was replaced above only so that every other error is found too.
+        Ok(_) if given_gm.is_none() => None,
         Ok(dnv_ship) => Some((
             dnv_ship,
             RuleFrame {

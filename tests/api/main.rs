@@ -10,3 +10,4 @@ mod errors;
 mod limits;
 mod meta;
 mod openapi;
+mod rules;
