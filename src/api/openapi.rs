@@ -37,6 +37,10 @@ struct ApiDoc;
 pub const PAPER_EXAMPLE: &str = include_str!("../../openapi/examples/paper-21000teu.json");
 /// A CSS Annex 13 assessment of a lashed transformer, side by side with a direct heel case.
 pub const CSS_EXAMPLE: &str = include_str!("../../openapi/examples/css-annex13.json");
+/// Noble Denton default criteria for a transformer on a small cargo barge.
+pub const NOBLE_DENTON_EXAMPLE: &str = include_str!("../../openapi/examples/noble-denton.json");
+/// DNV-RU-SHIP dynamic load cases for a reactor on a bulk carrier's hatch.
+pub const DNV_EXAMPLE: &str = include_str!("../../openapi/examples/dnv-rules.json");
 /// The inverse questions for a heavier transformer: wave-height limit and chains per side.
 pub const LIMITS_EXAMPLE: &str = include_str!("../../openapi/examples/limits.json");
 /// A small `/v1/accelerations` request.

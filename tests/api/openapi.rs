@@ -35,6 +35,8 @@ async fn every_example_request_is_accepted() {
     for (path, name) in [
         ("/v1/analyses", "paper-21000teu.json"),
         ("/v1/analyses", "css-annex13.json"),
+        ("/v1/analyses", "noble-denton.json"),
+        ("/v1/analyses", "dnv-rules.json"),
         ("/v1/limits", "limits.json"),
         ("/v1/accelerations", "accelerations.json"),
     ] {
