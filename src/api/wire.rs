@@ -834,7 +834,7 @@ pub struct CargoResultOutput {
     pub load_case_id: String,
     /// 1 or 2 for a motion case's extremes; null otherwise.
     pub extreme: Option<u8>,
-    /// `<id>_1`, `<id>_2` for motion cases, `<id>` otherwise.
+    /// `<id>_1`, `<id>_2` for motion cases, `<id>:<case>` for generated cases, `<id>` otherwise.
     pub label: String,
     /// Mass, in t.
     pub mass_t: f64,
@@ -1159,9 +1159,9 @@ pub struct FieldPointOutput {
     pub point_id: String,
     /// The load case's id.
     pub load_case_id: String,
-    /// 1 or 2 for a motion case's extremes; null for an instant.
+    /// 1 or 2 for a motion case's extremes; null otherwise.
     pub extreme: Option<u8>,
-    /// `<id>_1`, `<id>_2` for motion cases, `<id>` for instants.
+    /// `<id>_1`, `<id>_2` for motion cases, `<id>:<case>` for generated cases, `<id>` otherwise.
     pub label: String,
     /// Specific force (gravity minus acceleration), in m/s².
     pub specific_force_m_s2: Coordinates,

@@ -124,7 +124,8 @@ pub struct LabelledField {
     pub load_case: usize,
     /// The motion case extreme, or `None` for an instant.
     pub extreme: Option<Extreme>,
-    /// `<id>` for an instant, `<id>_1` / `<id>_2` for a motion case's extremes.
+    /// `<id>` for an instant, `<id>_1` / `<id>_2` for a motion case's extremes, `<id>:<case>`
+    /// for a generated case.
     pub label: String,
     /// The field itself.
     pub field: SpecificForceField,

@@ -1,5 +1,5 @@
 //! Load-case source: DNV-RU-SHIP Pt.3 Ch.4, the ship motions of Sec.3 and the dynamic load
-//! cases of Sec.2 (`/work/shared/spec/rule-motions.md` §2).
+//! cases of Sec.2 (`docs/rule-motions.md` §2).
 //!
 //! Inputs are the rule length `L`, breadth `B`, depth `D`, block coefficient `C_B`, scantling
 //! draught `T_SC` and draught of the loading condition `T_LC` (m), the roll radius of gyration
@@ -774,6 +774,13 @@ pub fn case(
         ("heave_m_s2", m.heave_m_s2),
         ("roll_rad_s2", m.roll_rad_s2),
         ("pitch_rad_s2", m.pitch_rad_s2),
+        ("speed_knots", m.speed_knots),
+        ("c", m.c),
+        ("heave_speed_factor", m.heave_speed_factor),
+        ("pitch_speed_factor", m.pitch_speed_factor),
+        ("draught_factor", m.draught_factor),
+        ("roll_radius_of_gyration_m", ship.roll_radius_of_gyration),
+        ("gm_m", ship.gm),
         ("f_beta", f_beta),
     ];
     parameters.extend(k.named());
@@ -1103,6 +1110,13 @@ mod tests {
                 "heave_m_s2",
                 "roll_rad_s2",
                 "pitch_rad_s2",
+                "speed_knots",
+                "c",
+                "heave_speed_factor",
+                "pitch_speed_factor",
+                "draught_factor",
+                "roll_radius_of_gyration_m",
+                "gm_m",
                 "f_beta",
                 "C_XS",
                 "C_XP",

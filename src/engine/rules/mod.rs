@@ -1,6 +1,7 @@
 //! Load-case sources from standards: design motions computed from a ship's particulars,
 //! each turned into labelled affine fields (`docs/rule-motions.md`). Adding a standard means
-//! adding one file here and one variant to the API's load-case union.
+//! one file here, one `RuleCase` variant in the analysis, and its wire type with its
+//! validation in the API; everything downstream of the fields is unchanged.
 
 pub mod dnv;
 pub mod noble_denton;
