@@ -3,6 +3,8 @@
 use std::io::Read;
 use std::net::SocketAddr;
 use std::process::ExitCode;
+use std::sync::Arc;
+use std::time::Duration;
 
 use axum::http::HeaderValue;
 use clap::{Args, Parser, Subcommand};
@@ -69,6 +71,18 @@ struct ServeArgs {
     /// Browser origins allowed to call the API, comma-separated; `*` allows any. Default none.
     #[arg(long, env = "SEAFAST_CORS_ALLOWED_ORIGINS", value_delimiter = ',')]
     cors_allowed_origins: Vec<String>,
+    /// Most calculations running at once (default twice the cores).
+    #[arg(long, env = "SEAFAST_MAX_IN_FLIGHT", default_value_t = ApiConfig::default_max_in_flight())]
+    max_in_flight: usize,
+    /// Most requests waiting for a calculation place; past it, 503 with Retry-After.
+    #[arg(long, env = "SEAFAST_MAX_QUEUE", default_value_t = ApiConfig::default().max_queue)]
+    max_queue: usize,
+    /// Time limit of one request, in s (body reading included); past it, 503 (408 while reading).
+    #[arg(long, env = "SEAFAST_REQUEST_TIMEOUT_S", default_value_t = 10.0)]
+    request_timeout_s: f64,
+    /// How long to finish the requests in flight after SIGTERM or SIGINT, in s.
+    #[arg(long, env = "SEAFAST_DRAIN_TIMEOUT_S", default_value_t = 30.0)]
+    drain_timeout_s: f64,
     #[command(flatten)]
     limits: LimitArgs,
 }
@@ -132,10 +146,32 @@ fn serve(args: ServeArgs) -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    let seconds = |name: &str, value: f64| {
+        if value.is_finite() && value > 0.0 && value <= 86_400.0 {
+            Ok(Duration::from_secs_f64(value))
+        } else {
+            Err(format!(
+                "{name} must be greater than 0 and at most 86400 seconds"
+            ))
+        }
+    };
+    let (request_timeout, drain_timeout) = match (
+        seconds("--request-timeout-s", args.request_timeout_s),
+        seconds("--drain-timeout-s", args.drain_timeout_s),
+    ) {
+        (Ok(request), Ok(drain)) => (request, drain),
+        (Err(message), _) | (_, Err(message)) => {
+            eprintln!("seafast: {message}");
+            return ExitCode::from(2);
+        }
+    };
     let config = ApiConfig {
         body_limit_bytes: args.body_limit_bytes,
         limits: args.limits.limits(),
         cors_origins,
+        max_in_flight: args.max_in_flight,
+        max_queue: args.max_queue,
+        request_timeout,
     };
     let runtime = match tokio::runtime::Runtime::new() {
         Ok(runtime) => runtime,
@@ -144,7 +180,7 @@ fn serve(args: ServeArgs) -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    match runtime.block_on(listen(args.listen, &config)) {
+    match runtime.block_on(listen(args.listen, &config, drain_timeout)) {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {
             eprintln!("seafast: {error}");
@@ -153,12 +189,29 @@ fn serve(args: ServeArgs) -> ExitCode {
     }
 }
 
-async fn listen(address: SocketAddr, config: &ApiConfig) -> std::io::Result<()> {
+async fn listen(
+    address: SocketAddr,
+    config: &ApiConfig,
+    drain_timeout: Duration,
+) -> std::io::Result<()> {
     let listener = tokio::net::TcpListener::bind(address).await?;
     tracing::info!(address = %listener.local_addr()?, "seafast listening");
-    axum::serve(listener, api::router(config))
-        .with_graceful_shutdown(shutdown_signal())
-        .await
+    let stopping = Arc::new(tokio::sync::Notify::new());
+    let signalled = stopping.clone();
+    let server = axum::serve(listener, api::router(config)).with_graceful_shutdown(async move {
+        shutdown_signal().await;
+        signalled.notify_one();
+    });
+    tokio::select! {
+        served = server => served,
+        () = async {
+            stopping.notified().await;
+            tokio::time::sleep(drain_timeout).await;
+        } => {
+            tracing::warn!(?drain_timeout, "drain timeout: exiting with requests unfinished");
+            Ok(())
+        }
+    }
 }
 
 /// Resolves on Ctrl-C or SIGTERM, so that requests in flight are finished before exit.

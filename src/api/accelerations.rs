@@ -3,12 +3,12 @@
 use axum::Json;
 use axum::extract::State;
 
+use super::AppState;
 use super::body::JsonBody;
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, Limits};
 use super::wire::{AccelerationRequest, AccelerationResponse, FieldPointOutput};
-use super::{AppState, on_blocking_pool};
 
 /// Runs an acceleration request from its JSON bytes.
 pub fn run(body: &[u8], limits: &Limits) -> Result<AccelerationResponse, ApiError> {
@@ -47,8 +47,10 @@ pub async fn create(
     State(state): State<AppState>,
     body: JsonBody,
 ) -> Result<Json<AccelerationResponse>, ApiError> {
-    let limits = state.limits;
-    on_blocking_pool(move || run(&body.0, &limits))
+    let limits = state.config.limits;
+    state
+        .gate
+        .run(move || run(&body.0, &limits))
         .await
         .map(Json)
 }

@@ -8,6 +8,7 @@ use crate::engine::balances::{Balance, Check};
 use crate::engine::loads::MassPointLoad;
 use crate::engine::trends::{Direction, Trend, TrendKind, TrendUnit as EngineUnit};
 
+use super::AppState;
 use super::body::JsonBody;
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
@@ -19,7 +20,6 @@ use super::wire::{
     MassPointOutput, SecuringCheckOutput, SecuringChecksOutput, SecuringOutput, SourceOutput,
     TrendDirection, TrendOutput, TrendTable, TrendUnit,
 };
-use super::{AppState, on_blocking_pool};
 
 /// Runs an analysis request from its JSON bytes: the whole path shared by the HTTP handler and
 /// `seafast analyze`.
@@ -56,8 +56,10 @@ pub async fn create(
     State(state): State<AppState>,
     body: JsonBody,
 ) -> Result<Json<AnalysisResponse>, ApiError> {
-    let limits = state.limits;
-    on_blocking_pool(move || run(&body.0, &limits))
+    let limits = state.config.limits;
+    state
+        .gate
+        .run(move || run(&body.0, &limits))
         .await
         .map(Json)
 }

@@ -40,7 +40,7 @@ impl FromRequest<AppState> for JsonBody {
                 ));
             }
         }
-        let limit = state.body_limit_bytes;
+        let limit = state.config.body_limit_bytes;
         Bytes::from_request(request, state)
             .await
             .map(JsonBody)

@@ -71,6 +71,15 @@ pub enum ApiError {
     /// The route exists but not for this method (405).
     #[error("this resource does not accept the method")]
     MethodNotAllowed,
+    /// Every calculation place is taken and the queue is full (503, retry after 1 s).
+    #[error("the service is at capacity; retry in a moment")]
+    Overloaded,
+    /// The request took longer than the time limit (503).
+    #[error("the calculation took longer than the limit of {} s", .0.as_secs_f64())]
+    TimedOut(std::time::Duration),
+    /// The body was not received within the time limit (408).
+    #[error("the body was not received within the time limit")]
+    BodyTimedOut,
     /// A bug: details are logged, not sent (500).
     #[error("an internal error occurred")]
     Internal,
@@ -87,6 +96,8 @@ impl ApiError {
             ApiError::NotFound => StatusCode::NOT_FOUND,
             ApiError::MethodNotAllowed => StatusCode::METHOD_NOT_ALLOWED,
             ApiError::Internal => StatusCode::INTERNAL_SERVER_ERROR,
+            ApiError::Overloaded | ApiError::TimedOut(_) => StatusCode::SERVICE_UNAVAILABLE,
+            ApiError::BodyTimedOut => StatusCode::REQUEST_TIMEOUT,
         }
     }
 
@@ -102,6 +113,9 @@ impl ApiError {
             ApiError::NotFound => ("not-found", "Not found"),
             ApiError::MethodNotAllowed => ("method-not-allowed", "Method not allowed"),
             ApiError::Internal => ("internal", "Internal server error"),
+            ApiError::Overloaded => ("overloaded", "Service at capacity"),
+            ApiError::TimedOut(_) => ("timed-out", "Calculation timed out"),
+            ApiError::BodyTimedOut => ("body-timed-out", "Body not received in time"),
         }
     }
 
@@ -136,6 +150,12 @@ impl IntoResponse for ApiError {
         response
             .headers_mut()
             .insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
+        if status == StatusCode::SERVICE_UNAVAILABLE {
+            // Shedding and time limits are transient: tell clients when to come back.
+            response
+                .headers_mut()
+                .insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
+        }
         response
     }
 }

@@ -7,12 +7,12 @@ use axum::extract::State;
 use crate::engine::analysis::LoadCaseSource;
 use crate::engine::limits::{WaveHeightLimit, devices_per_side, wave_height_limit};
 
+use super::AppState;
 use super::body::JsonBody;
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, Limits};
 use super::wire::{CargoLimitsOutput, LimitsRequest, LimitsResponse, check_name};
-use super::{AppState, on_blocking_pool};
 
 /// Runs a limits request from its JSON bytes.
 pub fn run(body: &[u8], limits: &Limits) -> Result<LimitsResponse, ApiError> {
@@ -78,8 +78,10 @@ pub async fn create(
     State(state): State<AppState>,
     body: JsonBody,
 ) -> Result<Json<LimitsResponse>, ApiError> {
-    let limits = state.limits;
-    on_blocking_pool(move || run(&body.0, &limits))
+    let limits = state.config.limits;
+    state
+        .gate
+        .run(move || run(&body.0, &limits))
         .await
         .map(Json)
 }

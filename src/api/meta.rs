@@ -3,8 +3,11 @@
 use std::sync::LazyLock;
 
 use axum::Json;
+use axum::extract::State;
 
-use super::wire::Health;
+use super::AppState;
+
+use super::wire::{Health, HealthLimits};
 
 /// Liveness and version.
 #[utoipa::path(
@@ -13,10 +16,24 @@ use super::wire::Health;
     tag = "service",
     responses((status = 200, description = "The service is up", body = Health))
 )]
-pub async fn health() -> Json<Health> {
+pub async fn health(State(state): State<AppState>) -> Json<Health> {
+    let config = &state.config;
+    let limits = &config.limits;
     Json(Health {
         status: "ok".to_owned(),
         version: env!("CARGO_PKG_VERSION").to_owned(),
+        in_flight: state.gate.in_flight(),
+        queued: state.gate.queued(),
+        limits: HealthLimits {
+            body_limit_bytes: config.body_limit_bytes,
+            max_in_flight: config.max_in_flight,
+            max_queue: config.max_queue,
+            request_timeout_s: config.request_timeout.as_secs_f64(),
+            max_mass_points: limits.max_mass_points,
+            max_mass_point_rows: limits.max_mass_point_rows,
+            max_evaluations: limits.max_evaluations,
+            max_work_units: limits.max_work_units,
+        },
     })
 }
 

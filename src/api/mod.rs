@@ -9,6 +9,7 @@ pub mod accelerations;
 pub mod analyses;
 pub mod body;
 pub mod error;
+pub mod gate;
 pub mod limits;
 pub mod meta;
 pub mod openapi;
@@ -29,6 +30,7 @@ use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::compression::CompressionLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
 use tower_http::limit::RequestBodyLimitLayer;
+use tower_http::timeout::RequestBodyTimeoutLayer;
 use tower_http::trace::{DefaultMakeSpan, DefaultOnResponse, TraceLayer};
 use tracing::Level;
 use utoipa_swagger_ui::SwaggerUi;
@@ -57,6 +59,19 @@ pub struct ApiConfig {
     pub limits: Limits,
     /// Browser origins allowed to call the API.
     pub cors_origins: CorsOrigins,
+    /// Most calculations running at once.
+    pub max_in_flight: usize,
+    /// Most requests waiting for a calculation place; past it, 503.
+    pub max_queue: usize,
+    /// Time limit of one request, body reading included; past it, 503 (or 408 while reading).
+    pub request_timeout: Duration,
+}
+
+impl ApiConfig {
+    /// Twice the machine's cores: calculations are CPU-bound, the blocking pool is larger.
+    pub fn default_max_in_flight() -> usize {
+        2 * std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+    }
 }
 
 impl Default for ApiConfig {
@@ -65,16 +80,39 @@ impl Default for ApiConfig {
             body_limit_bytes: 16 * 1024 * 1024,
             limits: Limits::default(),
             cors_origins: CorsOrigins::None,
+            max_in_flight: Self::default_max_in_flight(),
+            max_queue: 64,
+            request_timeout: Duration::from_secs(10),
         }
     }
 }
 
-/// What handlers share: the configuration.
-pub type AppState = Arc<ApiConfig>;
+/// What handlers share: the configuration and the admission gate.
+#[derive(Debug, Clone)]
+pub struct AppState {
+    /// The configuration.
+    pub config: Arc<ApiConfig>,
+    /// Admission to the calculation pool.
+    pub gate: Arc<gate::Gate>,
+}
+
+impl AppState {
+    /// The state of a service configured by `config`.
+    pub fn new(config: &ApiConfig) -> Self {
+        Self {
+            config: Arc::new(config.clone()),
+            gate: Arc::new(gate::Gate::new(
+                config.max_in_flight,
+                config.max_queue,
+                config.request_timeout,
+            )),
+        }
+    }
+}
 
 /// The whole service: its routes wrapped in [`with_layers`].
 pub fn router(config: &ApiConfig) -> Router {
-    let state: AppState = Arc::new(config.clone());
+    let state = AppState::new(config);
     let api = Router::new()
         .route("/v1/analyses", post(analyses::create))
         .route("/v1/accelerations", post(accelerations::create))
@@ -99,6 +137,9 @@ pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
         // oversized Content-Length; axum's own default of 2 MiB is lifted.
         .layer(DefaultBodyLimit::disable())
         .layer(RequestBodyLimitLayer::new(body_limit))
+        // A client that sends its body too slowly is cut off (408) instead of holding a
+        // connection open.
+        .layer(RequestBodyTimeoutLayer::new(config.request_timeout))
         .layer(CompressionLayer::new().gzip(true))
         .layer(axum::middleware::map_response(
             move |response: Response| async move { problem_for_bare_error(response, body_limit) },
@@ -115,19 +156,6 @@ pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
             .make_span_with(DefaultMakeSpan::new().level(Level::INFO))
             .on_response(DefaultOnResponse::new().level(Level::INFO)),
     )
-}
-
-/// Runs `work` on tokio's blocking pool, so calculations never hold up the async workers; a
-/// panic in it becomes a 500 without details.
-pub async fn on_blocking_pool<T: Send + 'static>(
-    work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
-) -> Result<T, ApiError> {
-    tokio::task::spawn_blocking(work)
-        .await
-        .unwrap_or_else(|error| {
-            tracing::error!(%error, "calculation task failed");
-            Err(ApiError::Internal)
-        })
 }
 
 fn cors_layer(origins: &CorsOrigins) -> Option<CorsLayer> {
@@ -159,6 +187,7 @@ fn problem_for_bare_error(response: Response, body_limit: usize) -> Response {
         StatusCode::PAYLOAD_TOO_LARGE => ApiError::PayloadTooLarge(body_limit),
         StatusCode::METHOD_NOT_ALLOWED => ApiError::MethodNotAllowed,
         StatusCode::NOT_FOUND => ApiError::NotFound,
+        StatusCode::REQUEST_TIMEOUT => ApiError::BodyTimedOut,
         _ => return response,
     };
     let allow = response.headers().get(header::ALLOW).cloned();

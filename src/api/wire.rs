@@ -1286,6 +1286,33 @@ pub struct Health {
     pub status: String,
     /// The service's version.
     pub version: String,
+    /// Calculations running now.
+    pub in_flight: usize,
+    /// Requests waiting for a calculation place now.
+    pub queued: usize,
+    /// The limits in force.
+    pub limits: HealthLimits,
+}
+
+/// The limits a service runs with.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct HealthLimits {
+    /// Largest request body, in bytes.
+    pub body_limit_bytes: usize,
+    /// Most calculations at once.
+    pub max_in_flight: usize,
+    /// Most requests waiting.
+    pub max_queue: usize,
+    /// Time limit of a request, in s.
+    pub request_timeout_s: f64,
+    /// Most mass points per request.
+    pub max_mass_points: u64,
+    /// Most per-point rows per request.
+    pub max_mass_point_rows: u64,
+    /// Most cargo × load cases per request.
+    pub max_evaluations: u64,
+    /// Most work units per request.
+    pub max_work_units: u64,
 }
 
 // ----------------------------------------------------------------------------------------------

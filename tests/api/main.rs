@@ -11,3 +11,4 @@ mod limits;
 mod meta;
 mod openapi;
 mod rules;
+mod shedding;

@@ -1,0 +1,83 @@
+//! Load shedding and the time limit: a bounded pool with a bounded queue, 503 with
+//! Retry-After past it.
+
+use std::time::Duration;
+
+use axum::Router;
+use axum::body::Body;
+use axum::extract::State;
+use axum::http::{Request, StatusCode, header};
+use axum::routing::get;
+use seafast::api::{ApiConfig, AppState, with_layers};
+
+use crate::helpers::send_to;
+
+/// A service whose only route computes for `work`, with the given pool.
+fn slow_service(
+    max_in_flight: usize,
+    max_queue: usize,
+    timeout: Duration,
+    work: Duration,
+) -> Router {
+    let config = ApiConfig {
+        max_in_flight,
+        max_queue,
+        request_timeout: timeout,
+        ..ApiConfig::default()
+    };
+    let routes = Router::new()
+        .route(
+            "/work",
+            get(move |State(state): State<AppState>| async move {
+                state
+                    .gate
+                    .run(move || {
+                        std::thread::sleep(work);
+                        Ok("done")
+                    })
+                    .await
+            }),
+        )
+        .with_state(AppState::new(&config));
+    with_layers(routes, &config)
+}
+
+fn work_request() -> Request<Body> {
+    Request::get("/work").body(Body::empty()).unwrap()
+}
+
+#[tokio::test]
+async fn a_saturated_pool_sheds_with_503_and_retry_after() {
+    // One place, no queue: while the first request computes for 300 ms, the second is refused.
+    let app = slow_service(1, 0, Duration::from_secs(5), Duration::from_millis(300));
+    let first = tokio::spawn(send_to(app.clone(), work_request()));
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    let second = send_to(app.clone(), work_request()).await;
+    assert_eq!(second.status, StatusCode::SERVICE_UNAVAILABLE);
+    assert_eq!(second.content_type, "application/problem+json");
+    assert_eq!(second.body["type"], "urn:seafast:problem:overloaded");
+    assert_eq!(second.headers.get(header::RETRY_AFTER).unwrap(), "1");
+    assert_eq!(first.await.unwrap().status, StatusCode::OK);
+    // With the place free again, a request gets through.
+    assert_eq!(send_to(app, work_request()).await.status, StatusCode::OK);
+}
+
+#[tokio::test]
+async fn a_queued_request_waits_for_a_place() {
+    // One place and one queue slot: the second request waits and succeeds.
+    let app = slow_service(1, 1, Duration::from_secs(5), Duration::from_millis(200));
+    let first = tokio::spawn(send_to(app.clone(), work_request()));
+    tokio::time::sleep(Duration::from_millis(50)).await;
+    let second = send_to(app, work_request()).await;
+    assert_eq!(second.status, StatusCode::OK);
+    assert_eq!(first.await.unwrap().status, StatusCode::OK);
+}
+
+#[tokio::test]
+async fn a_calculation_past_the_time_limit_is_a_503() {
+    let app = slow_service(2, 2, Duration::from_millis(100), Duration::from_millis(400));
+    let answer = send_to(app, work_request()).await;
+    assert_eq!(answer.status, StatusCode::SERVICE_UNAVAILABLE);
+    assert_eq!(answer.body["type"], "urn:seafast:problem:timed-out");
+    assert!(answer.headers.get(header::RETRY_AFTER).is_some());
+}
