@@ -49,8 +49,7 @@ pub async fn create(
 ) -> Result<Json<AccelerationResponse>, ApiError> {
     let limits = state.config.limits;
     state
-        .gate
-        .run(move || run(&body.0, &limits))
+        .calculate(move || run(&body.0, &limits))
         .await
         .map(Json)
 }

@@ -57,11 +57,9 @@ pub async fn create(
     body: JsonBody,
 ) -> Result<Json<AnalysisResponse>, ApiError> {
     let limits = state.config.limits;
-    state
-        .gate
-        .run(move || run(&body.0, &limits))
-        .await
-        .map(Json)
+    let response = state.calculate(move || run(&body.0, &limits)).await?;
+    state.metrics.evaluated(response.results.len());
+    Ok(Json(response))
 }
 
 fn respond(

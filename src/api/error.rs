@@ -1,7 +1,10 @@
 //! Every way a request can fail, rendered as an RFC 9457 problem document
 //! (`application/problem+json`) with a JSON pointer to each offending field.
 
+use axum::body::Body;
+use axum::extract::Request;
 use axum::http::{HeaderValue, StatusCode, header};
+use axum::middleware::Next;
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -38,6 +41,9 @@ pub struct Problem {
     /// Each offending field, when the problem is about fields.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub errors: Vec<FieldError>,
+    /// The request's `x-request-id`, to quote when reporting the problem.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub request_id: Option<String>,
 }
 
 /// Everything a request can fail with.
@@ -131,6 +137,8 @@ impl ApiError {
                 ApiError::InvalidRequest(errors) => errors.clone(),
                 _ => Vec::new(),
             },
+            // Filled in by the request-id layer, which knows the request.
+            request_id: None,
         }
     }
 
@@ -158,6 +166,41 @@ impl IntoResponse for ApiError {
         }
         response
     }
+}
+
+/// Adds the request's id to every problem document, so that a client can quote it and an
+/// operator find the request in the logs.
+pub async fn request_id_in_problems(request: Request, next: Next) -> Response {
+    let request_id = request
+        .headers()
+        .get(super::REQUEST_ID)
+        .and_then(|value| value.to_str().ok())
+        .map(str::to_owned);
+    let response = next.run(request).await;
+    let is_problem = response
+        .headers()
+        .get(header::CONTENT_TYPE)
+        .is_some_and(|value| value.as_bytes().starts_with(PROBLEM_JSON.as_bytes()));
+    let Some(request_id) = request_id.filter(|_| is_problem) else {
+        return response;
+    };
+    let (mut parts, body) = response.into_parts();
+    // Problem documents are small; anything else is passed on untouched.
+    let Ok(bytes) = axum::body::to_bytes(body, 1 << 20).await else {
+        return ApiError::Internal.into_response();
+    };
+    let text = match serde_json::from_slice::<serde_json::Value>(&bytes) {
+        Ok(serde_json::Value::Object(mut problem)) => {
+            problem.insert(
+                "request_id".to_owned(),
+                serde_json::Value::String(request_id),
+            );
+            serde_json::to_vec(&problem).unwrap_or_else(|_| bytes.to_vec())
+        }
+        _ => bytes.to_vec(),
+    };
+    parts.headers.remove(header::CONTENT_LENGTH);
+    Response::from_parts(parts, Body::from(text))
 }
 
 /// The problem responses of every endpoint that takes a JSON body, for the OpenAPI document.

@@ -80,8 +80,7 @@ pub async fn create(
 ) -> Result<Json<LimitsResponse>, ApiError> {
     let limits = state.config.limits;
     state
-        .gate
-        .run(move || run(&body.0, &limits))
+        .calculate(move || run(&body.0, &limits))
         .await
         .map(Json)
 }

@@ -12,6 +12,7 @@ pub mod error;
 pub mod gate;
 pub mod limits;
 pub mod meta;
+pub mod metrics;
 pub mod openapi;
 pub mod parse;
 pub mod rule_sets;
@@ -30,8 +31,9 @@ use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::compression::CompressionLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
 use tower_http::limit::RequestBodyLimitLayer;
+use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
 use tower_http::timeout::RequestBodyTimeoutLayer;
-use tower_http::trace::{DefaultMakeSpan, DefaultOnResponse, TraceLayer};
+use tower_http::trace::{DefaultOnResponse, TraceLayer};
 use tracing::Level;
 use utoipa_swagger_ui::SwaggerUi;
 
@@ -94,6 +96,8 @@ pub struct AppState {
     pub config: Arc<ApiConfig>,
     /// Admission to the calculation pool.
     pub gate: Arc<gate::Gate>,
+    /// The service's metrics.
+    pub metrics: Arc<metrics::Metrics>,
 }
 
 impl AppState {
@@ -106,7 +110,20 @@ impl AppState {
                 config.max_queue,
                 config.request_timeout,
             )),
+            metrics: Arc::new(metrics::Metrics::new()),
         }
+    }
+
+    /// Runs a calculation through the gate (see [`gate::Gate::run`]), counting sheds.
+    pub async fn calculate<T: Send + 'static>(
+        &self,
+        work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
+    ) -> Result<T, ApiError> {
+        let result = self.gate.run(work).await;
+        if matches!(result, Err(ApiError::Overloaded)) {
+            self.metrics.shed();
+        }
+        result
     }
 }
 
@@ -120,6 +137,11 @@ pub fn router(config: &ApiConfig) -> Router {
         .route("/v1/rule-sets", get(rule_sets::list))
         .route("/healthz", get(meta::health))
         .route("/openapi.json", get(meta::openapi_document))
+        .route("/metrics", get(metrics::scrape))
+        .route_layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            metrics::record,
+        ))
         .with_state(state)
         // The UI reads the document from our own route, so it is served once, as documented.
         .merge(SwaggerUi::new("/docs").config(utoipa_swagger_ui::Config::from("/openapi.json")))
@@ -127,9 +149,10 @@ pub fn router(config: &ApiConfig) -> Router {
     with_layers(api, config)
 }
 
-/// Wraps routes in the service's layers, from the inside out: the body limit, gzip, problem
-/// documents for bare errors, panic recovery (a 500 problem without details), CORS (outside
-/// all of them, so that every answer carries its headers) and request tracing.
+/// Wraps routes in the service's layers, from the inside out: the body limit and body time
+/// limit, problem documents for bare errors, panic recovery (a 500 problem without details),
+/// the request id in problem documents, CORS (so that every answer carries its headers), gzip,
+/// and the request id with request tracing outermost.
 pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
     let body_limit = config.body_limit_bytes;
     let api = api
@@ -140,23 +163,42 @@ pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
         // A client that sends its body too slowly is cut off (408) instead of holding a
         // connection open.
         .layer(RequestBodyTimeoutLayer::new(config.request_timeout))
-        .layer(CompressionLayer::new().gzip(true))
         .layer(axum::middleware::map_response(
             move |response: Response| async move { problem_for_bare_error(response, body_limit) },
         ))
         .layer(CatchPanicLayer::custom(
             |_panic: Box<dyn std::any::Any + Send>| ApiError::Internal.into_response(),
-        ));
+        ))
+        .layer(axum::middleware::from_fn(error::request_id_in_problems));
     let api = match cors_layer(&config.cors_origins) {
         Some(cors) => api.layer(cors),
         None => api,
     };
-    api.layer(
-        TraceLayer::new_for_http()
-            .make_span_with(DefaultMakeSpan::new().level(Level::INFO))
-            .on_response(DefaultOnResponse::new().level(Level::INFO)),
-    )
+    api.layer(CompressionLayer::new().gzip(true))
+        .layer(PropagateRequestIdLayer::x_request_id())
+        .layer(
+            TraceLayer::new_for_http()
+                .make_span_with(|request: &axum::http::Request<axum::body::Body>| {
+                    let request_id = request
+                        .headers()
+                        .get(REQUEST_ID)
+                        .and_then(|value| value.to_str().ok())
+                        .unwrap_or_default();
+                    tracing::info_span!(
+                        "request",
+                        method = %request.method(),
+                        uri = %request.uri(),
+                        request_id,
+                    )
+                })
+                .on_response(DefaultOnResponse::new().level(Level::INFO)),
+        )
+        // Outermost, so that the id exists for tracing and every inner layer.
+        .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
 }
+
+/// The request-id header, generated when a client sends none and echoed in every response.
+pub const REQUEST_ID: &str = "x-request-id";
 
 fn cors_layer(origins: &CorsOrigins) -> Option<CorsLayer> {
     let allow = match origins {

@@ -5,7 +5,7 @@ use serde_json::Value;
 use utoipa::OpenApi;
 
 use super::error::{FieldError, Problem};
-use super::{accelerations, analyses, limits, meta, rule_sets};
+use super::{accelerations, analyses, limits, meta, metrics, rule_sets};
 
 #[derive(OpenApi)]
 #[openapi(
@@ -22,6 +22,7 @@ use super::{accelerations, analyses, limits, meta, rule_sets};
         limits::create,
         rule_sets::list,
         meta::health,
+        metrics::scrape,
         meta::openapi_document
     ),
     components(schemas(Problem, FieldError)),

@@ -9,6 +9,7 @@ mod css;
 mod errors;
 mod limits;
 mod meta;
+mod observability;
 mod openapi;
 mod rules;
 mod shedding;

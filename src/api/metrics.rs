@@ -1,0 +1,147 @@
+//! Prometheus metrics (`GET /metrics`, text format): requests by route and status, their
+//! durations, calculations in flight, requests shed and cargo × load-case evaluations.
+
+use std::time::Instant;
+
+use axum::extract::{MatchedPath, Request, State};
+use axum::http::{HeaderValue, header};
+use axum::middleware::Next;
+use axum::response::{IntoResponse, Response};
+use prometheus::{
+    Encoder, HistogramOpts, HistogramVec, IntCounter, IntCounterVec, IntGauge, Opts, Registry,
+    TextEncoder,
+};
+
+use super::AppState;
+
+/// The service's metrics.
+#[derive(Debug, Clone)]
+pub struct Metrics {
+    registry: Registry,
+    requests: IntCounterVec,
+    durations: HistogramVec,
+    in_flight: IntGauge,
+    shed: IntCounter,
+    evaluations: IntCounter,
+}
+
+impl Metrics {
+    /// A fresh set of metrics in its own registry.
+    pub fn new() -> Self {
+        let requests = IntCounterVec::new(
+            Opts::new(
+                "seafast_http_requests_total",
+                "HTTP requests by route and status",
+            ),
+            &["route", "status"],
+        )
+        .expect("valid metric definition");
+        let durations = HistogramVec::new(
+            HistogramOpts::new(
+                "seafast_http_request_duration_seconds",
+                "HTTP request durations by route, in seconds",
+            )
+            .buckets(vec![
+                0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0,
+                10.0,
+            ]),
+            &["route"],
+        )
+        .expect("valid metric definition");
+        let in_flight = IntGauge::new("seafast_calculations_in_flight", "Calculations running now")
+            .expect("valid metric definition");
+        let shed = IntCounter::new(
+            "seafast_requests_shed_total",
+            "Requests refused because the calculation pool and its queue were full",
+        )
+        .expect("valid metric definition");
+        let evaluations = IntCounter::new(
+            "seafast_evaluations_total",
+            "Cargo item × load-case results computed",
+        )
+        .expect("valid metric definition");
+        let registry = Registry::new();
+        for collector in [
+            Box::new(requests.clone()) as Box<dyn prometheus::core::Collector>,
+            Box::new(durations.clone()),
+            Box::new(in_flight.clone()),
+            Box::new(shed.clone()),
+            Box::new(evaluations.clone()),
+        ] {
+            registry.register(collector).expect("unique metric names");
+        }
+        Self {
+            registry,
+            requests,
+            durations,
+            in_flight,
+            shed,
+            evaluations,
+        }
+    }
+
+    /// Counts a request shed at the gate.
+    pub fn shed(&self) {
+        self.shed.inc();
+    }
+
+    /// Counts `count` cargo × load-case results.
+    pub fn evaluated(&self, count: usize) {
+        self.evaluations.inc_by(count as u64);
+    }
+
+    fn render(&self, in_flight: usize) -> String {
+        self.in_flight.set(in_flight as i64);
+        let mut text = Vec::new();
+        let encoder = TextEncoder::new();
+        if encoder.encode(&self.registry.gather(), &mut text).is_err() {
+            return String::new();
+        }
+        String::from_utf8(text).unwrap_or_default()
+    }
+}
+
+impl Default for Metrics {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Records every request's route, status and duration.
+pub async fn record(State(state): State<AppState>, request: Request, next: Next) -> Response {
+    let route = request
+        .extensions()
+        .get::<MatchedPath>()
+        .map_or("unmatched", MatchedPath::as_str)
+        .to_owned();
+    let started = Instant::now();
+    let response = next.run(request).await;
+    let metrics = &state.metrics;
+    metrics
+        .requests
+        .with_label_values(&[route.as_str(), response.status().as_str()])
+        .inc();
+    metrics
+        .durations
+        .with_label_values(&[route.as_str()])
+        .observe(started.elapsed().as_secs_f64());
+    response
+}
+
+/// The metrics in Prometheus text format.
+#[utoipa::path(
+    get,
+    path = "/metrics",
+    tag = "service",
+    responses((status = 200, description = "Prometheus text exposition format", content_type = "text/plain"))
+)]
+pub async fn scrape(State(state): State<AppState>) -> impl IntoResponse {
+    let text = state.metrics.render(state.gate.in_flight());
+    (
+        [(
+            header::CONTENT_TYPE,
+            HeaderValue::from_static("text/plain; version=0.0.4"),
+        )],
+        text,
+    )
+}

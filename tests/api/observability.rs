@@ -1,0 +1,74 @@
+//! Request ids and Prometheus metrics.
+
+use axum::body::Body;
+use axum::http::{Request, StatusCode};
+use http_body_util::BodyExt;
+use tower::ServiceExt;
+
+use crate::helpers::{app, paper_example, send_to};
+
+#[tokio::test]
+async fn request_ids_are_generated_echoed_and_quoted_in_problems() {
+    let generated = send_to(app(), Request::get("/healthz").body(Body::empty()).unwrap()).await;
+    let id = generated
+        .headers
+        .get("x-request-id")
+        .unwrap()
+        .to_str()
+        .unwrap();
+    // A UUID: 36 characters with 4 hyphens.
+    assert_eq!((id.len(), id.matches('-').count()), (36, 4));
+    let given = Request::post("/v1/analyses")
+        .header("x-request-id", "planner-42")
+        .header("content-type", "application/json")
+        .body(Body::from("{\"ship\": {}}"))
+        .unwrap();
+    let answer = send_to(app(), given).await;
+    assert_eq!(answer.status, StatusCode::UNPROCESSABLE_ENTITY);
+    assert_eq!(answer.headers.get("x-request-id").unwrap(), "planner-42");
+    assert_eq!(answer.body["request_id"], "planner-42");
+    assert_eq!(
+        answer.body["status"], 422,
+        "the rest of the problem is intact"
+    );
+}
+
+#[tokio::test]
+async fn metrics_count_requests_durations_and_evaluations() {
+    let service = app();
+    let analysis = Request::post("/v1/analyses")
+        .header("content-type", "application/json")
+        .body(Body::from(serde_json::to_vec(&paper_example()).unwrap()))
+        .unwrap();
+    assert_eq!(
+        send_to(service.clone(), analysis).await.status,
+        StatusCode::OK
+    );
+    let response = service
+        .oneshot(Request::get("/metrics").body(Body::empty()).unwrap())
+        .await
+        .unwrap();
+    assert_eq!(response.status(), StatusCode::OK);
+    let text = String::from_utf8(
+        response
+            .into_body()
+            .collect()
+            .await
+            .unwrap()
+            .to_bytes()
+            .to_vec(),
+    )
+    .unwrap();
+    assert!(
+        text.contains("seafast_http_requests_total{route=\"/v1/analyses\",status=\"200\"} 1"),
+        "{text}"
+    );
+    assert!(
+        text.contains("seafast_http_request_duration_seconds_count{route=\"/v1/analyses\"} 1"),
+        "{text}"
+    );
+    // The paper example: 9 cargo items × 5 fields = 45 evaluations.
+    assert!(text.contains("seafast_evaluations_total 45"), "{text}");
+    assert!(text.contains("seafast_calculations_in_flight 0"), "{text}");
+    assert!(text.contains("seafast_requests_shed_total 0"), "{text}");
+}
