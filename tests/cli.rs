@@ -91,3 +91,61 @@ fn openapi_prints_the_committed_document() {
     .unwrap();
     assert_eq!(output.stdout, committed);
 }
+
+/// Sends a raw HTTP/1.1 request and returns the whole answer.
+fn http(port: u16, method: &str, path: &str, body: &[u8]) -> std::io::Result<String> {
+    use std::io::Read;
+    let mut stream = std::net::TcpStream::connect(("127.0.0.1", port))?;
+    let head = format!(
+        "{method} {path} HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        body.len()
+    );
+    stream.write_all(head.as_bytes())?;
+    stream.write_all(body)?;
+    let mut answer = String::new();
+    stream.read_to_string(&mut answer)?;
+    Ok(answer)
+}
+
+#[test]
+fn sigterm_lets_the_request_in_flight_finish_then_exits_0() {
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
+    let mut server = Command::new(env!("CARGO_BIN_EXE_seafast"))
+        .args(["serve", "--listen", &format!("127.0.0.1:{port}")])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let ready = (0..100).any(|_| {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        http(port, "GET", "/healthz", b"").is_ok_and(|answer| answer.starts_with("HTTP/1.1 200"))
+    });
+    assert!(ready, "the server did not start");
+    // A slow request: 1000 × 1000 × 2 = 2 000 000 mass points to prepare.
+    let slow = serde_json::to_vec(
+        &serde_json::json!({"ship": {}, "cargo": [{"id": "c", "friction_coefficient": 0.3,
+        "geometry": {"type": "box", "mass_t": 10, "center_m": {"x": 0, "y": 0, "z": 1},
+                     "length_m": 2, "breadth_m": 2, "height_m": 2},
+        "grid": {"nx": 1000, "ny": 1000, "nz": 2}}],
+        "load_cases": [{"id": "still", "type": "instant"}]}),
+    )
+    .unwrap();
+    let in_flight = std::thread::spawn(move || http(port, "POST", "/v1/analyses", &slow));
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let terminated = Command::new("kill")
+        .args(["-TERM", &server.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(terminated.success());
+    let answer = in_flight.join().unwrap().unwrap();
+    assert!(
+        answer.starts_with("HTTP/1.1 200"),
+        "{}",
+        &answer[..answer.len().min(300)]
+    );
+    assert_eq!(server.wait().unwrap().code(), Some(0));
+}
