@@ -2,6 +2,7 @@
 
 use axum::Json;
 use axum::extract::State;
+use rayon::prelude::*;
 
 use crate::engine::analysis::{self, Analysis, CargoResult, CssResult, LabelledField};
 use crate::engine::balances::{Balance, Check};
@@ -27,12 +28,22 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<AnalysisResponse, ApiError> {
     let request: AnalysisRequest = parse(body)?;
     let valid = validate::analysis(&request, limits)?;
     let fields = valid.motions.fields();
-    let outcome = analysis::analyse(
-        &valid.cargo,
-        &fields,
-        valid.motions.gravity,
-        valid.include_mass_points,
-    );
+    // Cargo items are independent: spread them over the cores (inside the blocking task).
+    let parts: Vec<_> = valid
+        .cargo
+        .par_iter()
+        .enumerate()
+        .map(|(index, item)| {
+            analysis::analyse_one(
+                index,
+                item,
+                &fields,
+                valid.motions.gravity,
+                valid.include_mass_points,
+            )
+        })
+        .collect();
+    let outcome = Analysis::gather(parts);
     let css = analysis::assess_css(
         &valid.cargo,
         &valid.motions.load_cases,
@@ -127,7 +138,12 @@ fn respond(
     let mut direct_results = outcome.results.into_iter().peekable();
     let mut css_results = css.into_iter().peekable();
     let mut results = Vec::new();
-    for (cargo, cargo_id) in valid.cargo_ids.iter().enumerate() {
+    let listed = if valid.full_results {
+        valid.cargo_ids.len()
+    } else {
+        0
+    };
+    for (cargo, cargo_id) in valid.cargo_ids.iter().enumerate().take(listed) {
         let moments = valid.cargo[cargo].moments();
         let base = |load_case_id: &str, extreme: Option<u8>, label: &str| CargoResultOutput {
             cargo_id: cargo_id.clone(),

@@ -32,8 +32,8 @@ use super::wire::{
     AccelerationRequest, AnalysisOptions, AnalysisRequest, BoxInput, CargoInput, Coordinates,
     CssMethodInput, DeviceInput, DeviceKindInput, ExposedAreasInput, FootprintInput, GeometryInput,
     HeaveDirectionInput, LimitsRequest, LoadCaseInput, LongitudinalWayInput, MotionStatisticsInput,
-    RoundingInput, ServiceRestrictionInput, ShipInput, StowageLevelInput, TransverseSideInput,
-    VesselClassInput,
+    ResultsDetail, RoundingInput, ServiceRestrictionInput, ShipInput, StowageLevelInput,
+    TransverseSideInput, VesselClassInput,
 };
 
 /// Most securing devices of one cargo item.
@@ -113,6 +113,8 @@ pub struct Analysis {
     pub motions: Motions,
     /// Whether to return per-point loads.
     pub include_mass_points: bool,
+    /// Whether to return every result (else only the summary).
+    pub full_results: bool,
 }
 
 /// A validated acceleration request.
@@ -263,6 +265,7 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
             cargo: cargo.into_iter().collect::<Option<Vec<_>>>()?,
             motions: motions?,
             include_mass_points,
+            full_results: request.options.results == ResultsDetail::Full,
         })
     })();
     errors.finish(valid)

@@ -672,6 +672,20 @@ pub struct AnalysisOptions {
     pub include_mass_points: bool,
     /// Safety factor of the securing checks on direct loads: CS = MSL / safety_factor (≥ 1).
     pub safety_factor: f64,
+    /// `full` (default): every result; `summary`: only the per-cargo summary and the load
+    /// cases, for large batches.
+    pub results: ResultsDetail,
+}
+
+/// How much of an analysis to return.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ResultsDetail {
+    /// Every result and the summary.
+    #[default]
+    Full,
+    /// The summary only (`results` is empty).
+    Summary,
 }
 
 impl Default for AnalysisOptions {
@@ -680,6 +694,7 @@ impl Default for AnalysisOptions {
             gravity_m_s2: 9.81,
             include_mass_points: false,
             safety_factor: 1.5,
+            results: ResultsDetail::Full,
         }
     }
 }

@@ -245,17 +245,33 @@ pub fn analyse(
     gravity: Gravity,
     include_mass_points: bool,
 ) -> Analysis {
-    let mut results = Vec::with_capacity(cargo.len() * fields.len());
-    let mut summary = Vec::with_capacity(cargo.len());
-    for (cargo_index, item) in cargo.iter().enumerate() {
-        let first = results.len();
-        for (field_index, labelled) in fields.iter().enumerate() {
+    Analysis::gather(
+        cargo
+            .iter()
+            .enumerate()
+            .map(|(index, item)| analyse_one(index, item, fields, gravity, include_mass_points)),
+    )
+}
+
+/// One cargo item (at `cargo_index` in the request) in every field, and its summary; the unit
+/// of work a caller may spread over threads.
+pub fn analyse_one(
+    cargo_index: usize,
+    item: &Cargo,
+    fields: &[LabelledField],
+    gravity: Gravity,
+    include_mass_points: bool,
+) -> (Vec<CargoResult>, Option<CargoSummary>) {
+    let results: Vec<CargoResult> = fields
+        .iter()
+        .enumerate()
+        .map(|(field_index, labelled)| {
             let loads = CargoLoads::new(item, &labelled.field);
             let trends = Trends::evaluate(&loads, gravity);
             let securing = item.securing().map(|securing| {
                 direct_balances(item, &securing.devices, &loads, securing.safety_factor)
             });
-            results.push(CargoResult {
+            CargoResult {
                 cargo: cargo_index,
                 field: field_index,
                 loads,
@@ -264,11 +280,28 @@ pub fn analyse(
                     .then(|| mass_point_loads(item, &labelled.field))
                     .flatten(),
                 securing,
-            });
+            }
+        })
+        .collect();
+    let summary = summarise(cargo_index, &results);
+    (results, summary)
+}
+
+impl Analysis {
+    /// Puts per-cargo analyses, in cargo order, together.
+    pub fn gather(
+        parts: impl IntoIterator<Item = (Vec<CargoResult>, Option<CargoSummary>)>,
+    ) -> Self {
+        let mut analysis = Analysis {
+            results: Vec::new(),
+            summary: Vec::new(),
+        };
+        for (results, summary) in parts {
+            analysis.results.extend(results);
+            analysis.summary.extend(summary);
         }
-        summary.extend(summarise(cargo_index, &results[first..]));
+        analysis
     }
-    Analysis { results, summary }
 }
 
 /// The governing field of each trend among one cargo item's results (the first wins a tie);

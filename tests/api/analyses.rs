@@ -122,3 +122,34 @@ async fn composite_and_points_geometries_agree_on_the_resultant() {
         1e-9,
     );
 }
+
+#[tokio::test]
+async fn summary_only_results_for_large_batches() {
+    // 300 copies of the paper's cargo in its 3 load cases: the summary has one entry per
+    // item, `results` is empty, and the governing cases are those of the full answer.
+    let mut request = paper_example();
+    let item = request["cargo"][6].clone();
+    request["cargo"] = (0..300)
+        .map(|index| {
+            let mut copy = item.clone();
+            copy["id"] = json!(format!("item-{index}"));
+            copy
+        })
+        .collect();
+    request["options"]["results"] = json!("summary");
+    let answer = post_json("/v1/analyses", &request).await;
+    assert_eq!(answer.status, StatusCode::OK, "{}", answer.body);
+    assert_eq!(answer.body["results"].as_array().unwrap().len(), 0);
+    let summary = answer.body["summary"].as_array().unwrap();
+    assert_eq!(summary.len(), 300);
+    // position-7's governing longitudinal slide (see the hand-derived test above): 1.10760.
+    assert_eq!(
+        summary[299]["governing"]["slide_longitudinal"]["label"],
+        "head-sea-vertical_1"
+    );
+    close(
+        &summary[299]["governing"]["slide_longitudinal"]["utilization"],
+        1.10760,
+        1e-5,
+    );
+}
