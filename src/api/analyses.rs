@@ -22,28 +22,39 @@ use super::wire::{
     TrendDirection, TrendOutput, TrendTable, TrendUnit,
 };
 
+/// The batch size from which cargo items are analysed in parallel.
+const PARALLEL_FROM_CARGO_ITEMS: usize = 256;
+
 /// Runs an analysis request from its JSON bytes: the whole path shared by the HTTP handler and
 /// `seafast analyze`.
 pub fn run(body: &[u8], limits: &Limits) -> Result<AnalysisResponse, ApiError> {
     let request: AnalysisRequest = parse(body)?;
     let valid = validate::analysis(&request, limits)?;
     let fields = valid.motions.fields();
-    // Cargo items are independent: spread them over the cores (inside the blocking task).
-    let parts: Vec<_> = valid
-        .cargo
-        .par_iter()
-        .enumerate()
-        .map(|(index, item)| {
-            analysis::analyse_one(
-                index,
-                item,
-                &fields,
-                valid.motions.gravity,
-                valid.include_mass_points,
-            )
-        })
-        .collect();
-    let outcome = Analysis::gather(parts);
+    // Cargo items are independent: a large batch is spread over the cores (inside the blocking
+    // task); a small one stays on its thread, where handing work to the pool would cost more
+    // than it saves when many requests arrive at once.
+    let one = |(index, item)| {
+        analysis::analyse_one(
+            index,
+            item,
+            &fields,
+            valid.motions.gravity,
+            valid.include_mass_points,
+        )
+    };
+    let outcome = if valid.cargo.len() >= PARALLEL_FROM_CARGO_ITEMS {
+        Analysis::gather(
+            valid
+                .cargo
+                .par_iter()
+                .enumerate()
+                .map(one)
+                .collect::<Vec<_>>(),
+        )
+    } else {
+        Analysis::gather(valid.cargo.iter().enumerate().map(one))
+    };
     let css = analysis::assess_css(
         &valid.cargo,
         &valid.motions.load_cases,
