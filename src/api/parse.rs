@@ -1,8 +1,8 @@
 //! From request bytes to wire types, with every failure located by a JSON pointer.
 //!
-//! The body is parsed twice over: first into a JSON tree (a syntax error is a 400 with its line
-//! and column), then into the wire types with `serde_path_to_error` tracking the path (a wrong
-//! shape is a 422 at that path). serde buffers internally tagged unions (`geometry`,
+//! A valid body is read straight into the wire types. A failing one is read again, first into a
+//! JSON tree (a syntax error is a 400 with its line and column), then into the wire types with
+//! `serde_path_to_error` tracking the path (a wrong shape is a 422 at that path). serde buffers internally tagged unions (`geometry`,
 //! `load_cases/N`) and loses the path inside them, so an error there is located again by
 //! deserializing the tagged object's variant on its own.
 
@@ -17,6 +17,11 @@ use super::wire::{
 
 /// Parses a request body into `T`.
 pub fn parse<T: DeserializeOwned>(body: &[u8]) -> Result<T, ApiError> {
+    // The common case, a valid body, is read in one pass; only a failure is read again, into
+    // a tree, to say exactly where it is.
+    if let Ok(value) = serde_json::from_slice(body) {
+        return Ok(value);
+    }
     let tree: Value = serde_json::from_slice(body).map_err(|error| ApiError::MalformedJson {
         message: strip_position(&error),
         line: error.line(),
