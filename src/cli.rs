@@ -132,13 +132,17 @@ fn cors_origins(origins: &[String]) -> Result<CorsOrigins, String> {
 }
 
 fn serve(args: ServeArgs) -> ExitCode {
-    tracing_subscriber::fmt()
+    let filter = tracing_subscriber::EnvFilter::try_from_default_env()
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=info"));
+    let logs = tracing_subscriber::fmt()
         .with_writer(std::io::stderr)
-        .with_env_filter(
-            tracing_subscriber::EnvFilter::try_from_default_env()
-                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=info")),
-        )
-        .init();
+        .with_env_filter(filter);
+    // One JSON object per line for log collectors; readable text otherwise.
+    if std::env::var("SEAFAST_LOG_FORMAT").is_ok_and(|format| format == "json") {
+        logs.json().init();
+    } else {
+        logs.init();
+    }
     let cors_origins = match cors_origins(&args.cors_allowed_origins) {
         Ok(origins) => origins,
         Err(message) => {
