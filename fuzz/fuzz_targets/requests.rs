@@ -1,0 +1,22 @@
+//! Fuzz target: any bytes through request parsing, validation and the engine, for every
+//! endpoint that takes a body. Nothing may panic; every failure must be an `ApiError`.
+
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use seafast::api::validate::Limits;
+use seafast::api::{accelerations, analyses, limits};
+
+/// Caps small enough that one input stays fast, large enough to reach every code path.
+const LIMITS: Limits = Limits {
+    max_mass_points: 20_000,
+    max_mass_point_rows: 20_000,
+    max_evaluations: 2_000,
+    max_work_units: 5_000_000,
+};
+
+fuzz_target!(|body: &[u8]| {
+    let _ = analyses::run(body, &LIMITS);
+    let _ = accelerations::run(body, &LIMITS);
+    let _ = limits::run(body, &LIMITS);
+});
