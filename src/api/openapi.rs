@@ -50,9 +50,71 @@ pub const ACCELERATIONS_EXAMPLE: &str = include_str!("../../openapi/examples/acc
 /// An example request: its name, a one-line summary and its JSON text.
 type NamedExample = (&'static str, &'static str, &'static str);
 
+/// Tagged unions are generated as `allOf [variant, {type}]`, but each variant forbids other
+/// properties (`deny_unknown_fields`), which makes the pair unsatisfiable in JSON Schema: no
+/// object could carry `type`. Each member is merged into one object schema instead.
+fn merge_tagged_unions(document: &mut Value) {
+    let Some(schemas) = document.pointer("/components/schemas").cloned() else {
+        return;
+    };
+    let Some(Value::Object(components)) = document.pointer_mut("/components/schemas") else {
+        return;
+    };
+    for schema in components.values_mut() {
+        let Some(Value::Array(members)) = schema.get_mut("oneOf") else {
+            continue;
+        };
+        for member in members.iter_mut() {
+            let Some([variant, tag]) = member
+                .get("allOf")
+                .and_then(Value::as_array)
+                .map(Vec::as_slice)
+                .and_then(|parts| <&[Value; 2]>::try_from(parts).ok())
+                .cloned()
+            else {
+                continue;
+            };
+            let Some(name) = variant
+                .get("$ref")
+                .and_then(Value::as_str)
+                .and_then(|reference| reference.strip_prefix("#/components/schemas/"))
+            else {
+                continue;
+            };
+            let Some(mut merged) = schemas.get(name).cloned() else {
+                continue;
+            };
+            if let (Some(Value::Object(properties)), Some(Value::Object(tag_properties))) =
+                (merged.get_mut("properties"), tag.get("properties"))
+            {
+                properties.extend(tag_properties.clone());
+            }
+            let required = merged
+                .get("required")
+                .and_then(Value::as_array)
+                .cloned()
+                .unwrap_or_default()
+                .into_iter()
+                .chain(
+                    tag.get("required")
+                        .and_then(Value::as_array)
+                        .cloned()
+                        .unwrap_or_default(),
+                )
+                .collect::<Vec<_>>();
+            merged["required"] = Value::Array(required);
+            if let Some(description) = member.get("description").cloned() {
+                merged["description"] = description;
+            }
+            *member = merged;
+        }
+    }
+}
+
 /// The OpenAPI document as JSON.
 pub fn document() -> Value {
     let mut document = serde_json::to_value(ApiDoc::openapi()).unwrap_or(Value::Null);
+    merge_tagged_unions(&mut document);
     let examples: [(&str, &[NamedExample]); 3] = [
         (
             "/v1/analyses",

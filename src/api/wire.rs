@@ -138,6 +138,7 @@ pub struct MotionAccelerationsInput {
 #[serde(deny_unknown_fields)]
 pub struct CargoInput {
     /// Unique, non-empty id.
+    #[schema(min_length = 1)]
     pub id: String,
     /// Friction coefficient μ of the contact, 0 ≤ μ ≤ 1.5 (Han et al. use 0.3).
     pub friction_coefficient: f64,
@@ -325,6 +326,7 @@ pub struct BoxInput {
 #[serde(deny_unknown_fields)]
 pub struct CompositeInput {
     /// The boxes (at least one).
+    #[schema(min_items = 1)]
     pub parts: Vec<BoxInput>,
 }
 
@@ -333,6 +335,7 @@ pub struct CompositeInput {
 #[serde(deny_unknown_fields)]
 pub struct PointsInput {
     /// The points (at least one).
+    #[schema(min_items = 1)]
     pub points: Vec<MassPointInput>,
 }
 
@@ -415,6 +418,7 @@ pub enum HeaveDirectionInput {
 #[derive(Debug, Clone, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct NobleDentonInput {
+    #[schema(min_length = 1)]
     /// Unique, non-empty id; cases are labelled `<id>:roll+heave+` etc.
     pub id: String,
     /// The vessel class whose defaults apply.
@@ -464,6 +468,7 @@ pub enum ServiceRestrictionInput {
 #[derive(Debug, Clone, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct DnvRulesInput {
+    #[schema(min_length = 1)]
     /// Unique, non-empty id; cases are labelled `<id>:HSA-1` etc.
     pub id: String,
     /// The cases to generate (default all 22): HSM-1/2, HSA-1/2, FSM-1/2, and BSR, BSP, OST,
@@ -510,6 +515,7 @@ pub enum RoundingInput {
 #[serde(deny_unknown_fields)]
 pub struct CssCaseInput {
     /// Unique, non-empty id.
+    #[schema(min_length = 1)]
     pub id: String,
     /// Balance of forces (default) or the alternative method.
     #[serde(default)]
@@ -550,6 +556,7 @@ impl LoadCaseInput {
 #[serde(deny_unknown_fields)]
 pub struct MotionCaseInput {
     /// Unique, non-empty id.
+    #[schema(min_length = 1)]
     pub id: String,
     /// Combination factors per specific-force component.
     #[serde(default)]
@@ -617,6 +624,7 @@ pub struct VerticalFactorsInput {
 #[serde(deny_unknown_fields)]
 pub struct InstantInput {
     /// Unique, non-empty id.
+    #[schema(min_length = 1)]
     pub id: String,
     /// Roll, in degrees, positive starboard down (|roll| < 90).
     #[serde(default)]
@@ -706,8 +714,10 @@ pub struct AnalysisRequest {
     /// The ship.
     pub ship: ShipInput,
     /// The cargo items (at least one).
+    #[schema(min_items = 1)]
     pub cargo: Vec<CargoInput>,
     /// The load cases (at least one).
+    #[schema(min_items = 1)]
     pub load_cases: Vec<LoadCaseInput>,
     /// Options.
     #[serde(default)]
@@ -719,6 +729,7 @@ pub struct AnalysisRequest {
 #[serde(deny_unknown_fields)]
 pub struct FieldPointInput {
     /// Unique, non-empty id.
+    #[schema(min_length = 1)]
     pub id: String,
     /// Its position, in m.
     pub position_m: Coordinates,
@@ -745,8 +756,10 @@ pub struct AccelerationRequest {
     /// The ship.
     pub ship: ShipInput,
     /// The points (at least one).
+    #[schema(min_items = 1)]
     pub points: Vec<FieldPointInput>,
     /// The load cases (at least one).
+    #[schema(min_items = 1)]
     pub load_cases: Vec<LoadCaseInput>,
     /// Options.
     #[serde(default)]
@@ -1217,6 +1230,7 @@ pub struct LimitsRequest {
     /// The ship (with the particulars of a css_annex13 case).
     pub ship: ShipInput,
     /// The cargo items (at least one), each with its stowage level and present devices.
+    #[schema(min_items = 1)]
     pub cargo: Vec<CargoInput>,
     /// The assessment (a css_annex13 load case without `type`).
     pub assessment: CssCaseInput,
