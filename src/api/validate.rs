@@ -471,18 +471,31 @@ struct ShipContext {
     css: Option<(CssShip, f64)>,
 }
 
+/// A check that records "is required by `<kind>` load cases" at `pointer/<name>` for a
+/// particular that is missing, and passes the value on.
+fn required_by<'a>(
+    errors: &'a mut Errors,
+    pointer: &'a Pointer,
+    kind: &'a str,
+) -> impl FnMut(&str, Option<f64>) -> Option<f64> + 'a {
+    move |name, value| {
+        if value.is_none() {
+            errors.push(
+                &pointer.key(name),
+                format!("is required by {kind} load cases"),
+            );
+        }
+        value
+    }
+}
+
 /// The particulars the DNV generator needs, with the rule's defaults, and the rule frame.
 fn dnv_particulars(
     errors: &mut Errors,
     pointer: &Pointer,
     ship: &ShipInput,
 ) -> Option<(DnvShip, RuleFrame)> {
-    let mut required = |name: &str, value: Option<f64>| {
-        if value.is_none() {
-            errors.push(&pointer.key(name), "is required by dnv_rules load cases");
-        }
-        value
-    };
+    let mut required = required_by(errors, pointer, "dnv_rules");
     let length = match ship.rule_length_m {
         Some(length) => Some(length),
         None => required("length_pp_m", ship.length_pp_m),
@@ -492,6 +505,7 @@ fn dnv_particulars(
     let block = required("block_coefficient", ship.block_coefficient);
     let draught = required("draught_m", ship.draught_m);
     let aft = required("aft_perpendicular_x_m", ship.aft_perpendicular_x_m);
+    drop(required);
     let frame_coordinate = |errors: &mut Errors, name: &str, value: f64| {
         errors
             .check(&pointer.key(name), Coordinate::new(value))
@@ -566,17 +580,14 @@ fn css_particulars(
     pointer: &Pointer,
     ship: &ShipInput,
 ) -> Option<(CssShip, f64)> {
-    let mut required = |name: &str, value: Option<f64>| {
-        if value.is_none() {
-            errors.push(&pointer.key(name), "is required by css_annex13 load cases");
-        }
-        value
-    };
+    let mut required = required_by(errors, pointer, "css_annex13");
     let length = required("length_pp_m", ship.length_pp_m);
     let breadth = required("breadth_m", ship.breadth_m);
     let speed = required("speed_knots", ship.speed_knots);
     let gm = required("gm_m", ship.gm_m);
-    let aft = required("aft_perpendicular_x_m", ship.aft_perpendicular_x_m)
+    let aft = required("aft_perpendicular_x_m", ship.aft_perpendicular_x_m);
+    drop(required);
+    let aft = aft
         .and_then(|aft| errors.check(&pointer.key("aft_perpendicular_x_m"), Coordinate::new(aft)));
     match CssShip::new(length?, breadth?, speed?, gm?) {
         Ok(css) => Some((css, aft?.get())),
