@@ -278,6 +278,14 @@ impl Errors {
         self.push_raw(pointer.as_str().to_owned(), message.into());
     }
 
+    /// Records a problem at `pointer` unless one is already recorded there: a value the
+    /// general checks rejected needs no second message from a rule's own checks.
+    pub fn push_unless_reported(&mut self, pointer: &Pointer, message: impl Into<String>) {
+        if !self.has(pointer) {
+            self.push(pointer, message);
+        }
+    }
+
     /// Whether a problem is already recorded at `pointer`.
     pub fn has(&self, pointer: &Pointer) -> bool {
         self.0.iter().any(|error| error.pointer == pointer.as_str())

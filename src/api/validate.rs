@@ -565,9 +565,7 @@ fn dnv_particulars(
                     DnvShipField::RollRadiusOfGyration => "roll_radius_of_gyration_m",
                     DnvShipField::Gm => "gm_m",
                 };
-                if !errors.has(&pointer.key(name)) {
-                    errors.push(&pointer.key(name), problem.message());
-                }
+                errors.push_unless_reported(&pointer.key(name), problem.message());
             }
             None
         }
@@ -599,10 +597,7 @@ fn css_particulars(
                     CssShipField::SpeedKnots => "speed_knots",
                     CssShipField::Gm => "gm_m",
                 };
-                // A value the ship's own checks rejected needs no second message.
-                if !errors.has(&pointer.key(name)) {
-                    errors.push(&pointer.key(name), problem.message());
-                }
+                errors.push_unless_reported(&pointer.key(name), problem.message());
             }
             None
         }
