@@ -278,6 +278,13 @@ impl Errors {
         self.push_raw(pointer.as_str().to_owned(), message.into());
     }
 
+    /// Records a problem with the field at `pointer` and gives no value: the tail of a branch
+    /// that rejects.
+    pub fn reject<T>(&mut self, pointer: &Pointer, message: impl Into<String>) -> Option<T> {
+        self.push(pointer, message);
+        None
+    }
+
     /// Records a problem at `pointer` unless one is already recorded there: a value the
     /// general checks rejected needs no second message from a rule's own checks.
     pub fn push_unless_reported(&mut self, pointer: &Pointer, message: impl Into<String>) {

@@ -1126,10 +1126,10 @@ fn load_case(
             let statistics = match statistics {
                 Statistics::Valid(statistics) => Some(statistics.clone()),
                 Statistics::Invalid => None,
-                Statistics::Absent => {
-                    errors.push(pointer, "a motion case needs ship.motion_statistics, which the request does not give");
-                    None
-                }
+                Statistics::Absent => errors.reject(
+                    pointer,
+                    "a motion case needs ship.motion_statistics, which the request does not give",
+                ),
             };
             if let Some(statistics) = &statistics {
                 // θe = C_xG·Θ and φe = C_yG·Φ are angles of the gravity vector; past 90° the
@@ -1231,13 +1231,10 @@ fn cargo_item(
 ) -> Option<Cargo> {
     let cargo = bare_cargo(errors, pointer, item, needs.include_mass_points);
     let stowage = match (item.stowage_level, needs.stowage) {
-        (None, true) => {
-            errors.push(
-                &pointer.key("stowage_level"),
-                "is required by css_annex13 load cases",
-            );
-            None
-        }
+        (None, true) => errors.reject(
+            &pointer.key("stowage_level"),
+            "is required by css_annex13 load cases",
+        ),
         (None, false) => None,
         (Some(level), _) => Some(stowage_level(level)),
     };
@@ -1372,66 +1369,42 @@ fn securing_device(
             pulls_longitudinal: angles.pulls_toward.longitudinal.map(longitudinal_way),
             tipping_lever_m: angles.tipping_lever_m,
         })),
-        (None, None, None) => {
-            errors.push(
-                pointer,
-                "needs its geometry: cargo_point_m with deck_point_m, or angles",
-            );
-            None
-        }
-        (Some(_), None, None) => {
-            errors.push(
-                &pointer.key("deck_point_m"),
-                "is required with cargo_point_m",
-            );
-            None
-        }
-        (None, Some(_), None) => {
-            errors.push(
-                &pointer.key("cargo_point_m"),
-                "is required with deck_point_m",
-            );
-            None
-        }
-        (_, _, Some(_)) => {
-            errors.push(
-                &pointer.key("angles"),
-                "give either angles or cargo_point_m with deck_point_m, not both",
-            );
-            None
-        }
+        (None, None, None) => errors.reject(
+            pointer,
+            "needs its geometry: cargo_point_m with deck_point_m, or angles",
+        ),
+        (Some(_), None, None) => errors.reject(
+            &pointer.key("deck_point_m"),
+            "is required with cargo_point_m",
+        ),
+        (None, Some(_), None) => errors.reject(
+            &pointer.key("cargo_point_m"),
+            "is required with deck_point_m",
+        ),
+        (_, _, Some(_)) => errors.reject(
+            &pointer.key("angles"),
+            "give either angles or cargo_point_m with deck_point_m, not both",
+        ),
     };
     let strength = match (device.msl_kn, device.breaking_strength_kn, device.kind) {
         (Some(msl), None, None) => Some(Strength::Msl(msl)),
         (None, Some(breaking), Some(kind)) => Some(Strength::Breaking(breaking, device_kind(kind))),
-        (None, Some(_), None) => {
-            errors.push(
-                &pointer.key("kind"),
-                "is required with breaking_strength_kn",
-            );
-            None
-        }
-        (None, None, Some(_)) => {
-            errors.push(
-                &pointer.key("breaking_strength_kn"),
-                "is required with kind",
-            );
-            None
-        }
-        (None, None, None) => {
-            errors.push(
-                pointer,
-                "needs its strength: msl_kn, or breaking_strength_kn with kind",
-            );
-            None
-        }
-        (Some(_), _, _) => {
-            errors.push(
-                &pointer.key("msl_kn"),
-                "give either msl_kn or breaking_strength_kn with kind, not both",
-            );
-            None
-        }
+        (None, Some(_), None) => errors.reject(
+            &pointer.key("kind"),
+            "is required with breaking_strength_kn",
+        ),
+        (None, None, Some(_)) => errors.reject(
+            &pointer.key("breaking_strength_kn"),
+            "is required with kind",
+        ),
+        (None, None, None) => errors.reject(
+            pointer,
+            "needs its strength: msl_kn, or breaking_strength_kn with kind",
+        ),
+        (Some(_), _, _) => errors.reject(
+            &pointer.key("msl_kn"),
+            "give either msl_kn or breaking_strength_kn with kind, not both",
+        ),
     };
     let built = match (strength?, geometry?) {
         (Strength::Msl(msl), geometry) => Device::new(msl, geometry, footprint),
