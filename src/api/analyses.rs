@@ -34,26 +34,20 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<AnalysisResponse, ApiError> {
     // Cargo items are independent: a large batch is spread over the cores (inside the blocking
     // task); a small one stays on its thread, where handing work to the pool would cost more
     // than it saves when many requests arrive at once.
-    let one = |(index, item)| {
-        analysis::analyse_one(
-            index,
-            item,
-            &fields,
-            valid.motions.gravity,
-            valid.include_mass_points,
-        )
-    };
+    let (gravity, include_mass_points) = (valid.motions.gravity, valid.include_mass_points);
     let outcome = if valid.cargo.len() >= PARALLEL_FROM_CARGO_ITEMS {
         Analysis::gather(
             valid
                 .cargo
                 .par_iter()
                 .enumerate()
-                .map(one)
+                .map(|(index, item)| {
+                    analysis::analyse_one(index, item, &fields, gravity, include_mass_points)
+                })
                 .collect::<Vec<_>>(),
         )
     } else {
-        Analysis::gather(valid.cargo.iter().enumerate().map(one))
+        analysis::analyse(&valid.cargo, &fields, gravity, include_mass_points)
     };
     let css = analysis::assess_css(
         &valid.cargo,
