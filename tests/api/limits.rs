@@ -67,8 +67,8 @@ async fn devices_per_side_is_the_smallest_count_that_passes_every_balance() {
 
 #[tokio::test]
 async fn an_arrangement_that_holds_in_any_sea_has_no_wave_height_limit() {
-    // The 20 t transformer of the css example passes at f_R = 1 (its utilisations are all
-    // below 1 in the analyses tests), so no limit applies.
+    // The 20 t transformer of the css example, without a wave reduction (f_R = 1): the
+    // cross-check below shows through /v1/analyses that no balance fails, so no limit applies.
     let mut request = example("limits.json");
     for part in request["cargo"][0]["geometry"]["parts"]
         .as_array_mut()
@@ -81,6 +81,19 @@ async fn an_arrangement_that_holds_in_any_sea_has_no_wave_height_limit() {
     assert_eq!(result["passes_in_any_sea"], true);
     assert_eq!(result["max_significant_wave_height_m"], Value::Null);
     assert_eq!(result["devices_per_side"], 0);
+    let mut assessment = request["assessment"].clone();
+    assessment["type"] = json!("css_annex13");
+    assessment["significant_wave_height_m"] = Value::Null;
+    let analysis =
+        json!({"ship": request["ship"], "cargo": request["cargo"], "load_cases": [assessment]});
+    let answer = post_json("/v1/analyses", &analysis).await;
+    let checks = answer.body["results"][0]["css_annex13"]["checks"]
+        .as_object()
+        .unwrap();
+    assert!(
+        checks.values().all(|check| check["occurs"] == false),
+        "{checks:?}"
+    );
 }
 
 #[tokio::test]
