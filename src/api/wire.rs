@@ -3,12 +3,99 @@
 //! Request types reject unknown fields, so a typo such as `mass_kg` is an error rather than a
 //! silently ignored field; they are turned into engine types only by [`super::validate`].
 
-use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::marker::PhantomData;
+
+use serde::de::value::MapAccessDeserializer;
+use serde::de::{MapAccess, Visitor};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use utoipa::ToSchema;
+
+/// A request type read from a JSON object only.
+///
+/// serde's derive also reads a struct from an array of its field values in order
+/// (`"center_m": [0, 0, 1]`), which the contract does not admit and the OpenAPI document does
+/// not describe. Each request struct therefore derives its field reading with
+/// `#[serde(remote = "Self")]` (an inherent `deserialize`), and [`from_objects_only!`] gives it
+/// a `Deserialize` that asks for a map and hands that map to the derived reader.
+trait FromFields<'de>: Sized {
+    /// Reads the struct's fields from `fields`, a deserializer over one JSON object.
+    fn from_fields<D: Deserializer<'de>>(fields: D) -> Result<Self, D::Error>;
+}
+
+/// Accepts a JSON object, and nothing else, for `T`.
+struct ObjectVisitor<T>(PhantomData<T>);
+
+impl<'de, T: FromFields<'de>> Visitor<'de> for ObjectVisitor<T> {
+    type Value = T;
+
+    fn expecting(&self, formatter: &mut fmt::Formatter) -> fmt::Result {
+        formatter.write_str("an object")
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, fields: A) -> Result<T, A::Error> {
+        T::from_fields(MapAccessDeserializer::new(fields))
+    }
+}
+
+macro_rules! from_objects_only {
+    ($($wire:ident),+ $(,)?) => {$(
+        impl<'de> FromFields<'de> for $wire {
+            fn from_fields<D: Deserializer<'de>>(fields: D) -> Result<Self, D::Error> {
+                $wire::deserialize(fields)
+            }
+        }
+
+        impl<'de> Deserialize<'de> for $wire {
+            fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+                deserializer.deserialize_map(ObjectVisitor::<$wire>(PhantomData))
+            }
+        }
+    )+};
+}
+
+from_objects_only!(
+    Coordinates,
+    ShipInput,
+    MotionStatisticsInput,
+    MotionAmplitudesInput,
+    MotionAccelerationsInput,
+    CargoInput,
+    ExposedAreasInput,
+    SecuringInput,
+    DeviceInput,
+    DeviceAnglesInput,
+    PullsTowardInput,
+    BoxInput,
+    CompositeInput,
+    PointsInput,
+    MassPointInput,
+    FootprintInput,
+    GridInput,
+    NobleDentonInput,
+    DnvRulesInput,
+    CssCaseInput,
+    MotionCaseInput,
+    CombinationFactorsInput,
+    LongitudinalFactorsInput,
+    TransverseFactorsInput,
+    VerticalFactorsInput,
+    InstantInput,
+    InstantAccelerationInput,
+    AngularVelocityInput,
+    AnalysisOptions,
+    AnalysisRequest,
+    FieldPointInput,
+    AccelerationOptions,
+    AccelerationRequest,
+    LimitsOptions,
+    LimitsRequest,
+);
 
 /// A point or vector in ship axes: x forward, y to port, z up. The unit is in the name of
 /// the field that holds it (`center_m`, `force_kn`, …).
 #[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct Coordinates {
     /// Forward component.
@@ -19,12 +106,20 @@ pub struct Coordinates {
     pub z: f64,
 }
 
+// `remote = "Self"` makes the derived writer inherent too; this is the trait's face of it.
+impl Serialize for Coordinates {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        Coordinates::serialize(self, serializer)
+    }
+}
+
 // ----------------------------------------------------------------------------------------------
 // Requests
 // ----------------------------------------------------------------------------------------------
 
 /// The ship: its particulars and the motions the load cases refer to.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct ShipInput {
     /// A name for reports.
@@ -84,6 +179,7 @@ pub struct ShipInput {
 
 /// The ship's long-term (e.g. 10⁻⁸ exceedance) motion statistics.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct MotionStatisticsInput {
     /// Single amplitudes of motion.
@@ -95,6 +191,7 @@ pub struct MotionStatisticsInput {
 /// Single amplitudes of motion. Only roll and pitch enter the motion-case formulas; the others
 /// are accepted for completeness of the ship's record.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct MotionAmplitudesInput {
     /// Surge amplitude, in m.
@@ -117,6 +214,7 @@ pub struct MotionAmplitudesInput {
 
 /// Single amplitudes of acceleration.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct MotionAccelerationsInput {
     /// Surge acceleration A_surge, in m/s².
@@ -135,6 +233,7 @@ pub struct MotionAccelerationsInput {
 
 /// A cargo item.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct CargoInput {
     /// Unique, non-empty id.
@@ -179,6 +278,7 @@ pub enum StowageLevelInput {
 
 /// Areas exposed to wind and sea sloshing, in m².
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct ExposedAreasInput {
     /// Side area (length × height) exposed to wind: gives F_wind,y, in m².
@@ -193,6 +293,7 @@ pub struct ExposedAreasInput {
 
 /// A cargo item's securing arrangement.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct SecuringInput {
     /// The devices (lashings, chocks' lashings, chains, …).
@@ -202,6 +303,7 @@ pub struct SecuringInput {
 /// A securing device: its strength (`msl_kn`, or `breaking_strength_kn` with `kind`) and its
 /// geometry (`cargo_point_m` with `deck_point_m`, or `angles`).
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct DeviceInput {
     /// Unique, non-empty id within the cargo item.
@@ -248,6 +350,7 @@ pub enum DeviceKindInput {
 
 /// A device's angles.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct DeviceAnglesInput {
     /// Vertical angle α to the deck plane, in degrees, pulling down.
@@ -263,6 +366,7 @@ pub struct DeviceAnglesInput {
 
 /// Which way a device pulls the cargo; null where it has no component that way.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct PullsTowardInput {
     /// `port` or `starboard`.
@@ -307,6 +411,7 @@ pub enum GeometryInput {
 
 /// A uniform box with edges parallel to the ship axes.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct BoxInput {
     /// Mass, in t (greater than 0).
@@ -323,6 +428,7 @@ pub struct BoxInput {
 
 /// Several uniform boxes.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct CompositeInput {
     /// The boxes (at least one).
@@ -332,6 +438,7 @@ pub struct CompositeInput {
 
 /// Explicit mass points.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct PointsInput {
     /// The points (at least one).
@@ -341,6 +448,7 @@ pub struct PointsInput {
 
 /// A point mass.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct MassPointInput {
     /// Mass, in t (greater than 0).
@@ -351,6 +459,7 @@ pub struct MassPointInput {
 
 /// The contact rectangle, edges parallel to the ship axes.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct FootprintInput {
     /// Its centre; z is the height of the contact plane, in m.
@@ -363,6 +472,7 @@ pub struct FootprintInput {
 
 /// Cell counts of a mass-point grid, applied to each box.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct GridInput {
     /// Cells along x (at least 1).
@@ -416,6 +526,7 @@ pub enum HeaveDirectionInput {
 
 /// Noble Denton 0030/ND default motion criteria, with optional site-specific overrides.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct NobleDentonInput {
     #[schema(min_length = 1)]
@@ -466,6 +577,7 @@ pub enum ServiceRestrictionInput {
 
 /// DNV-RU-SHIP Pt.3 Ch.4 dynamic load cases from the ship's particulars.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct DnvRulesInput {
     #[schema(min_length = 1)]
@@ -512,6 +624,7 @@ pub enum RoundingInput {
 /// A CSS Annex 13 assessment (needs ship.gm_m, length_pp_m, breadth_m, speed_knots,
 /// aft_perpendicular_x_m and each cargo item's stowage_level).
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct CssCaseInput {
     /// Unique, non-empty id.
@@ -553,6 +666,7 @@ impl LoadCaseInput {
 
 /// A motion case (Han et al. [P5, P6]); factors not given are 0.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct MotionCaseInput {
     /// Unique, non-empty id.
@@ -565,6 +679,7 @@ pub struct MotionCaseInput {
 
 /// Combination factors per specific-force component; dimensionless.
 #[derive(Debug, Clone, Default, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct CombinationFactorsInput {
     /// Factors of f_x.
@@ -580,6 +695,7 @@ pub struct CombinationFactorsInput {
 
 /// Factors of f_x.
 #[derive(Debug, Clone, Default, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields, default)]
 pub struct LongitudinalFactorsInput {
     /// C_xS on the surge acceleration.
@@ -594,6 +710,7 @@ pub struct LongitudinalFactorsInput {
 
 /// Factors of f_y.
 #[derive(Debug, Clone, Default, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields, default)]
 pub struct TransverseFactorsInput {
     /// C_yS on the sway acceleration.
@@ -608,6 +725,7 @@ pub struct TransverseFactorsInput {
 
 /// Factors of f_z.
 #[derive(Debug, Clone, Default, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields, default)]
 pub struct VerticalFactorsInput {
     /// C_zH on the heave acceleration.
@@ -621,6 +739,7 @@ pub struct VerticalFactorsInput {
 /// A rigid-body state of the ship at one instant, about its motion reference point; fields
 /// not given are 0.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct InstantInput {
     /// Unique, non-empty id.
@@ -642,6 +761,7 @@ pub struct InstantInput {
 
 /// Linear and angular accelerations at one instant.
 #[derive(Debug, Clone, Default, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields, default)]
 pub struct InstantAccelerationInput {
     /// Surge acceleration (+x), in m/s².
@@ -660,6 +780,7 @@ pub struct InstantAccelerationInput {
 
 /// Angular velocity at one instant.
 #[derive(Debug, Clone, Default, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields, default)]
 pub struct AngularVelocityInput {
     /// Roll rate (about +x), in rad/s.
@@ -672,6 +793,7 @@ pub struct AngularVelocityInput {
 
 /// Calculation options.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields, default)]
 pub struct AnalysisOptions {
     /// Gravity, in m/s² (default 9.81).
@@ -709,6 +831,7 @@ impl Default for AnalysisOptions {
 
 /// The body of `POST /v1/analyses` and of `seafast analyze`.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct AnalysisRequest {
     /// The ship.
@@ -726,6 +849,7 @@ pub struct AnalysisRequest {
 
 /// A point at which to evaluate the specific force.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct FieldPointInput {
     /// Unique, non-empty id.
@@ -737,6 +861,7 @@ pub struct FieldPointInput {
 
 /// Options of `POST /v1/accelerations`.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields, default)]
 pub struct AccelerationOptions {
     /// Gravity, in m/s² (default 9.81).
@@ -751,6 +876,7 @@ impl Default for AccelerationOptions {
 
 /// The body of `POST /v1/accelerations`.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct AccelerationRequest {
     /// The ship.
@@ -1206,6 +1332,7 @@ pub struct AccelerationResponse {
 
 /// Options of `POST /v1/limits`.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields, default)]
 pub struct LimitsOptions {
     /// Gravity, in m/s² (default 9.81).
@@ -1225,6 +1352,7 @@ impl Default for LimitsOptions {
 
 /// The body of `POST /v1/limits`: the inverse questions of a CSS Annex 13 assessment.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct LimitsRequest {
     /// The ship (with the particulars of a css_annex13 case).

@@ -184,6 +184,27 @@ fn analysis_cases() -> Vec<Case> {
             ),
             &["/cargo/0/geometry/parts/0/center_m/y"],
         ),
+        // serde's derive would also read a struct from an array of its field values in order;
+        // the contract admits objects only (found by schemathesis: `pulls_toward: [null, null]`).
+        case(
+            "a centre given as an array of its components",
+            set(
+                boxed(),
+                "/cargo/0/geometry/center_m",
+                json!([0.0, 0.0, 1.0]),
+            ),
+            &["/cargo/0/geometry/center_m"],
+        ),
+        case(
+            "the ship given as an empty array",
+            set(boxed(), "/ship", json!([])),
+            &["/ship"],
+        ),
+        case(
+            "a geometry given as a tagged array",
+            set(boxed(), "/cargo/0/geometry", json!(["box", 10.0])),
+            &["/cargo/0/geometry"],
+        ),
         case(
             "unknown geometry type",
             set(boxed(), "/cargo/0/geometry/type", json!("sphere")),
