@@ -238,33 +238,74 @@ impl utoipa::IntoResponses for BodyProblems {
     }
 }
 
-/// A JSON Pointer (RFC 6901) under construction.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
-pub struct Pointer(String);
+/// A JSON Pointer (RFC 6901) to a field of the request, built as validation descends.
+///
+/// Each step borrows its parent, so descending costs nothing: the text is rendered only when
+/// an error is recorded, which keeps validation of a valid request free of string building.
+#[derive(Debug, Clone, Copy)]
+pub struct Pointer<'a> {
+    parent: Option<&'a Pointer<'a>>,
+    segment: Segment<'a>,
+}
 
-impl Pointer {
+#[derive(Debug, Clone, Copy)]
+enum Segment<'a> {
+    Root,
+    Key(&'a str),
+    Index(usize),
+}
+
+impl Pointer<'static> {
     /// The whole document (`""`).
     pub fn root() -> Self {
-        Self::default()
+        Self {
+            parent: None,
+            segment: Segment::Root,
+        }
     }
+}
 
+impl<'a> Pointer<'a> {
     /// This pointer extended by an object member.
-    pub fn key(&self, key: &str) -> Self {
-        Self(format!(
-            "{}/{}",
-            self.0,
-            key.replace('~', "~0").replace('/', "~1")
-        ))
+    pub fn key(&'a self, key: &'a str) -> Pointer<'a> {
+        Pointer {
+            parent: Some(self),
+            segment: Segment::Key(key),
+        }
     }
 
     /// This pointer extended by an array index.
-    pub fn index(&self, index: usize) -> Self {
-        Self(format!("{}/{index}", self.0))
+    pub fn index(&'a self, index: usize) -> Pointer<'a> {
+        Pointer {
+            parent: Some(self),
+            segment: Segment::Index(index),
+        }
     }
 
-    /// The pointer text.
-    pub fn as_str(&self) -> &str {
-        &self.0
+    /// The pointer text, e.g. `/cargo/0/geometry/mass_t`.
+    pub fn render(&self) -> String {
+        let mut text = self.parent.map(Pointer::render).unwrap_or_default();
+        match self.segment {
+            Segment::Root => {}
+            Segment::Key(key) => push_key(&mut text, key),
+            Segment::Index(index) => {
+                text.push('/');
+                text.push_str(&index.to_string());
+            }
+        }
+        text
+    }
+}
+
+/// Appends `/key` to a pointer's text, with `~` and `/` escaped as RFC 6901 says.
+pub fn push_key(pointer: &mut String, key: &str) {
+    pointer.push('/');
+    for character in key.chars() {
+        match character {
+            '~' => pointer.push_str("~0"),
+            '/' => pointer.push_str("~1"),
+            other => pointer.push(other),
+        }
     }
 }
 
@@ -275,7 +316,7 @@ pub struct Errors(Vec<FieldError>);
 impl Errors {
     /// Records a problem with the field at `pointer`.
     pub fn push(&mut self, pointer: &Pointer, message: impl Into<String>) {
-        self.push_raw(pointer.as_str().to_owned(), message.into());
+        self.push_raw(pointer.render(), message.into());
     }
 
     /// Records a problem with the field at `pointer` and gives no value: the tail of a branch
@@ -295,7 +336,8 @@ impl Errors {
 
     /// Whether a problem is already recorded at `pointer`.
     pub fn has(&self, pointer: &Pointer) -> bool {
-        self.0.iter().any(|error| error.pointer == pointer.as_str())
+        let pointer = pointer.render();
+        self.0.iter().any(|error| error.pointer == pointer)
     }
 
     /// Records a problem at a pointer already rendered as text.
@@ -330,8 +372,11 @@ mod tests {
     #[test]
     fn pointers_escape_tilde_and_slash() {
         // RFC 6901 §3: '~' is written '~0' and '/' is written '~1'.
-        let pointer = Pointer::root().key("cargo").index(2).key("a/b~c");
-        assert_eq!(pointer.as_str(), "/cargo/2/a~1b~0c");
+        let root = Pointer::root();
+        let cargo = root.key("cargo");
+        let item = cargo.index(2);
+        assert_eq!(item.key("a/b~c").render(), "/cargo/2/a~1b~0c");
+        assert_eq!(root.render(), "");
     }
 
     #[test]

@@ -9,7 +9,7 @@
 use serde::de::DeserializeOwned;
 use serde_json::Value;
 
-use super::error::{ApiError, FieldError, Pointer};
+use super::error::{ApiError, FieldError, push_key};
 use super::wire::{
     BoxInput, CompositeInput, CssCaseInput, DnvRulesInput, InstantInput, MotionCaseInput,
     NobleDentonInput, PointsInput,
@@ -47,48 +47,47 @@ fn deserialize<T: DeserializeOwned>(tree: &Value) -> Result<T, FieldError> {
     })
 }
 
-fn pointer_of(path: &serde_path_to_error::Path) -> Pointer {
-    path.iter()
-        .fold(Pointer::root(), |pointer, segment| match segment {
-            serde_path_to_error::Segment::Seq { index } => pointer.index(*index),
-            serde_path_to_error::Segment::Map { key } => pointer.key(key),
-            serde_path_to_error::Segment::Enum { .. } | serde_path_to_error::Segment::Unknown => {
-                pointer
+/// The JSON pointer text of a serde path.
+fn pointer_of(path: &serde_path_to_error::Path) -> String {
+    let mut pointer = String::new();
+    for segment in path.iter() {
+        match segment {
+            serde_path_to_error::Segment::Seq { index } => {
+                pointer.push('/');
+                pointer.push_str(&index.to_string());
             }
-        })
+            serde_path_to_error::Segment::Map { key } => push_key(&mut pointer, key),
+            serde_path_to_error::Segment::Enum { .. } | serde_path_to_error::Segment::Unknown => {}
+        }
+    }
+    pointer
 }
 
 /// An error at `pointer`; "unknown field `f`" and "missing field `f`" are moved onto `f`
 /// itself, since serde reports them at the enclosing object.
-fn located(pointer: Pointer, message: String) -> FieldError {
+fn located(mut pointer: String, message: String) -> FieldError {
     let named = ["unknown field `", "missing field `"]
         .iter()
         .find_map(|prefix| message.strip_prefix(prefix))
         .and_then(|rest| rest.split('`').next());
-    let pointer = match named {
-        Some(field)
-            if !pointer
-                .as_str()
-                .ends_with(Pointer::root().key(field).as_str()) =>
-        {
-            pointer.key(field)
+    if let Some(field) = named {
+        let mut member = String::new();
+        push_key(&mut member, field);
+        if !pointer.ends_with(&member) {
+            pointer.push_str(&member);
         }
-        _ => pointer,
-    };
-    FieldError {
-        pointer: pointer.as_str().to_owned(),
-        message,
     }
+    FieldError { pointer, message }
 }
 
 /// Locates an error inside a tagged union at `pointer` by deserializing its variant alone.
-fn relocate_in_union(tree: &Value, pointer: &Pointer) -> Option<FieldError> {
-    let object = tree.pointer(pointer.as_str())?.as_object()?;
+fn relocate_in_union(tree: &Value, pointer: &str) -> Option<FieldError> {
+    let object = tree.pointer(pointer)?.as_object()?;
     let tag = object.get("type")?.as_str()?;
     let mut untagged = object.clone();
     untagged.remove("type");
     let variant = Value::Object(untagged);
-    let segments: Vec<&str> = pointer.as_str().split('/').skip(1).collect();
+    let segments: Vec<&str> = pointer.split('/').skip(1).collect();
     let inner = match (segments.as_slice(), tag) {
         (["cargo", _, "geometry"], "box") => deserialize::<BoxInput>(&variant).err(),
         (["cargo", _, "geometry"], "composite") => deserialize::<CompositeInput>(&variant).err(),
@@ -101,7 +100,7 @@ fn relocate_in_union(tree: &Value, pointer: &Pointer) -> Option<FieldError> {
         _ => None,
     }?;
     Some(FieldError {
-        pointer: format!("{}{}", pointer.as_str(), inner.pointer),
+        pointer: format!("{pointer}{}", inner.pointer),
         message: inner.message,
     })
 }

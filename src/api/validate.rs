@@ -709,7 +709,8 @@ fn non_empty<T>(errors: &mut Errors, pointer: &Pointer, items: &[T]) {
 fn unique_ids<'a>(errors: &mut Errors, pointer: &Pointer, ids: impl Iterator<Item = &'a str>) {
     let mut seen: HashMap<&str, usize> = HashMap::new();
     for (index, id) in ids.enumerate() {
-        let id_pointer = pointer.index(index).key("id");
+        let item_pointer = pointer.index(index);
+        let id_pointer = item_pointer.key("id");
         if id.trim().is_empty() {
             errors.push(&id_pointer, "must not be empty");
         } else if id.chars().count() > MAX_ID_CHARS {
@@ -722,7 +723,7 @@ fn unique_ids<'a>(errors: &mut Errors, pointer: &Pointer, ids: impl Iterator<Ite
                 &id_pointer,
                 format!(
                     "duplicates the id of {}",
-                    pointer.index(first).key("id").as_str()
+                    pointer.index(first).key("id").render()
                 ),
             );
         } else {
@@ -899,7 +900,7 @@ fn unique_labels(errors: &mut Errors, pointer: &Pointer, cases: &[LoadCaseInput]
                     &pointer.index(index).key("id"),
                     format!(
                         "its result label `{label}` is also a label of {}",
-                        pointer.index(first).as_str()
+                        pointer.index(first).render()
                     ),
                 ),
                 _ => {
@@ -1282,7 +1283,8 @@ fn cargo_item(
     match &item.securing {
         None => Some(cargo),
         Some(securing) => {
-            let devices_pointer = pointer.key("securing").key("devices");
+            let securing_pointer = pointer.key("securing");
+            let devices_pointer = securing_pointer.key("devices");
             unique_ids(
                 errors,
                 &devices_pointer,
@@ -1414,14 +1416,15 @@ fn securing_device(
     };
     built
         .map_err(|error| {
+            let angles = pointer.key("angles");
             let field = match error.field {
                 DeviceField::Msl => pointer.key("msl_kn"),
                 DeviceField::BreakingStrength => pointer.key("breaking_strength_kn"),
                 DeviceField::CargoPoint => pointer.key("cargo_point_m"),
                 DeviceField::DeckPoint => pointer.key("deck_point_m"),
-                DeviceField::VerticalAngle => pointer.key("angles").key("vertical_deg"),
-                DeviceField::HorizontalAngle => pointer.key("angles").key("horizontal_deg"),
-                DeviceField::TippingLever => pointer.key("angles").key("tipping_lever_m"),
+                DeviceField::VerticalAngle => angles.key("vertical_deg"),
+                DeviceField::HorizontalAngle => angles.key("horizontal_deg"),
+                DeviceField::TippingLever => angles.key("tipping_lever_m"),
             };
             errors.push(&field, error.problem.message());
         })
