@@ -177,6 +177,7 @@ fn serve(args: ServeArgs) -> ExitCode {
         max_queue: args.max_queue,
         request_timeout,
     };
+    return_large_buffers_to_the_system();
     let runtime = match tokio::runtime::Runtime::new() {
         Ok(runtime) => runtime,
         Err(error) => {
@@ -192,6 +193,27 @@ fn serve(args: ServeArgs) -> ExitCode {
         }
     }
 }
+
+/// Has glibc's allocator map every block of 128 KiB or more on its own and unmap it when freed.
+///
+/// By default glibc raises that threshold to the size of the largest block freed so far, so
+/// after one large answer (a 200-item analysis writes about 9 MB) such blocks come from the
+/// per-thread heaps, which keep them: the peak resident memory under load then grows with the
+/// number of threads times the largest answer. The fixed threshold costs a few page faults per
+/// large answer (measured in `docs/performance.md`, "Memory").
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+fn return_large_buffers_to_the_system() {
+    const THRESHOLD_BYTES: libc::c_int = 128 * 1024;
+    // SAFETY: mallopt only sets an allocator parameter; it is called before any thread starts.
+    let accepted = unsafe { libc::mallopt(libc::M_MMAP_THRESHOLD, THRESHOLD_BYTES) };
+    if accepted == 0 {
+        tracing::warn!("the allocator refused a fixed mmap threshold; peak memory may be higher");
+    }
+}
+
+/// Other allocators need no such setting.
+#[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+fn return_large_buffers_to_the_system() {}
 
 async fn listen(
     address: SocketAddr,

@@ -1,10 +1,9 @@
 //! `POST /v1/accelerations`: the specific force, and its gravity part, at given points.
 
-use axum::Json;
 use axum::extract::State;
 
 use super::AppState;
-use super::body::JsonBody;
+use super::body::{JsonBody, JsonResponse};
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, Limits};
@@ -46,10 +45,7 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<AccelerationResponse, ApiErro
 pub async fn create(
     State(state): State<AppState>,
     body: JsonBody,
-) -> Result<Json<AccelerationResponse>, ApiError> {
+) -> Result<JsonResponse, ApiError> {
     let limits = state.config.limits;
-    state
-        .calculate(move || run(&body.0, &limits))
-        .await
-        .map(Json)
+    state.calculate(move || run(&body.0, &limits)).await
 }

@@ -1,6 +1,5 @@
 //! `POST /v1/analyses`: every cargo item in every load case, with trends and a summary.
 
-use axum::Json;
 use axum::extract::State;
 use rayon::prelude::*;
 
@@ -10,7 +9,7 @@ use crate::engine::loads::MassPointLoad;
 use crate::engine::trends::{Direction, Trend, TrendKind, TrendUnit as EngineUnit};
 
 use super::AppState;
-use super::body::JsonBody;
+use super::body::{JsonBody, JsonResponse};
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, Limits};
@@ -71,11 +70,16 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<AnalysisResponse, ApiError> {
 pub async fn create(
     State(state): State<AppState>,
     body: JsonBody,
-) -> Result<Json<AnalysisResponse>, ApiError> {
+) -> Result<JsonResponse, ApiError> {
     let limits = state.config.limits;
-    let response = state.calculate(move || run(&body.0, &limits)).await?;
-    state.metrics.evaluated(response.results.len());
-    Ok(Json(response))
+    let metrics = state.metrics.clone();
+    state
+        .calculate(move || {
+            let response = run(&body.0, &limits)?;
+            metrics.evaluated(response.results.len());
+            Ok(response)
+        })
+        .await
 }
 
 fn respond(

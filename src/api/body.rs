@@ -1,8 +1,11 @@
-//! The request-body extractor: content type and size checked, bytes kept for the blocking pool.
+//! Bodies in and out: the request-body extractor (content type and size checked, bytes kept
+//! for the blocking pool) and the JSON answer, written on the blocking pool.
 
 use axum::body::Bytes;
 use axum::extract::{FromRequest, Request};
-use axum::http::{StatusCode, header};
+use axum::http::{HeaderValue, StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use serde::Serialize;
 
 use super::AppState;
 use super::error::ApiError;
@@ -51,6 +54,38 @@ impl FromRequest<AppState> for JsonBody {
                     ApiError::UnreadableBody(rejection.body_text())
                 }
             })
+    }
+}
+
+/// A JSON answer already written to bytes.
+///
+/// Calculations write their answer where they run, on the blocking pool and inside the
+/// calculation's place in the gate: writing a large answer costs more than computing it, and
+/// this keeps that cost bounded, inside the time limit and off the threads that serve I/O.
+pub struct JsonResponse(Bytes);
+
+impl JsonResponse {
+    /// Writes `value` as JSON.
+    pub fn of<T: Serialize>(value: &T) -> Result<Self, ApiError> {
+        serde_json::to_vec(value)
+            .map(|bytes| Self(bytes.into()))
+            .map_err(|error| {
+                tracing::error!(%error, "could not write a response");
+                ApiError::Internal
+            })
+    }
+}
+
+impl IntoResponse for JsonResponse {
+    fn into_response(self) -> Response {
+        (
+            [(
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("application/json"),
+            )],
+            self.0,
+        )
+            .into_response()
     }
 }
 

@@ -1,14 +1,13 @@
 //! `POST /v1/limits`: the inverse questions of a CSS Annex 13 assessment — the largest
 //! significant wave height an arrangement passes, and how many identical devices it needs.
 
-use axum::Json;
 use axum::extract::State;
 
 use crate::engine::analysis::LoadCaseSource;
 use crate::engine::limits::{WaveHeightLimit, devices_per_side, wave_height_limit};
 
 use super::AppState;
-use super::body::JsonBody;
+use super::body::{JsonBody, JsonResponse};
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, Limits};
@@ -77,10 +76,7 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<LimitsResponse, ApiError> {
 pub async fn create(
     State(state): State<AppState>,
     body: JsonBody,
-) -> Result<Json<LimitsResponse>, ApiError> {
+) -> Result<JsonResponse, ApiError> {
     let limits = state.config.limits;
-    state
-        .calculate(move || run(&body.0, &limits))
-        .await
-        .map(Json)
+    state.calculate(move || run(&body.0, &limits)).await
 }

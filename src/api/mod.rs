@@ -27,6 +27,7 @@ use axum::extract::DefaultBodyLimit;
 use axum::http::{HeaderValue, Method, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
+use serde::Serialize;
 use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::compression::CompressionLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
@@ -37,6 +38,7 @@ use tower_http::trace::{DefaultOnResponse, TraceLayer};
 use tracing::Level;
 use utoipa_swagger_ui::SwaggerUi;
 
+use body::JsonResponse;
 use error::{ApiError, PROBLEM_JSON};
 use validate::Limits;
 
@@ -114,12 +116,16 @@ impl AppState {
         }
     }
 
-    /// Runs a calculation through the gate (see [`gate::Gate::run`]), counting sheds.
-    pub async fn calculate<T: Send + 'static>(
+    /// Runs a calculation through the gate (see [`gate::Gate::run`]) and writes its answer
+    /// there too, counting sheds.
+    pub async fn calculate<T: Serialize>(
         &self,
         work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
-    ) -> Result<T, ApiError> {
-        let result = self.gate.run(work).await;
+    ) -> Result<JsonResponse, ApiError> {
+        let result = self
+            .gate
+            .run(move || work().and_then(|answer| JsonResponse::of(&answer)))
+            .await;
         if matches!(result, Err(ApiError::Overloaded)) {
             self.metrics.shed();
         }
