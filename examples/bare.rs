@@ -4,6 +4,7 @@
 //! `cargo run --release --example bare -- 127.0.0.1:18090 response.json`
 
 use axum::Router;
+use axum::body::Bytes;
 use axum::extract::DefaultBodyLimit;
 use axum::http::header;
 use axum::routing::post;
@@ -16,9 +17,11 @@ async fn main() -> std::io::Result<()> {
         std::process::exit(2);
     };
     let body: &'static str = std::fs::read_to_string(file)?.leak();
-    // Like Seafast, accept large bodies (axum's default limit is 2 MiB).
+    // Like Seafast, read the whole request (unread, a large one made hyper close the
+    // connection, which wrk counted as errors) and accept large bodies (axum's default limit
+    // is 2 MiB).
     let app = Router::new()
-        .fallback(post(move || async move {
+        .fallback(post(move |_request: Bytes| async move {
             ([(header::CONTENT_TYPE, "application/json")], body)
         }))
         .layer(DefaultBodyLimit::disable());

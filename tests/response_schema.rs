@@ -1,24 +1,213 @@
 //! Property test of the contract: generated valid requests never give a 5xx, and every 200
-//! answer of `POST /v1/analyses` validates against the OpenAPI document's response schema.
+//! answer of `POST /v1/analyses`, `/v1/accelerations` and `/v1/limits` validates against the
+//! OpenAPI document's response schema. The analyses draw every kind of load case (instants,
+//! motion cases, CSS Code Annex 13, Noble Denton, DNV) and secured cargo in both device forms.
 
 use axum::body::Body;
-use axum::http::{Request, header};
+use axum::http::{Request, StatusCode, header};
 use http_body_util::BodyExt;
 use proptest::prelude::*;
 use seafast::api::{ApiConfig, openapi, router};
 use serde_json::{Value, json};
 use tower::ServiceExt;
 
-fn arb_box() -> impl Strategy<Value = Value> {
+// ----------------------------------------------------------------------------------------------
+// The service and the schema
+// ----------------------------------------------------------------------------------------------
+
+/// Posts `request` to `path` and gives the status and the JSON answer.
+fn answer(path: &str, request: &Value) -> (StatusCode, Value) {
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    runtime.block_on(async {
+        let response = router(&ApiConfig::default())
+            .oneshot(
+                Request::post(path)
+                    .header(header::CONTENT_TYPE, "application/json")
+                    .body(Body::from(serde_json::to_vec(request).unwrap()))
+                    .unwrap(),
+            )
+            .await
+            .unwrap();
+        let status = response.status();
+        let bytes = response.into_body().collect().await.unwrap().to_bytes();
+        (status, serde_json::from_slice::<Value>(&bytes).unwrap())
+    })
+}
+
+/// The violations of the document's schema `schema` by `body` (at most five, with their paths);
+/// first checks that the validator can fail, on `body` with the member at `breakable` turned
+/// into text.
+fn violations(schema: &str, body: &Value, breakable: &str) -> Vec<String> {
+    let document = openapi::document();
+    let schema = json!({
+        "$ref": format!("#/components/schemas/{schema}"),
+        "components": document["components"],
+    });
+    let validator = jsonschema::validator_for(&schema).expect("the document's schemas compile");
+    let mut broken = body.clone();
+    *broken
+        .pointer_mut(breakable)
+        .unwrap_or_else(|| panic!("no `{breakable}` in {body}")) = json!("not a number");
+    assert!(
+        !validator.is_valid(&broken),
+        "the schema accepts text at {breakable}"
+    );
+    validator
+        .iter_errors(body)
+        .take(5)
+        .map(|error| format!("{error} at {}", error.instance_path))
+        .collect()
+}
+
+// ----------------------------------------------------------------------------------------------
+// Requests
+// ----------------------------------------------------------------------------------------------
+
+/// A general cargo ship with every particular the rule methods need, and motion statistics for
+/// motion cases.
+fn ship() -> Value {
+    json!({
+        "length_pp_m": 134.0, "breadth_m": 20.0, "depth_m": 11.0, "draught_m": 8.0,
+        "speed_knots": 14.5, "gm_m": 1.5, "aft_perpendicular_x_m": 0.0, "block_coefficient": 0.7,
+        "motion_statistics": {
+            "amplitudes": {"roll_deg": 27.5, "pitch_deg": 6.9},
+            "accelerations": {"surge_m_s2": 0.59, "sway_m_s2": 1.65, "heave_m_s2": 3.33,
+                              "roll_rad_s2": 0.05, "pitch_rad_s2": 0.03, "yaw_rad_s2": 0.01}}
+    })
+}
+
+/// A box on the ship: mass, centre (x, y, base height) and extent (length, breadth, height).
+type BoxDraw = (f64, (f64, f64, f64), (f64, f64, f64));
+
+fn arb_box() -> impl Strategy<Value = BoxDraw> {
     (
         1.0..500.0f64,
-        (-150.0..150.0f64, -25.0..25.0f64, 0.0..40.0f64),
+        (10.0..124.0f64, -8.0..8.0f64, 0.0..30.0f64),
         (0.5..50.0f64, 0.5..20.0f64, 0.5..10.0f64),
     )
-        .prop_map(|(mass, (x, y, z), (length, breadth, height))| {
-            json!({"type": "box", "mass_t": mass, "center_m": {"x": x, "y": y, "z": z},
-                   "length_m": length, "breadth_m": breadth, "height_m": height})
+}
+
+fn box_geometry((mass, (x, y, base), (length, breadth, height)): BoxDraw) -> Value {
+    json!({"type": "box", "mass_t": mass, "center_m": {"x": x, "y": y, "z": base + height / 2.0},
+           "length_m": length, "breadth_m": breadth, "height_m": height})
+}
+
+/// A device in the points form, from a corner of the box's top (by `corner`) down and out to
+/// the deck; or in the angles form.
+fn arb_device() -> impl Strategy<Value = DeviceDraw> {
+    prop_oneof![
+        (
+            10.0..500.0f64,
+            0usize..4,
+            (-3.0..3.0f64, -3.0..3.0f64, 0.2..5.0f64)
+        )
+            .prop_map(|(msl, corner, (dx, dy, drop))| {
+                DeviceDraw::Points {
+                    msl,
+                    corner,
+                    offset: (dx, dy, drop),
+                }
+            }),
+        arb_angles_device().prop_map(DeviceDraw::Angles),
+    ]
+}
+
+/// A device given by its angles (the form `/v1/limits` adds), which needs no box.
+fn arb_angles_device() -> impl Strategy<Value = Value> {
+    (
+        50.0..500.0f64,
+        (1.0..89.0f64, 0.0..90.0f64),
+        (prop::bool::ANY, prop::option::of(prop::bool::ANY)),
+        prop::option::of(0.0..5.0f64),
+    )
+        .prop_map(|(breaking, (vertical, horizontal), (port, forward), lever)| {
+            json!({"breaking_strength_kn": breaking, "kind": "chains",
+                   "angles": {"vertical_deg": vertical, "horizontal_deg": horizontal,
+                              "pulls_toward": {
+                                  "transverse": if port { "port" } else { "starboard" },
+                                  "longitudinal": forward.map(|forward| if forward { "forward" } else { "aft" })},
+                              "tipping_lever_m": lever}})
         })
+}
+
+#[derive(Debug, Clone)]
+enum DeviceDraw {
+    /// From a corner of the box's top (0–3) by an offset (x, y, drop).
+    Points {
+        msl: f64,
+        corner: usize,
+        offset: (f64, f64, f64),
+    },
+    Angles(Value),
+}
+
+impl DeviceDraw {
+    fn device(&self, &(_, (x, y, base), (length, breadth, height)): &BoxDraw) -> Value {
+        match self {
+            DeviceDraw::Points {
+                msl,
+                corner,
+                offset: (dx, dy, drop),
+            } => {
+                let (sx, sy) = ([-1.0, 1.0][corner % 2], [-1.0, 1.0][corner / 2]);
+                let cargo = (x + sx * length / 2.0, y + sy * breadth / 2.0, base + height);
+                json!({"msl_kn": msl,
+                       "cargo_point_m": {"x": cargo.0, "y": cargo.1, "z": cargo.2},
+                       "deck_point_m": {"x": cargo.0 + dx, "y": cargo.1 + dy, "z": cargo.2 - drop}})
+            }
+            DeviceDraw::Angles(device) => device.clone(),
+        }
+    }
+}
+
+const STOWAGE_LEVELS: [&str; 4] = ["on_deck_high", "on_deck_low", "tween_deck", "lower_hold"];
+
+/// Cargo items, secured or not, each stowed at a level (the CSS cases need it).
+fn arb_cargo(max_items: usize) -> impl Strategy<Value = Vec<Value>> {
+    prop::collection::vec(
+        (
+            arb_box(),
+            0.0..1.2f64,
+            0usize..4,
+            prop::collection::vec(arb_device(), 0..5),
+            prop::option::of((1u32..5, 1u32..4, 1u32..3)),
+        ),
+        1..=max_items,
+    )
+    .prop_map(|items| {
+        items
+            .into_iter()
+            .enumerate()
+            .map(|(index, (draw_box, mu, level, devices, grid))| {
+                let mut item = json!({"id": format!("c{index}"), "friction_coefficient": mu,
+                                      "stowage_level": STOWAGE_LEVELS[level],
+                                      "geometry": box_geometry(draw_box)});
+                if let Some((nx, ny, nz)) = grid {
+                    item["grid"] = json!({"nx": nx, "ny": ny, "nz": nz});
+                }
+                if !devices.is_empty() {
+                    let devices: Vec<Value> = devices
+                        .iter()
+                        .enumerate()
+                        .map(|(number, device)| {
+                            let mut device = device.device(&draw_box);
+                            device["id"] = json!(format!("d{number}"));
+                            device
+                        })
+                        .collect();
+                    item["securing"] = json!({"devices": devices});
+                }
+                item
+            })
+            .collect()
+    })
+}
+
+fn arb_css_method() -> impl Strategy<Value = &'static str> {
+    prop_oneof![Just("balance_of_forces"), Just("alternative")]
 }
 
 fn arb_load_case() -> impl Strategy<Value = Value> {
@@ -32,81 +221,114 @@ fn arb_load_case() -> impl Strategy<Value = Value> {
             "type": "motion_case",
             "factors": {"x": {"surge": a, "pitch": -1.0, "gravity": b}, "y": {"roll": c, "gravity": d},
                         "z": {"heave": a, "roll": c, "pitch": -1.0}}})),
+        (arb_css_method(), prop::option::of(0.0..12.0f64), prop::bool::ANY).prop_map(
+            |(method, wave_height, exact)| json!({
+                "type": "css_annex13", "method": method, "significant_wave_height_m": wave_height,
+                "rounding": if exact { "exact" } else { "table" }})),
+        prop::sample::select(&["small_cargo_barge", "large_cargo_barge", "small_vessel", "large_vessel"][..])
+            .prop_map(|class| json!({"type": "noble_denton", "vessel_class": class})),
+        prop::sample::subsequence(&["HSM-1", "HSA-2", "FSM-1", "BSR-1P", "BSP-2S", "OST-1P", "OSA-2S"][..], 1..4)
+            .prop_map(|cases| json!({"type": "dnv_rules", "cases": cases})),
     ]
 }
 
-fn arb_request() -> impl Strategy<Value = Value> {
+/// `cases` with their ids.
+fn numbered(cases: Vec<Value>) -> Vec<Value> {
+    cases
+        .into_iter()
+        .enumerate()
+        .map(|(index, mut case)| {
+            case["id"] = json!(format!("case-{index}"));
+            case
+        })
+        .collect()
+}
+
+fn arb_analysis() -> impl Strategy<Value = Value> {
     (
-        prop::collection::vec((arb_box(), 0.0..1.2f64, prop::option::of((1u32..5, 1u32..4, 1u32..3))), 1..4),
+        arb_cargo(3),
         prop::collection::vec(arb_load_case(), 1..4),
+        1.0..2.0f64,
+        prop::bool::ANY,
         prop::bool::ANY,
     )
-        .prop_map(|(cargo, cases, mass_points)| {
-            let with_grid = mass_points && cargo.iter().all(|(_, _, grid)| grid.is_some());
-            let cargo: Vec<Value> = cargo
-                .into_iter()
-                .enumerate()
-                .map(|(index, (geometry, mu, grid))| {
-                    let mut item = json!({"id": format!("c{index}"), "friction_coefficient": mu, "geometry": geometry});
-                    if let Some((nx, ny, nz)) = grid {
-                        item["grid"] = json!({"nx": nx, "ny": ny, "nz": nz});
-                    }
-                    item
-                })
-                .collect();
-            let load_cases: Vec<Value> = cases
-                .into_iter()
-                .enumerate()
-                .map(|(index, mut case)| {
-                    case["id"] = json!(format!("case-{index}"));
-                    case
-                })
-                .collect();
-            json!({
-                "ship": {"motion_statistics": {
-                    "amplitudes": {"roll_deg": 27.5, "pitch_deg": 6.9},
-                    "accelerations": {"surge_m_s2": 0.59, "sway_m_s2": 1.65, "heave_m_s2": 3.33,
-                                      "roll_rad_s2": 0.05, "pitch_rad_s2": 0.03, "yaw_rad_s2": 0.01}}},
-                "cargo": cargo,
-                "load_cases": load_cases,
-                "options": {"include_mass_points": with_grid}
-            })
+        .prop_map(|(cargo, cases, safety_factor, summary, mass_points)| {
+            // Per-point output needs every item split into a grid.
+            let with_grid = mass_points && cargo.iter().all(|item| item.get("grid").is_some());
+            json!({"ship": ship(), "cargo": cargo, "load_cases": numbered(cases),
+                   "options": {"safety_factor": safety_factor, "include_mass_points": with_grid,
+                               "results": if summary { "summary" } else { "full" }}})
         })
+}
+
+fn arb_accelerations() -> impl Strategy<Value = Value> {
+    (
+        prop::collection::vec((0.0..134.0f64, -10.0..10.0f64, 0.0..40.0f64), 1..5),
+        prop::collection::vec(
+            arb_load_case().prop_filter("a field at points", |case| case["type"] != "css_annex13"),
+            1..4,
+        ),
+    )
+        .prop_map(|(points, cases)| {
+            let points: Vec<Value> = points
+                .iter()
+                .enumerate()
+                .map(|(index, (x, y, z))| json!({"id": format!("p{index}"), "position_m": {"x": x, "y": y, "z": z}}))
+                .collect();
+            json!({"ship": ship(), "points": points, "load_cases": numbered(cases)})
+        })
+}
+
+fn arb_limits() -> impl Strategy<Value = Value> {
+    (
+        arb_cargo(2),
+        arb_css_method(),
+        arb_angles_device(),
+        0usize..30,
+    )
+        .prop_map(|(cargo, method, mut added_device, max_devices_per_side)| {
+            added_device["id"] = json!("added");
+            json!({"ship": ship(), "cargo": cargo,
+                   "assessment": {"id": "css", "method": method},
+                   "added_device": added_device,
+                   "options": {"max_devices_per_side": max_devices_per_side}})
+        })
+}
+
+// ----------------------------------------------------------------------------------------------
+// Properties
+// ----------------------------------------------------------------------------------------------
+
+/// `request` to `path` is answered with a 200 whose body matches the document's `schema`.
+fn answered_by_the_contract(
+    path: &str,
+    request: &Value,
+    schema: &str,
+    breakable: &str,
+) -> Result<(), TestCaseError> {
+    let (status, body) = answer(path, request);
+    prop_assert!(!status.is_server_error(), "{status}: {body}");
+    prop_assert_eq!(status, StatusCode::OK, "{}", body);
+    let problems = violations(schema, &body, breakable);
+    prop_assert!(problems.is_empty(), "{:?}", problems);
+    Ok(())
 }
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
     #[test]
-    fn valid_requests_give_answers_that_match_the_schema(request in arb_request()) {
-        let document = openapi::document();
-        let schema = json!({
-            "$ref": "#/components/schemas/AnalysisResponse",
-            "components": document["components"],
-        });
-        let validator = jsonschema::validator_for(&schema).expect("the document's schemas compile");
-        let runtime = tokio::runtime::Builder::new_current_thread().enable_all().build().unwrap();
-        let (status, body) = runtime.block_on(async {
-            let response = router(&ApiConfig::default())
-                .oneshot(
-                    Request::post("/v1/analyses")
-                        .header(header::CONTENT_TYPE, "application/json")
-                        .body(Body::from(serde_json::to_vec(&request).unwrap()))
-                        .unwrap(),
-                )
-                .await
-                .unwrap();
-            let status = response.status();
-            let bytes = response.into_body().collect().await.unwrap().to_bytes();
-            (status, serde_json::from_slice::<Value>(&bytes).unwrap())
-        });
-        prop_assert!(!status.is_server_error(), "{status}: {body}");
-        prop_assert_eq!(status.as_u16(), 200, "{}", body);
-        // The check can fail: the same answer with a result's mass as text is rejected.
-        let mut broken = body.clone();
-        broken["results"][0]["mass_t"] = json!("heavy");
-        prop_assert!(!validator.is_valid(&broken));
-        let problems: Vec<String> = validator.iter_errors(&body).map(|error| format!("{error} at {}", error.instance_path)).collect();
-        prop_assert!(problems.is_empty(), "{:?}", &problems[..problems.len().min(5)]);
+    fn analyses_match_the_schema(request in arb_analysis()) {
+        answered_by_the_contract("/v1/analyses", &request, "AnalysisResponse", "/summary/0/any_occurs")?;
+    }
+
+    #[test]
+    fn accelerations_match_the_schema(request in arb_accelerations()) {
+        answered_by_the_contract("/v1/accelerations", &request, "AccelerationResponse", "/results/0")?;
+    }
+
+    #[test]
+    fn limits_match_the_schema(request in arb_limits()) {
+        answered_by_the_contract("/v1/limits", &request, "LimitsResponse", "/results/0/passes_in_any_sea")?;
     }
 }

@@ -8,6 +8,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 duration="${DURATION:-10}"
+# The server answers every request within its time limit (10 s by default, a 503 past it); a
+# client that gives up sooner measures itself, so wrk waits a little longer than that.
+client_timeout="${CLIENT_TIMEOUT_S:-11}"
 work="$(mktemp -d)"
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
 
@@ -40,6 +43,7 @@ bare_port=18191
 server=$!
 for _ in $(seq 1 50); do curl -fsS "http://127.0.0.1:${port}/healthz" >/dev/null 2>&1 && break; sleep 0.1; done
 
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(free -g | awk '/Mem:/ {print $2}') GiB; wrk ${duration} s per run, timeout ${client_timeout} s"
 printf '%-6s %-9s %5s %10s %9s %9s %9s %7s\n' size target conns req/s p50_ms p99_ms p999_ms errors
 for size in small paper large; do
   body="$work/$size.json"
@@ -52,7 +56,7 @@ for size in small paper large; do
       url="http://127.0.0.1:${port}/v1/analyses"
       [ "$target" = bare ] && url="http://127.0.0.1:${bare_port}/"
       threads=$(( connections < 2 ? 1 : 2 ))
-      line=$(BODY_FILE="$body" wrk -t"$threads" -c"$connections" -d"${duration}s" -s scripts/load/report.lua "$url" | grep '^RESULT')
+      line=$(BODY_FILE="$body" wrk -t"$threads" -c"$connections" -d"${duration}s" --timeout "${client_timeout}s" -s scripts/load/report.lua "$url" | grep '^RESULT')
       eval "${line#RESULT }"
       printf '%-6s %-9s %5d %10s %9s %9s %9s %7s\n' "$size" "$target" "$connections" "$rps" "$p50_ms" "$p99_ms" "$p999_ms" "$errors"
     done
