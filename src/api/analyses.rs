@@ -183,9 +183,11 @@ fn respond(
                     .map(|securing| securing.safety_factor);
                 results.push(CargoResultOutput {
                     securing: result.securing.as_ref().zip(safety_factor).map(
-                        |(balances, safety_factor)| SecuringOutput {
-                            safety_factor,
-                            checks: checks_output(balances, device_ids(cargo)),
+                        |(balances, safety_factor)| {
+                            Box::new(SecuringOutput {
+                                safety_factor,
+                                checks: checks_output(balances, device_ids(cargo)),
+                            })
                         },
                     ),
                     ..with_direct(
@@ -202,7 +204,7 @@ fn respond(
                 .next_if(|result| result.cargo == cargo && result.load_case == case_index)
             {
                 results.push(CargoResultOutput {
-                    css_annex13: Some(css_output(&result, device_ids(cargo))),
+                    css_annex13: Some(Box::new(css_output(&result, device_ids(cargo)))),
                     ..base(&case.id, None, &case.id)
                 });
             }

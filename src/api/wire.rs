@@ -1021,12 +1021,14 @@ pub struct CargoResultOutput {
     pub trends: Option<TrendTable<TrendOutput>>,
     /// Per-point loads when `options.include_mass_points` is true; else null.
     pub mass_points: Option<Vec<MassPointOutput>>,
+    // Boxed, like `securing`: a result carries at most one of the two, and inline they
+    // tripled the size of every result held while the answer is written.
     /// The CSS Annex 13 numbers and balances, for a css_annex13 case; else absent.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub css_annex13: Option<CssAnnex13Output>,
+    pub css_annex13: Option<Box<CssAnnex13Output>>,
     /// Securing checks on the direct loads, when the cargo item has devices; else absent.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub securing: Option<SecuringOutput>,
+    pub securing: Option<Box<SecuringOutput>>,
 }
 
 /// One device's share of a securing capacity.
