@@ -11,7 +11,7 @@ use serde::de::{MapAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use utoipa::ToSchema;
 
-/// A request type read from a JSON object only.
+/// A request type (struct or tagged union) read from a JSON object only.
 ///
 /// serde's derive also reads a struct from an array of its field values in order
 /// (`"center_m": [0, 0, 1]`), which the contract does not admit and the OpenAPI document does
@@ -90,6 +90,9 @@ from_objects_only!(
     AccelerationRequest,
     LimitsOptions,
     LimitsRequest,
+    // Internally tagged unions would take `["box", …]`, the tag first.
+    GeometryInput,
+    LoadCaseInput,
 );
 
 /// A point or vector in ship axes: x forward, y to port, z up. The unit is in the name of
@@ -399,7 +402,7 @@ pub enum LongitudinalWayInput {
 
 /// A mass distribution.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
-#[serde(tag = "type", rename_all = "snake_case")]
+#[serde(remote = "Self", tag = "type", rename_all = "snake_case")]
 pub enum GeometryInput {
     /// One uniform box.
     Box(BoxInput),
@@ -485,7 +488,7 @@ pub struct GridInput {
 
 /// A load case.
 #[derive(Debug, Clone, Deserialize, ToSchema)]
-#[serde(tag = "type", rename_all = "snake_case")]
+#[serde(remote = "Self", tag = "type", rename_all = "snake_case")]
 pub enum LoadCaseInput {
     /// Combination factors on the ship's motion statistics; gives two extremes.
     MotionCase(MotionCaseInput),

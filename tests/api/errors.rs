@@ -206,6 +206,20 @@ fn analysis_cases() -> Vec<Case> {
             &["/cargo/0/geometry"],
         ),
         case(
+            "a load case given as an empty array",
+            set(boxed(), "/load_cases/0", json!([])),
+            &["/load_cases/0"],
+        ),
+        case(
+            "a load case given as a tagged array",
+            set(
+                boxed(),
+                "/load_cases/0",
+                json!(["nd", "noble_denton", "small_vessel"]),
+            ),
+            &["/load_cases/0"],
+        ),
+        case(
             "unknown geometry type",
             set(boxed(), "/cargo/0/geometry/type", json!("sphere")),
             &["/cargo/0/geometry/type"],
