@@ -16,11 +16,12 @@ fn benchmarks(criterion: &mut Criterion) {
     let mut group = criterion.benchmark_group("paper example");
     group.bench_function("parse, validate and compute", |bench| {
         bench.iter(|| {
-            analyses::run(std::hint::black_box(&body), &limits)
-                .map(|response| response.results.len())
+            analyses::run(std::hint::black_box(&body), &limits).map(|analysed| analysed.evaluations)
         })
     });
-    let response = analyses::run(&body, &limits).expect("the paper example is valid");
+    let response = analyses::run(&body, &limits)
+        .expect("the paper example is valid")
+        .response;
     group.bench_function("serialize the response", |bench| {
         bench.iter(|| serde_json::to_vec(std::hint::black_box(&response)).map(|bytes| bytes.len()))
     });

@@ -272,7 +272,7 @@ fn analyze(args: &AnalyzeArgs) -> ExitCode {
         }
     };
     match analyses::run(&body, &args.limits.limits()) {
-        Ok(response) => {
+        Ok(analyses::Analysed { response, .. }) => {
             match serde_json::to_string_pretty(&response) {
                 Ok(text) => println!("{text}"),
                 Err(error) => {

@@ -24,9 +24,18 @@ use super::wire::{
 /// The batch size from which cargo items are analysed in parallel.
 const PARALLEL_FROM_CARGO_ITEMS: usize = 256;
 
+/// An answered analysis request.
+pub struct Analysed {
+    /// The answer.
+    pub response: AnalysisResponse,
+    /// Cargo item × load-case results computed for it, also those a summary-only answer does
+    /// not list.
+    pub evaluations: usize,
+}
+
 /// Runs an analysis request from its JSON bytes: the whole path shared by the HTTP handler and
 /// `seafast analyze`.
-pub fn run(body: &[u8], limits: &Limits) -> Result<AnalysisResponse, ApiError> {
+pub fn run(body: &[u8], limits: &Limits) -> Result<Analysed, ApiError> {
     let request: AnalysisRequest = parse(body)?;
     let valid = validate::analysis(&request, limits)?;
     let fields = valid.motions.fields();
@@ -53,7 +62,11 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<AnalysisResponse, ApiError> {
         &valid.motions.load_cases,
         valid.motions.gravity,
     );
-    Ok(respond(&valid, &fields, outcome, css))
+    let evaluations = outcome.results.len() + css.len();
+    Ok(Analysed {
+        response: respond(&valid, &fields, outcome, css),
+        evaluations,
+    })
 }
 
 /// Analyse cargo items in load cases.
@@ -75,9 +88,9 @@ pub async fn create(
     let metrics = state.metrics.clone();
     state
         .calculate(move || {
-            let response = run(&body.0, &limits)?;
-            metrics.evaluated(response.results.len());
-            Ok(response)
+            let analysed = run(&body.0, &limits)?;
+            metrics.evaluated(analysed.evaluations);
+            Ok(analysed.response)
         })
         .await
 }

@@ -57,7 +57,8 @@ impl Metrics {
         .expect("valid metric definition");
         let evaluations = IntCounter::new(
             "seafast_evaluations_total",
-            "Cargo item × load-case results computed",
+            "Cargo item × load-case results computed (also those of a summary-only answer, \
+             and of a calculation that finished after its request was answered with a 503)",
         )
         .expect("valid metric definition");
         let registry = Registry::new();

@@ -36,14 +36,18 @@ async fn request_ids_are_generated_echoed_and_quoted_in_problems() {
 #[tokio::test]
 async fn metrics_count_requests_durations_and_evaluations() {
     let service = app();
-    let analysis = Request::post("/v1/analyses")
-        .header("content-type", "application/json")
-        .body(Body::from(serde_json::to_vec(&paper_example()).unwrap()))
-        .unwrap();
-    assert_eq!(
-        send_to(service.clone(), analysis).await.status,
-        StatusCode::OK
-    );
+    let mut summary_only = paper_example();
+    summary_only["options"]["results"] = serde_json::json!("summary");
+    for body in [paper_example(), summary_only] {
+        let analysis = Request::post("/v1/analyses")
+            .header("content-type", "application/json")
+            .body(Body::from(serde_json::to_vec(&body).unwrap()))
+            .unwrap();
+        assert_eq!(
+            send_to(service.clone(), analysis).await.status,
+            StatusCode::OK
+        );
+    }
     let response = service
         .oneshot(Request::get("/metrics").body(Body::empty()).unwrap())
         .await
@@ -60,15 +64,16 @@ async fn metrics_count_requests_durations_and_evaluations() {
     )
     .unwrap();
     assert!(
-        text.contains("seafast_http_requests_total{route=\"/v1/analyses\",status=\"200\"} 1"),
+        text.contains("seafast_http_requests_total{route=\"/v1/analyses\",status=\"200\"} 2"),
         "{text}"
     );
     assert!(
-        text.contains("seafast_http_request_duration_seconds_count{route=\"/v1/analyses\"} 1"),
+        text.contains("seafast_http_request_duration_seconds_count{route=\"/v1/analyses\"} 2"),
         "{text}"
     );
-    // The paper example: 9 cargo items × 5 fields = 45 evaluations.
-    assert!(text.contains("seafast_evaluations_total 45"), "{text}");
+    // The paper example, twice: 9 cargo items × 5 fields = 45 evaluations each, also when
+    // only the summary is answered.
+    assert!(text.contains("seafast_evaluations_total 90"), "{text}");
     assert!(text.contains("seafast_calculations_in_flight 0"), "{text}");
     assert!(text.contains("seafast_requests_shed_total 0"), "{text}");
 }
