@@ -9,6 +9,8 @@ use http_body_util::BodyExt;
 use proptest::prelude::*;
 use seafast::api::{ApiConfig, openapi, router};
 use serde_json::{Value, json};
+use std::collections::HashSet;
+use std::ops::Range;
 use tower::ServiceExt;
 
 // ----------------------------------------------------------------------------------------------
@@ -82,9 +84,9 @@ fn ship() -> Value {
 /// A box on the ship: mass, centre (x, y, base height) and extent (length, breadth, height).
 type BoxDraw = (f64, (f64, f64, f64), (f64, f64, f64));
 
-fn arb_box() -> impl Strategy<Value = BoxDraw> {
+fn arb_box(mass_t: Range<f64>) -> impl Strategy<Value = BoxDraw> {
     (
-        1.0..500.0f64,
+        mass_t,
         (10.0..124.0f64, -8.0..8.0f64, 0.0..30.0f64),
         (0.5..50.0f64, 0.5..20.0f64, 0.5..10.0f64),
     )
@@ -166,10 +168,10 @@ impl DeviceDraw {
 const STOWAGE_LEVELS: [&str; 4] = ["on_deck_high", "on_deck_low", "tween_deck", "lower_hold"];
 
 /// Cargo items, secured or not, each stowed at a level (the CSS cases need it).
-fn arb_cargo(max_items: usize) -> impl Strategy<Value = Vec<Value>> {
+fn arb_cargo(max_items: usize, mass_t: Range<f64>) -> impl Strategy<Value = Vec<Value>> {
     prop::collection::vec(
         (
-            arb_box(),
+            arb_box(mass_t),
             0.0..1.2f64,
             0usize..4,
             prop::collection::vec(arb_device(), 0..5),
@@ -246,10 +248,11 @@ fn numbered(cases: Vec<Value>) -> Vec<Value> {
 
 fn arb_analysis() -> impl Strategy<Value = Value> {
     (
-        arb_cargo(3),
+        arb_cargo(3, 1.0..500.0),
         prop::collection::vec(arb_load_case(), 1..4),
         1.0..2.0f64,
-        prop::bool::ANY,
+        // Mostly full results, whose every row the schema then checks.
+        prop::bool::weighted(0.25),
         prop::bool::ANY,
     )
         .prop_map(|(cargo, cases, safety_factor, summary, mass_points)| {
@@ -281,7 +284,8 @@ fn arb_accelerations() -> impl Strategy<Value = Value> {
 
 fn arb_limits() -> impl Strategy<Value = Value> {
     (
-        arb_cargo(2),
+        // Light enough that some arrangements pass at some wave height, or in any sea.
+        arb_cargo(2, 0.5..20.0),
         arb_css_method(),
         arb_angles_device(),
         0usize..30,
@@ -299,18 +303,56 @@ fn arb_limits() -> impl Strategy<Value = Value> {
 // Properties
 // ----------------------------------------------------------------------------------------------
 
-/// `request` to `path` is answered with a 200 whose body matches the document's `schema`.
+/// `request` to `path` is answered with a 200 whose body matches the document's `schema`; gives
+/// the body.
 fn answered_by_the_contract(
     path: &str,
     request: &Value,
     schema: &str,
     breakable: &str,
-) -> Result<(), TestCaseError> {
+) -> Result<Value, TestCaseError> {
     let (status, body) = answer(path, request);
     prop_assert!(!status.is_server_error(), "{status}: {body}");
     prop_assert_eq!(status, StatusCode::OK, "{}", body);
     let problems = violations(schema, &body, breakable);
     prop_assert!(problems.is_empty(), "{:?}", problems);
+    Ok(body)
+}
+
+/// The schema leaves the CSS and securing blocks optional, so their presence is checked here:
+/// in a full answer every cargo item has one row per field and per CSS case; a CSS row carries
+/// the `css_annex13` block, and a direct row of a secured item the `securing` block.
+fn rows_and_blocks_as_requested(request: &Value, body: &Value) -> Result<(), TestCaseError> {
+    let ids = |list: &str, keep: &dyn Fn(&Value) -> bool| -> HashSet<String> {
+        request[list]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|item| keep(item))
+            .map(|item| item["id"].as_str().unwrap().to_owned())
+            .collect()
+    };
+    let css_cases = ids("load_cases", &|case| case["type"] == "css_annex13");
+    let secured = ids("cargo", &|item| item.get("securing").is_some());
+    let results = body["results"].as_array().unwrap();
+    if request["options"]["results"] == "summary" {
+        prop_assert!(results.is_empty());
+        return Ok(());
+    }
+    let cargo_items = request["cargo"].as_array().unwrap().len();
+    let fields = body["load_cases"].as_array().unwrap().len();
+    prop_assert_eq!(results.len(), cargo_items * (fields + css_cases.len()));
+    for result in results {
+        let css = css_cases.contains(result["load_case_id"].as_str().unwrap());
+        let secured = secured.contains(result["cargo_id"].as_str().unwrap());
+        prop_assert_eq!(result.get("css_annex13").is_some(), css, "{}", result);
+        prop_assert_eq!(
+            result.get("securing").is_some(),
+            !css && secured,
+            "{}",
+            result
+        );
+    }
     Ok(())
 }
 
@@ -319,7 +361,8 @@ proptest! {
 
     #[test]
     fn analyses_match_the_schema(request in arb_analysis()) {
-        answered_by_the_contract("/v1/analyses", &request, "AnalysisResponse", "/summary/0/any_occurs")?;
+        let body = answered_by_the_contract("/v1/analyses", &request, "AnalysisResponse", "/summary/0/any_occurs")?;
+        rows_and_blocks_as_requested(&request, &body)?;
     }
 
     #[test]
