@@ -3,7 +3,7 @@
 use axum::extract::State;
 
 use super::AppState;
-use super::body::{JsonBody, JsonResponse};
+use super::body::{AnswerEncoding, JsonBody, JsonResponse};
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, Limits};
@@ -44,8 +44,11 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<AccelerationResponse, ApiErro
 )]
 pub async fn create(
     State(state): State<AppState>,
+    encoding: AnswerEncoding,
     body: JsonBody,
 ) -> Result<JsonResponse, ApiError> {
     let limits = state.config.limits;
-    state.calculate(move || run(&body.0, &limits)).await
+    state
+        .calculate(encoding, move || run(&body.0, &limits))
+        .await
 }

@@ -9,7 +9,7 @@ use crate::engine::loads::MassPointLoad;
 use crate::engine::trends::{Direction, Trend, TrendKind, TrendUnit as EngineUnit};
 
 use super::AppState;
-use super::body::{JsonBody, JsonResponse};
+use super::body::{AnswerEncoding, JsonBody, JsonResponse};
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, Limits};
@@ -82,12 +82,13 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<Analysed, ApiError> {
 )]
 pub async fn create(
     State(state): State<AppState>,
+    encoding: AnswerEncoding,
     body: JsonBody,
 ) -> Result<JsonResponse, ApiError> {
     let limits = state.config.limits;
     let metrics = state.metrics.clone();
     state
-        .calculate(move || {
+        .calculate(encoding, move || {
             let analysed = run(&body.0, &limits)?;
             metrics.evaluated(analysed.evaluations);
             Ok(analysed.response)

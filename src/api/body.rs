@@ -1,10 +1,17 @@
 //! Bodies in and out: the request-body extractor (content type and size checked, bytes kept
-//! for the blocking pool) and the JSON answer, written on the blocking pool.
+//! for the blocking pool) and the JSON answer, written (and gzipped when the client accepts it)
+//! on the blocking pool.
+
+use std::convert::Infallible;
+use std::io::Write;
 
 use axum::body::Bytes;
-use axum::extract::{FromRequest, Request};
-use axum::http::{HeaderValue, StatusCode, header};
+use axum::extract::{FromRequest, FromRequestParts, Request};
+use axum::http::request::Parts;
+use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
+use flate2::Compression;
+use flate2::write::GzEncoder;
 use serde::Serialize;
 
 use super::AppState;
@@ -57,41 +64,140 @@ impl FromRequest<AppState> for JsonBody {
     }
 }
 
-/// A JSON answer already written to bytes.
+/// How the client takes the answer: gzipped when its `Accept-Encoding` names gzip with a quality
+/// above zero, else as is. (A wildcard is left to the compression layer, which then compresses
+/// on an I/O thread: only an explicit gzip is trusted here.)
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AnswerEncoding {
+    /// As is.
+    Identity,
+    /// gzip.
+    Gzip,
+}
+
+impl AnswerEncoding {
+    fn accepted_by(headers: &HeaderMap) -> Self {
+        let names_gzip = |coding: &str| {
+            let mut parts = coding.split(';');
+            let name = parts.next().unwrap_or("").trim();
+            let quality = parts
+                .filter_map(|parameter| {
+                    let (key, value) = parameter.split_once('=')?;
+                    key.trim()
+                        .eq_ignore_ascii_case("q")
+                        .then(|| value.trim().parse::<f32>().ok())?
+                })
+                .next()
+                .unwrap_or(1.0);
+            name.eq_ignore_ascii_case("gzip") && quality > 0.0
+        };
+        let gzip = headers
+            .get_all(header::ACCEPT_ENCODING)
+            .iter()
+            .filter_map(|value| value.to_str().ok())
+            .flat_map(|value| value.split(','))
+            .any(names_gzip);
+        if gzip { Self::Gzip } else { Self::Identity }
+    }
+}
+
+impl<S: Send + Sync> FromRequestParts<S> for AnswerEncoding {
+    type Rejection = Infallible;
+
+    async fn from_request_parts(parts: &mut Parts, _state: &S) -> Result<Self, Self::Rejection> {
+        Ok(Self::accepted_by(&parts.headers))
+    }
+}
+
+/// A JSON answer already written to bytes, in the encoding the client accepts.
 ///
 /// Calculations write their answer where they run, on the blocking pool and inside the
 /// calculation's place in the gate: writing a large answer costs more than computing it, and
-/// this keeps that cost bounded, inside the time limit and off the threads that serve I/O.
-pub struct JsonResponse(Bytes);
+/// gzipping it more again (a 9 MB answer: about 0.13 s), so this keeps that cost bounded, inside
+/// the time limit and off the threads that serve I/O.
+pub struct JsonResponse {
+    bytes: Bytes,
+    encoding: AnswerEncoding,
+}
 
 impl JsonResponse {
-    /// Writes `value` as JSON.
-    pub fn of<T: Serialize>(value: &T) -> Result<Self, ApiError> {
-        serde_json::to_vec(value)
-            .map(|bytes| Self(bytes.into()))
-            .map_err(|error| {
-                tracing::error!(%error, "could not write a response");
-                ApiError::Internal
-            })
+    /// Writes `value` as JSON, in `encoding`.
+    pub fn of<T: Serialize>(value: &T, encoding: AnswerEncoding) -> Result<Self, ApiError> {
+        let json = serde_json::to_vec(value).map_err(|error| {
+            tracing::error!(%error, "could not write a response");
+            ApiError::Internal
+        })?;
+        let bytes = match encoding {
+            AnswerEncoding::Identity => json,
+            AnswerEncoding::Gzip => {
+                let mut encoder = GzEncoder::new(Vec::new(), Compression::fast());
+                encoder
+                    .write_all(&json)
+                    .and_then(|()| encoder.finish())
+                    .map_err(|error| {
+                        tracing::error!(%error, "could not gzip a response");
+                        ApiError::Internal
+                    })?
+            }
+        };
+        Ok(Self {
+            bytes: bytes.into(),
+            encoding,
+        })
     }
 }
 
 impl IntoResponse for JsonResponse {
     fn into_response(self) -> Response {
-        (
-            [(
-                header::CONTENT_TYPE,
-                HeaderValue::from_static("application/json"),
-            )],
-            self.0,
+        let mut response = (
+            [
+                (
+                    header::CONTENT_TYPE,
+                    HeaderValue::from_static("application/json"),
+                ),
+                (header::VARY, HeaderValue::from_static("accept-encoding")),
+            ],
+            self.bytes,
         )
-            .into_response()
+            .into_response();
+        if self.encoding == AnswerEncoding::Gzip {
+            // The compression layer leaves an answer with a content encoding alone.
+            response
+                .headers_mut()
+                .insert(header::CONTENT_ENCODING, HeaderValue::from_static("gzip"));
+        }
+        response
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::is_json;
+    use super::{AnswerEncoding, HeaderMap, HeaderValue, header, is_json};
+
+    fn encoding_for(accept_encoding: &[&'static str]) -> AnswerEncoding {
+        let mut headers = HeaderMap::new();
+        for value in accept_encoding {
+            headers.append(header::ACCEPT_ENCODING, HeaderValue::from_static(value));
+        }
+        AnswerEncoding::accepted_by(&headers)
+    }
+
+    #[test]
+    fn gzip_only_when_the_client_names_it_with_a_quality_above_zero() {
+        assert_eq!(encoding_for(&[]), AnswerEncoding::Identity);
+        assert_eq!(encoding_for(&["gzip"]), AnswerEncoding::Gzip);
+        assert_eq!(
+            encoding_for(&["br;q=1.0, GZIP ;q=0.5"]),
+            AnswerEncoding::Gzip
+        );
+        assert_eq!(encoding_for(&["deflate", "gzip"]), AnswerEncoding::Gzip);
+        assert_eq!(encoding_for(&["gzip;q=0"]), AnswerEncoding::Identity);
+        assert_eq!(encoding_for(&["gzip; Q=0.000"]), AnswerEncoding::Identity);
+        assert_eq!(encoding_for(&["br, deflate"]), AnswerEncoding::Identity);
+        // A wildcard is left to the compression layer.
+        assert_eq!(encoding_for(&["*"]), AnswerEncoding::Identity);
+        assert_eq!(encoding_for(&["x-gzip"]), AnswerEncoding::Identity);
+    }
 
     #[test]
     fn json_media_types_with_and_without_parameters() {

@@ -7,7 +7,7 @@ use crate::engine::analysis::LoadCaseSource;
 use crate::engine::limits::{WaveHeightLimit, devices_per_side, wave_height_limit};
 
 use super::AppState;
-use super::body::{JsonBody, JsonResponse};
+use super::body::{AnswerEncoding, JsonBody, JsonResponse};
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, Limits};
@@ -75,8 +75,11 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<LimitsResponse, ApiError> {
 )]
 pub async fn create(
     State(state): State<AppState>,
+    encoding: AnswerEncoding,
     body: JsonBody,
 ) -> Result<JsonResponse, ApiError> {
     let limits = state.config.limits;
-    state.calculate(move || run(&body.0, &limits)).await
+    state
+        .calculate(encoding, move || run(&body.0, &limits))
+        .await
 }

@@ -38,7 +38,7 @@ use tower_http::trace::{DefaultOnResponse, TraceLayer};
 use tracing::Level;
 use utoipa_swagger_ui::SwaggerUi;
 
-use body::JsonResponse;
+use body::{AnswerEncoding, JsonResponse};
 use error::{ApiError, PROBLEM_JSON};
 use validate::Limits;
 
@@ -117,14 +117,15 @@ impl AppState {
     }
 
     /// Runs a calculation through the gate (see [`gate::Gate::run`]) and writes its answer
-    /// there too, counting sheds.
+    /// there too, in `encoding`, counting sheds.
     pub async fn calculate<T: Serialize>(
         &self,
+        encoding: AnswerEncoding,
         work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
     ) -> Result<JsonResponse, ApiError> {
         let result = self
             .gate
-            .run(move || work().and_then(|answer| JsonResponse::of(&answer)))
+            .run(move || work().and_then(|answer| JsonResponse::of(&answer, encoding)))
             .await;
         if matches!(result, Err(ApiError::Overloaded)) {
             self.metrics.shed();

@@ -4,7 +4,9 @@ use axum::Router;
 use axum::body::Body;
 use axum::http::{HeaderValue, Request, StatusCode, header};
 use axum::routing::get;
+use http_body_util::BodyExt;
 use seafast::api::{ApiConfig, CorsOrigins, router, with_layers};
+use std::io::Read;
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 
 use crate::helpers::{self, paper_example, send_to};
@@ -56,21 +58,44 @@ async fn a_panicking_handler_becomes_a_bare_500_problem_and_the_service_goes_on(
     assert_eq!(after.status, StatusCode::OK);
 }
 
-#[tokio::test]
-async fn responses_are_gzipped_when_the_client_accepts_it() {
+/// The raw answer of the paper example with `accept_encoding`: its headers and body bytes.
+async fn paper_answer(accept_encoding: &'static str) -> (axum::http::HeaderMap, Vec<u8>) {
     let request = Request::post("/v1/analyses")
         .header(header::CONTENT_TYPE, "application/json")
-        .header(header::ACCEPT_ENCODING, "gzip")
+        .header(header::ACCEPT_ENCODING, accept_encoding)
         .body(Body::from(serde_json::to_vec(&paper_example()).unwrap()))
         .unwrap();
     let response = tower::ServiceExt::oneshot(helpers::app(), request)
         .await
         .unwrap();
     assert_eq!(response.status(), StatusCode::OK);
-    assert_eq!(
-        response.headers().get(header::CONTENT_ENCODING).unwrap(),
-        "gzip"
+    let headers = response.headers().clone();
+    let body = response.into_body().collect().await.unwrap().to_bytes();
+    (headers, body.to_vec())
+}
+
+#[tokio::test]
+async fn responses_are_gzipped_when_the_client_accepts_it() {
+    let (plain_headers, plain) = paper_answer("identity").await;
+    assert!(plain_headers.get(header::CONTENT_ENCODING).is_none());
+    let (headers, gzipped) = paper_answer("br;q=0.9, gzip;q=0.5").await;
+    assert_eq!(headers.get(header::CONTENT_ENCODING).unwrap(), "gzip");
+    assert_eq!(headers.get(header::VARY).unwrap(), "accept-encoding");
+    assert!(
+        gzipped.len() < plain.len() / 4,
+        "{} of {} bytes",
+        gzipped.len(),
+        plain.len()
     );
+    // Gzipped once (on the blocking pool, not again by the compression layer): one gunzip
+    // gives the plain answer.
+    let mut unzipped = Vec::new();
+    flate2::read::GzDecoder::new(&gzipped[..])
+        .read_to_end(&mut unzipped)
+        .unwrap();
+    assert_eq!(unzipped, plain);
+    let (refused_headers, _) = paper_answer("gzip;q=0").await;
+    assert!(refused_headers.get(header::CONTENT_ENCODING).is_none());
 }
 
 #[tokio::test]
