@@ -798,6 +798,11 @@ mod tests {
     use approx::assert_relative_eq;
     use proptest::prelude::*;
 
+    /// `actual` equals a value derived by hand to 7 significant digits.
+    fn by_hand(actual: f64, expected: f64) {
+        assert_relative_eq!(actual, expected, max_relative = 1e-6);
+    }
+
     const ORIGIN_FRAME: RuleFrame = RuleFrame {
         aft_perpendicular_x: 0.0,
         centerline_y: 0.0,
@@ -919,21 +924,18 @@ mod tests {
         // a_pitch = 0.7588571·1·0.9·(1.75 − 22/28.01428)·(20·π/180)·(2π/7.507525)²
         //         = 0.7588571·0.9·0.9646863·0.3490659·0.7004324 = 0.1610877 rad/s².
         let m = motions(&ship_a(), ServiceRestriction::R1, 1.0, Gravity::STANDARD);
-        let close = |actual: f64, expected: f64| {
-            assert_relative_eq!(actual, expected, max_relative = 1e-6);
-        };
-        close(m.draught_factor, 0.8333333);
-        close(m.a0, 0.7500723);
-        close(m.roll_axis_height_m, 4.0);
-        close(m.roll_period_s, 12.72398);
-        close(m.roll_deg, 41.54282);
-        close(m.pitch_deg, 20.0);
-        close(m.pitch_period_s, 7.507525);
+        by_hand(m.draught_factor, 0.8333333);
+        by_hand(m.a0, 0.7500723);
+        by_hand(m.roll_axis_height_m, 4.0);
+        by_hand(m.roll_period_s, 12.72398);
+        by_hand(m.roll_deg, 41.54282);
+        by_hand(m.pitch_deg, 20.0);
+        by_hand(m.pitch_period_s, 7.507525);
         assert_eq!(m.speed_knots, 0.0);
-        close(m.c, 0.7588571);
+        by_hand(m.c, 0.7588571);
         assert_eq!(m.heave_speed_factor, 1.0);
-        close(m.heave_m_s2, 4.613237);
-        close(m.pitch_rad_s2, 0.1610877);
+        by_hand(m.heave_m_s2, 4.613237);
+        by_hand(m.pitch_rad_s2, 0.1610877);
     }
 
     #[test]
@@ -956,22 +958,19 @@ mod tests {
         // a_pitch = 0.88·1.06·0.8·(1.75 − 22/34.31035)·(17.22776·π/180)·(2π/9.603658)²
         //         = 0.88·1.06·0.8·1.108794·0.3006811·0.4280420 = 0.1064932 rad/s².
         let m = motions(&ship_b(), ServiceRestriction::R2, 1.0, Gravity::STANDARD);
-        let close = |actual: f64, expected: f64| {
-            assert_relative_eq!(actual, expected, max_relative = 1e-6);
-        };
         assert_eq!(m.draught_factor, 1.0);
-        close(m.a0, 0.5655776);
-        close(m.roll_axis_height_m, 6.0);
-        close(m.roll_period_s, 15.20806);
-        close(m.roll_deg, 25.49568);
-        close(m.pitch_deg, 13.78221);
-        close(m.pitch_period_s, 9.603658);
-        close(m.speed_knots, 2.0);
-        close(m.c, 0.88);
-        close(m.heave_speed_factor, 1.036);
-        close(m.pitch_speed_factor, 1.06);
-        close(m.heave_m_s2, 3.887003);
-        close(m.pitch_rad_s2, 0.1064932);
+        by_hand(m.a0, 0.5655776);
+        by_hand(m.roll_axis_height_m, 6.0);
+        by_hand(m.roll_period_s, 15.20806);
+        by_hand(m.roll_deg, 25.49568);
+        by_hand(m.pitch_deg, 13.78221);
+        by_hand(m.pitch_period_s, 9.603658);
+        by_hand(m.speed_knots, 2.0);
+        by_hand(m.c, 0.88);
+        by_hand(m.heave_speed_factor, 1.036);
+        by_hand(m.pitch_speed_factor, 1.06);
+        by_hand(m.heave_m_s2, 3.887003);
+        by_hand(m.pitch_rad_s2, 0.1064932);
     }
 
     #[test]
@@ -992,21 +991,18 @@ mod tests {
         //        = 2.069242 m/s².
         // a_roll = 1·22.67835·(π/180)·(2π/19.23684)² = 0.3958118·0.1066823 = 0.04222610 rad/s².
         let m = motions(&ship_c(), ServiceRestriction::R0, 1.0, Gravity::STANDARD);
-        let close = |actual: f64, expected: f64| {
-            assert_relative_eq!(actual, expected, max_relative = 1e-6);
-        };
         assert_eq!(m.draught_factor, 0.5);
-        close(m.a0, 0.3909456);
-        close(m.roll_axis_height_m, 7.0);
-        close(m.roll_period_s, 19.23684);
-        close(m.roll_deg, 22.67835);
-        close(m.pitch_deg, 11.09053);
-        close(m.pitch_period_s, 10.73722);
+        by_hand(m.a0, 0.3909456);
+        by_hand(m.roll_axis_height_m, 7.0);
+        by_hand(m.roll_period_s, 19.23684);
+        by_hand(m.roll_deg, 22.67835);
+        by_hand(m.pitch_deg, 11.09053);
+        by_hand(m.pitch_period_s, 10.73722);
         assert_eq!(m.speed_knots, 5.0);
         assert_eq!(m.c, 1.0);
         assert_eq!(m.heave_speed_factor, 1.0);
-        close(m.sway_m_s2, 2.069242);
-        close(m.roll_rad_s2, 0.04222610);
+        by_hand(m.sway_m_s2, 2.069242);
+        by_hand(m.roll_rad_s2, 0.04222610);
     }
 
     #[test]
