@@ -30,10 +30,10 @@ use crate::engine::{ShipPoint, ShipVector};
 use super::error::{ApiError, Errors, Pointer};
 use super::wire::{
     AccelerationRequest, AnalysisOptions, AnalysisRequest, BoxInput, CargoInput, Coordinates,
-    CssMethodInput, DeviceInput, DeviceKindInput, ExposedAreasInput, FootprintInput, GeometryInput,
-    HeaveDirectionInput, LimitsRequest, LoadCaseInput, LongitudinalWayInput, MotionStatisticsInput,
-    ResultsDetail, RoundingInput, ServiceRestrictionInput, ShipInput, StowageLevelInput,
-    TransverseSideInput, VesselClassInput,
+    CssMethodInput, DeviceAnglesInput, DeviceInput, DeviceKindInput, ExposedAreasInput,
+    FootprintInput, GeometryInput, HeaveDirectionInput, LimitsRequest, LoadCaseInput,
+    LongitudinalWayInput, MotionStatisticsInput, ResultsDetail, RoundingInput,
+    ServiceRestrictionInput, ShipInput, StowageLevelInput, TransverseSideInput, VesselClassInput,
 };
 
 /// Most securing devices of one cargo item.
@@ -413,14 +413,26 @@ fn device_template(
     let checked = securing_device(errors, pointer, device, footprint)?;
     Some(DeviceTemplate {
         msl: checked.msl(),
+        // The template is mirrored to both sides, so its own side does not matter.
         angles: DeviceAngles {
-            vertical_deg: angles.vertical_deg,
-            horizontal_deg: angles.horizontal_deg,
             pulls_transverse: None,
-            pulls_longitudinal: angles.pulls_toward.longitudinal.map(longitudinal_way),
-            tipping_lever_m: angles.tipping_lever_m,
+            ..device_angles(angles)
         },
     })
+}
+
+/// A device's angles as the engine takes them.
+fn device_angles(angles: &DeviceAnglesInput) -> DeviceAngles {
+    DeviceAngles {
+        vertical_deg: angles.vertical_deg,
+        horizontal_deg: angles.horizontal_deg,
+        pulls_transverse: angles.pulls_toward.transverse.map(|side| match side {
+            TransverseSideInput::Port => Transverse::Port,
+            TransverseSideInput::Starboard => Transverse::Starboard,
+        }),
+        pulls_longitudinal: angles.pulls_toward.longitudinal.map(longitudinal_way),
+        tipping_lever_m: angles.tipping_lever_m,
+    }
 }
 
 /// The ship, load cases and gravity, validated together (motion cases need the ship's
@@ -1361,16 +1373,7 @@ fn securing_device(
                 deck_point: deck_point?,
             })
         }
-        (None, None, Some(angles)) => Some(DeviceGeometry::Angles(DeviceAngles {
-            vertical_deg: angles.vertical_deg,
-            horizontal_deg: angles.horizontal_deg,
-            pulls_transverse: angles.pulls_toward.transverse.map(|side| match side {
-                TransverseSideInput::Port => Transverse::Port,
-                TransverseSideInput::Starboard => Transverse::Starboard,
-            }),
-            pulls_longitudinal: angles.pulls_toward.longitudinal.map(longitudinal_way),
-            tipping_lever_m: angles.tipping_lever_m,
-        })),
+        (None, None, Some(angles)) => Some(DeviceGeometry::Angles(device_angles(angles))),
         (None, None, None) => errors.reject(
             pointer,
             "needs its geometry: cargo_point_m with deck_point_m, or angles",
