@@ -47,8 +47,5 @@ pub async fn create(
     encoding: AnswerEncoding,
     body: JsonBody,
 ) -> Result<JsonResponse, ApiError> {
-    let limits = state.config.limits;
-    state
-        .calculate(encoding, move || run(&body.0, &limits))
-        .await
+    state.calculate(encoding, body, run).await
 }

@@ -85,11 +85,10 @@ pub async fn create(
     encoding: AnswerEncoding,
     body: JsonBody,
 ) -> Result<JsonResponse, ApiError> {
-    let limits = state.config.limits;
     let metrics = state.metrics.clone();
     state
-        .calculate(encoding, move || {
-            let analysed = run(&body.0, &limits)?;
+        .calculate(encoding, body, move |body, limits| {
+            let analysed = run(body, limits)?;
             metrics.evaluated(analysed.evaluations);
             Ok(analysed.response)
         })

@@ -38,7 +38,7 @@ use tower_http::trace::{DefaultOnResponse, TraceLayer};
 use tracing::Level;
 use utoipa_swagger_ui::SwaggerUi;
 
-use body::{AnswerEncoding, JsonResponse};
+use body::{AnswerEncoding, JsonBody, JsonResponse};
 use error::{ApiError, PROBLEM_JSON};
 use validate::Limits;
 
@@ -116,16 +116,20 @@ impl AppState {
         }
     }
 
-    /// Runs a calculation through the gate (see [`gate::Gate::run`]) and writes its answer
-    /// there too, in `encoding`, counting sheds.
+    /// Runs `run` on a request body through the gate (see [`gate::Gate::run`]) with the
+    /// service's limits, and writes its answer there too, in `encoding`; counts sheds.
     pub async fn calculate<T: Serialize>(
         &self,
         encoding: AnswerEncoding,
-        work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
+        body: JsonBody,
+        run: impl FnOnce(&[u8], &Limits) -> Result<T, ApiError> + Send + 'static,
     ) -> Result<JsonResponse, ApiError> {
+        let limits = self.config.limits;
         let result = self
             .gate
-            .run(move || work().and_then(|answer| JsonResponse::of(&answer, encoding)))
+            .run(move || {
+                run(&body.0, &limits).and_then(|answer| JsonResponse::of(&answer, encoding))
+            })
             .await;
         if matches!(result, Err(ApiError::Overloaded)) {
             self.metrics.shed();
