@@ -3,7 +3,7 @@
 //! on the blocking pool.
 
 use std::convert::Infallible;
-use std::io::Write;
+use std::io::{self, BufWriter};
 
 use axum::body::Bytes;
 use axum::extract::{FromRequest, FromRequestParts, Request};
@@ -123,23 +123,23 @@ pub struct JsonResponse {
 impl JsonResponse {
     /// Writes `value` as JSON, in `encoding`.
     pub fn of<T: Serialize>(value: &T, encoding: AnswerEncoding) -> Result<Self, ApiError> {
-        let json = serde_json::to_vec(value).map_err(|error| {
+        let written = match encoding {
+            AnswerEncoding::Identity => serde_json::to_vec(value).map_err(io::Error::from),
+            // Straight into the encoder, so the plain answer is never held whole; the buffer
+            // turns serde_json's many small writes into few calls of the compressor.
+            AnswerEncoding::Gzip => {
+                let encoder = GzEncoder::new(Vec::new(), Compression::fast());
+                let mut buffered = BufWriter::with_capacity(64 * 1024, encoder);
+                serde_json::to_writer(&mut buffered, value)
+                    .map_err(io::Error::from)
+                    .and_then(|()| buffered.into_inner().map_err(|error| error.into_error()))
+                    .and_then(GzEncoder::finish)
+            }
+        };
+        let bytes = written.map_err(|error| {
             tracing::error!(%error, "could not write a response");
             ApiError::Internal
         })?;
-        let bytes = match encoding {
-            AnswerEncoding::Identity => json,
-            AnswerEncoding::Gzip => {
-                let mut encoder = GzEncoder::new(Vec::new(), Compression::fast());
-                encoder
-                    .write_all(&json)
-                    .and_then(|()| encoder.finish())
-                    .map_err(|error| {
-                        tracing::error!(%error, "could not gzip a response");
-                        ApiError::Internal
-                    })?
-            }
-        };
         Ok(Self {
             bytes: bytes.into(),
             encoding,
