@@ -3,7 +3,7 @@
 use axum::http::StatusCode;
 use serde_json::{Value, json};
 
-use crate::helpers::{close, example, post_json};
+use crate::helpers::{Case, assert_all_rejected, close, example, post_json};
 
 fn css_example() -> Value {
     example("css-annex13.json")
@@ -99,22 +99,19 @@ async fn css_cases_need_their_particulars_with_pointers() {
         .as_object_mut()
         .unwrap()
         .remove("stowage_level");
-    let answer = post_json("/v1/analyses", &request).await;
-    assert_eq!(answer.status, StatusCode::UNPROCESSABLE_ENTITY);
-    assert_eq!(answer.content_type, "application/problem+json");
-    let mut pointers = answer.pointers();
-    pointers.sort();
-    assert_eq!(
-        pointers,
-        [
+    let case = Case {
+        name: "no particulars, no stowage level",
+        body: request,
+        pointers: &[
             "/cargo/0/stowage_level",
             "/ship/aft_perpendicular_x_m",
             "/ship/breadth_m",
             "/ship/gm_m",
             "/ship/length_pp_m",
-            "/ship/speed_knots"
-        ]
-    );
+            "/ship/speed_knots",
+        ],
+    };
+    assert_all_rejected("/v1/analyses", &[case]).await;
 }
 
 /// A change to a valid request.
@@ -122,22 +119,22 @@ type Edit = Box<dyn Fn(&mut Value)>;
 
 #[tokio::test]
 async fn out_of_table_particulars_and_bad_devices_are_422_at_their_fields() {
-    let cases: Vec<(&str, Edit, &str)> = vec![
+    let cases: Vec<(&str, Edit, &[&str])> = vec![
         // B/GM = 20/3 = 6.67 < 7, the lower limit of Table 4.
         (
             "B/GM below the table",
             Box::new(|r| r["ship"]["gm_m"] = json!(3.0)),
-            "/ship/gm_m",
+            &["/ship/gm_m"],
         ),
         (
             "ship longer than 300 m",
             Box::new(|r| r["ship"]["length_pp_m"] = json!(301.0)),
-            "/ship/length_pp_m",
+            &["/ship/length_pp_m"],
         ),
         (
             "ship shorter than 50 m",
             Box::new(|r| r["ship"]["length_pp_m"] = json!(49.0)),
-            "/ship/length_pp_m",
+            &["/ship/length_pp_m"],
         ),
         (
             "zero-length device",
@@ -145,46 +142,46 @@ async fn out_of_table_particulars_and_bad_devices_are_422_at_their_fields() {
                 r["cargo"][0]["securing"]["devices"][0]["deck_point_m"] =
                     r["cargo"][0]["securing"]["devices"][0]["cargo_point_m"].clone()
             }),
-            "/cargo/0/securing/devices/0/deck_point_m",
+            &["/cargo/0/securing/devices/0/deck_point_m"],
         ),
         (
             "deck point above the cargo point",
             Box::new(|r| {
                 r["cargo"][0]["securing"]["devices"][1]["deck_point_m"]["z"] = json!(12.0)
             }),
-            "/cargo/0/securing/devices/1/deck_point_m",
+            &["/cargo/0/securing/devices/1/deck_point_m"],
         ),
         (
             "both msl and breaking strength",
             Box::new(|r| r["cargo"][0]["securing"]["devices"][2]["msl_kn"] = json!(90.0)),
-            "/cargo/0/securing/devices/2/msl_kn",
+            &["/cargo/0/securing/devices/2/msl_kn"],
         ),
         (
             "horizontal angle of 95°",
             Box::new(|r| {
                 r["cargo"][0]["securing"]["devices"][3]["angles"]["horizontal_deg"] = json!(95.0)
             }),
-            "/cargo/0/securing/devices/3/angles/horizontal_deg",
+            &["/cargo/0/securing/devices/3/angles/horizontal_deg"],
         ),
         (
             "duplicate device ids",
             Box::new(|r| r["cargo"][0]["securing"]["devices"][1]["id"] = json!("port-fwd")),
-            "/cargo/0/securing/devices/1/id",
+            &["/cargo/0/securing/devices/1/id"],
         ),
         (
             "vertical factor above 1",
             Box::new(|r| r["load_cases"][0]["vertical_factor"] = json!(1.2)),
-            "/load_cases/0/vertical_factor",
+            &["/load_cases/0/vertical_factor"],
         ),
         (
             "safety factor below 1",
             Box::new(|r| r["options"]["safety_factor"] = json!(0.9)),
-            "/options/safety_factor",
+            &["/options/safety_factor"],
         ),
         (
             "short voyage with the balance of forces",
             Box::new(|r| r["load_cases"][0]["short_voyage"] = json!(true)),
-            "/load_cases/0/short_voyage",
+            &["/load_cases/0/short_voyage"],
         ),
         (
             // 201 devices: one more than the cap per cargo item.
@@ -199,7 +196,7 @@ async fn out_of_table_particulars_and_bad_devices_are_422_at_their_fields() {
                     })
                     .collect();
             }),
-            "/cargo/0/securing/devices",
+            &["/cargo/0/securing/devices"],
         ),
         (
             // A points geometry has no extent: on deck its wind areas must be given.
@@ -210,25 +207,25 @@ async fn out_of_table_particulars_and_bad_devices_are_422_at_their_fields() {
                 r["cargo"][0]["footprint"] = json!({"center_m": {"x": 107.2, "y": 0.0, "z": 10.0},
                                                      "length_m": 4.0, "breadth_m": 2.0});
             }),
-            "/cargo/0/exposed_areas_m2",
+            &["/cargo/0/exposed_areas_m2"],
         ),
         (
             "unknown device kind",
             Box::new(|r| r["cargo"][0]["securing"]["devices"][2]["kind"] = json!("rope")),
-            "/cargo/0/securing/devices/2/kind",
+            &["/cargo/0/securing/devices/2/kind"],
         ),
     ];
-    let mut failures = Vec::new();
-    for (name, edit, pointer) in cases {
-        let mut request = css_example();
-        edit(&mut request);
-        let answer = post_json("/v1/analyses", &request).await;
-        if answer.status != StatusCode::UNPROCESSABLE_ENTITY || answer.pointers() != [pointer] {
-            failures.push(format!(
-                "{name}: {} {:?}",
-                answer.status, answer.body["errors"]
-            ));
-        }
-    }
-    assert!(failures.is_empty(), "{failures:#?}");
+    let cases: Vec<Case> = cases
+        .into_iter()
+        .map(|(name, edit, pointers)| {
+            let mut body = css_example();
+            edit(&mut body);
+            Case {
+                name,
+                body,
+                pointers,
+            }
+        })
+        .collect();
+    assert_all_rejected("/v1/analyses", &cases).await;
 }

@@ -11,16 +11,8 @@ use serde_json::{Value, json};
 
 use crate::helpers::*;
 
-const PROBLEM_JSON: &str = "application/problem+json";
 const ANALYSES: &str = "/v1/analyses";
 const ACCELERATIONS: &str = "/v1/accelerations";
-
-/// One invalid request and the pointers its problem document must name.
-struct Case {
-    name: &'static str,
-    body: Value,
-    pointers: &'static [&'static str],
-}
 
 // ----------------------------------------------------------------------------------------------
 // Editing bodies
@@ -735,38 +727,6 @@ fn acceleration_cases() -> Vec<Case> {
     ]
 }
 
-/// What is wrong with the answer to `case` at `path`, if anything.
-async fn check(path: &str, case: &Case) -> Option<String> {
-    let answer = post_json(path, &case.body).await;
-    let mut expected: Vec<&str> = case.pointers.to_vec();
-    expected.sort_unstable();
-    let mut actual = answer.pointers();
-    actual.sort_unstable();
-    let mut wrong = Vec::new();
-    if answer.status != StatusCode::UNPROCESSABLE_ENTITY {
-        wrong.push(format!("status {} (expected 422)", answer.status));
-    }
-    if answer.content_type != PROBLEM_JSON {
-        wrong.push(format!("content type `{}`", answer.content_type));
-    }
-    if answer.body["status"] != json!(422) {
-        wrong.push(format!("problem status {}", answer.body["status"]));
-    }
-    if actual != expected {
-        let messages: Vec<String> = answer.body["errors"]
-            .as_array()
-            .into_iter()
-            .flatten()
-            .map(|error| format!("{} {}", error["pointer"], error["message"]))
-            .collect();
-        wrong.push(format!(
-            "pointers {actual:?} (expected {expected:?}); errors: [{}]",
-            messages.join("; ")
-        ));
-    }
-    (!wrong.is_empty()).then(|| format!("{path} `{}`: {}", case.name, wrong.join(", ")))
-}
-
 #[tokio::test]
 async fn every_invalid_request_is_a_422_pointing_at_its_fields() {
     let catalogue = [
@@ -778,7 +738,7 @@ async fn every_invalid_request_is_a_422_pointing_at_its_fields() {
     for (path, cases) in &catalogue {
         for case in cases {
             count += 1;
-            if let Some(failure) = check(path, case).await {
+            if let Some(failure) = misanswered(path, case).await {
                 failures.push(failure);
             }
         }

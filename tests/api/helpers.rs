@@ -116,3 +116,56 @@ pub fn close(actual: &Value, expected: f64, tolerance: f64) {
         "{actual} vs {expected}"
     );
 }
+
+/// The media type of problem documents.
+pub const PROBLEM_JSON: &str = "application/problem+json";
+
+/// One invalid request and the pointers its problem document must name.
+pub struct Case {
+    pub name: &'static str,
+    pub body: Value,
+    pub pointers: &'static [&'static str],
+}
+
+/// What is wrong with the answer to `case` at `path`, if anything: it must be a 422 problem
+/// document whose errors point at exactly `case.pointers` (compared as sets: the contract does
+/// not order them).
+pub async fn misanswered(path: &str, case: &Case) -> Option<String> {
+    let answer = post_json(path, &case.body).await;
+    let mut expected: Vec<&str> = case.pointers.to_vec();
+    expected.sort_unstable();
+    let mut actual = answer.pointers();
+    actual.sort_unstable();
+    let mut wrong = Vec::new();
+    if answer.status != StatusCode::UNPROCESSABLE_ENTITY {
+        wrong.push(format!("status {} (expected 422)", answer.status));
+    }
+    if answer.content_type != PROBLEM_JSON {
+        wrong.push(format!("content type `{}`", answer.content_type));
+    }
+    if answer.body["status"] != serde_json::json!(422) {
+        wrong.push(format!("problem status {}", answer.body["status"]));
+    }
+    if actual != expected {
+        let messages: Vec<String> = answer.body["errors"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(|error| format!("{} {}", error["pointer"], error["message"]))
+            .collect();
+        wrong.push(format!(
+            "pointers {actual:?} (expected {expected:?}); errors: [{}]",
+            messages.join("; ")
+        ));
+    }
+    (!wrong.is_empty()).then(|| format!("{path} `{}`: {}", case.name, wrong.join(", ")))
+}
+
+/// Every one of `cases` at `path` is answered as [`misanswered`] requires.
+pub async fn assert_all_rejected(path: &str, cases: &[Case]) {
+    let mut failures = Vec::new();
+    for case in cases {
+        failures.extend(misanswered(path, case).await);
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -3,7 +3,7 @@
 use axum::http::StatusCode;
 use serde_json::{Value, json};
 
-use crate::helpers::{example, post_json};
+use crate::helpers::{Case, assert_all_rejected, example, post_json};
 
 /// `count` copies per side of the example's added chain, as explicit devices: mirrored to
 /// port and starboard and, since it pulls lengthwise, to forward and aft.
@@ -106,12 +106,10 @@ async fn limits_errors_point_into_the_request() {
         .remove("angles");
     request["added_device"]["cargo_point_m"] = json!({"x": 0, "y": 0, "z": 1});
     request["added_device"]["deck_point_m"] = json!({"x": 0, "y": 1, "z": 0});
-    let answer = post_json("/v1/limits", &request).await;
-    assert_eq!(answer.status, StatusCode::UNPROCESSABLE_ENTITY);
-    let mut pointers = answer.pointers();
-    pointers.sort();
-    assert_eq!(
-        pointers,
-        ["/added_device/angles", "/assessment/vertical_factor"]
-    );
+    let case = Case {
+        name: "vertical factor 2 and an added device by its points",
+        body: request,
+        pointers: &["/added_device/angles", "/assessment/vertical_factor"],
+    };
+    assert_all_rejected("/v1/limits", &[case]).await;
 }

@@ -3,7 +3,7 @@
 use axum::http::StatusCode;
 use serde_json::{Value, json};
 
-use crate::helpers::{close, example, get, post_json};
+use crate::helpers::{Case, assert_all_rejected, close, example, get, post_json};
 
 fn dnv_ship() -> Value {
     example("dnv-rules.json")["ship"].clone()
@@ -138,63 +138,50 @@ async fn bad_particulars_and_names_are_422_at_their_fields() {
     for name in ["depth_m", "aft_perpendicular_x_m"] {
         missing.as_object_mut().unwrap().remove(name);
     }
-    let cases: Vec<(&str, Value, Vec<&str>)> = vec![
+    let cases = [
         // C_B outside 0.3–1.0; GM ≤ 0.
-        (
-            "C_B and GM",
-            with(ship, dnv_case.clone()),
-            vec!["/ship/block_coefficient", "/ship/gm_m"],
-        ),
-        (
-            "missing particulars",
-            with(missing, dnv_case.clone()),
-            vec!["/ship/aft_perpendicular_x_m", "/ship/depth_m"],
-        ),
-        (
-            "unknown case name",
-            with(
+        Case {
+            name: "C_B and GM",
+            body: with(ship, dnv_case.clone()),
+            pointers: &["/ship/block_coefficient", "/ship/gm_m"],
+        },
+        Case {
+            name: "missing particulars",
+            body: with(missing, dnv_case.clone()),
+            pointers: &["/ship/aft_perpendicular_x_m", "/ship/depth_m"],
+        },
+        Case {
+            name: "unknown case name",
+            body: with(
                 dnv_ship(),
                 json!({"id": "dnv", "type": "dnv_rules", "cases": ["HSA-1", "HSX-1"]}),
             ),
-            vec!["/load_cases/0/cases/1"],
-        ),
-        (
-            "unknown vessel class",
-            with(
+            pointers: &["/load_cases/0/cases/1"],
+        },
+        Case {
+            name: "unknown vessel class",
+            body: with(
                 json!({}),
                 json!({"id": "nd", "type": "noble_denton", "vessel_class": "dinghy"}),
             ),
-            vec!["/load_cases/0/vessel_class"],
-        ),
-        (
-            "roll period of 0 s",
-            with(
+            pointers: &["/load_cases/0/vessel_class"],
+        },
+        Case {
+            name: "roll period of 0 s",
+            body: with(
                 json!({}),
                 json!({"id": "nd", "type": "noble_denton", "vessel_class": "small_vessel", "roll_period_s": 0.0}),
             ),
-            vec!["/load_cases/0/roll_period_s"],
-        ),
-        (
-            "scenario factor 0",
-            with(
+            pointers: &["/load_cases/0/roll_period_s"],
+        },
+        Case {
+            name: "scenario factor 0",
+            body: with(
                 dnv_ship(),
                 json!({"id": "dnv", "type": "dnv_rules", "scenario_factor": 0.0}),
             ),
-            vec!["/load_cases/0/scenario_factor"],
-        ),
+            pointers: &["/load_cases/0/scenario_factor"],
+        },
     ];
-    let mut failures = Vec::new();
-    for (name, body, mut expected) in cases {
-        let answer = post_json("/v1/accelerations", &body).await;
-        let mut pointers = answer.pointers();
-        pointers.sort();
-        expected.sort();
-        if answer.status != StatusCode::UNPROCESSABLE_ENTITY || pointers != expected {
-            failures.push(format!(
-                "{name}: {} {:?}",
-                answer.status, answer.body["errors"]
-            ));
-        }
-    }
-    assert!(failures.is_empty(), "{failures:#?}");
+    assert_all_rejected("/v1/accelerations", &cases).await;
 }
