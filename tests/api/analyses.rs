@@ -3,7 +3,7 @@
 use axum::http::StatusCode;
 use serde_json::{Value, json};
 
-use crate::helpers::{close, one_box, paper_example, post_json};
+use crate::helpers::{close, one_box, paper_example, post_json, post_raw};
 
 fn result<'a>(body: &'a Value, cargo_id: &str, label: &str) -> &'a Value {
     body["results"]
@@ -151,5 +151,26 @@ async fn summary_only_results_for_large_batches() {
         &summary[299]["governing"]["slide_longitudinal"]["utilization"],
         1.10760,
         1e-5,
+    );
+}
+
+#[tokio::test]
+async fn a_repeated_key_takes_its_last_value() {
+    // The 10 t box of `one_box` in still water, with μ given twice: 0.3, then 0.5. The last
+    // wins (docs/decisions.md): friction capacity = 0.5·10 t·9.81 m/s² = 49.05 kN.
+    let body = one_box(json!([{"id": "still-water", "type": "instant"}]))
+        .to_string()
+        .replacen(
+            "\"friction_coefficient\":0.3",
+            "\"friction_coefficient\":0.3,\"friction_coefficient\":0.5",
+            1,
+        );
+    assert!(body.contains("0.3,\"friction_coefficient\":0.5"), "{body}");
+    let answer = post_raw("/v1/analyses", Some("application/json"), body).await;
+    assert_eq!(answer.status, StatusCode::OK, "{}", answer.body);
+    close(
+        &answer.body["results"][0]["friction_capacity_kn"],
+        49.05,
+        1e-9,
     );
 }
