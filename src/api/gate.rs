@@ -7,6 +7,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 
 use tokio::sync::{OwnedSemaphorePermit, Semaphore};
+use tokio::time::Instant;
 
 use super::error::ApiError;
 
@@ -54,7 +55,8 @@ impl Gate {
         self.waiting.load(Ordering::SeqCst)
     }
 
-    /// Runs `work` on tokio's blocking pool once a place is free, within the time limit.
+    /// Runs `work` on tokio's blocking pool once a place is free, within the time limit,
+    /// which counts from the request's arrival at the gate.
     /// Refuses at once (503) when the queue is full; a panic in `work` becomes a 500 without
     /// details. A calculation past the time limit is answered with a 503 and finishes in the
     /// background, still holding its place, so the pool is never oversubscribed.
@@ -62,12 +64,14 @@ impl Gate {
         &self,
         work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
     ) -> Result<T, ApiError> {
-        let permit = self.enter().await?;
+        // One limit for the whole request: the wait for a place counts against it too.
+        let deadline = Instant::now() + self.request_timeout;
+        let permit = self.enter(deadline).await?;
         let task = tokio::task::spawn_blocking(move || {
             let _place = permit;
             work()
         });
-        match tokio::time::timeout(self.request_timeout, task).await {
+        match tokio::time::timeout_at(deadline, task).await {
             Err(_) => Err(ApiError::TimedOut(self.request_timeout)),
             Ok(joined) => joined.unwrap_or_else(|error| {
                 tracing::error!(%error, "calculation task failed");
@@ -76,7 +80,7 @@ impl Gate {
         }
     }
 
-    async fn enter(&self) -> Result<OwnedSemaphorePermit, ApiError> {
+    async fn enter(&self, deadline: Instant) -> Result<OwnedSemaphorePermit, ApiError> {
         if let Ok(permit) = self.permits.clone().try_acquire_owned() {
             return Ok(permit);
         }
@@ -85,7 +89,7 @@ impl Gate {
             return Err(ApiError::Overloaded);
         }
         let wait = self.permits.clone().acquire_owned();
-        match tokio::time::timeout(self.request_timeout, wait).await {
+        match tokio::time::timeout_at(deadline, wait).await {
             Err(_) => Err(ApiError::TimedOut(self.request_timeout)),
             Ok(permit) => permit.map_err(|_| ApiError::Internal),
         }

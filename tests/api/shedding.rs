@@ -81,3 +81,17 @@ async fn a_calculation_past_the_time_limit_is_a_503() {
     assert_eq!(answer.body["type"], "urn:seafast:problem:timed-out");
     assert!(answer.headers.get(header::RETRY_AFTER).is_some());
 }
+
+#[tokio::test]
+async fn the_wait_for_a_place_counts_against_the_time_limit() {
+    // One place, one queue slot, a 400 ms limit, 300 ms of work. The second request arrives
+    // 20 ms after the first, waits about 280 ms for the place and would then compute 300 ms:
+    // about 580 ms in all, past its limit, though neither the wait nor the work alone is.
+    let app = slow_service(1, 1, Duration::from_millis(400), Duration::from_millis(300));
+    let first = tokio::spawn(send_to(app.clone(), work_request()));
+    tokio::time::sleep(Duration::from_millis(20)).await;
+    let second = send_to(app, work_request()).await;
+    assert_eq!(second.status, StatusCode::SERVICE_UNAVAILABLE);
+    assert_eq!(second.body["type"], "urn:seafast:problem:timed-out");
+    assert_eq!(first.await.unwrap().status, StatusCode::OK);
+}
