@@ -39,8 +39,9 @@ pub struct Cargo {
 }
 
 impl Cargo {
-    /// A cargo item on `footprint`; without one, the bottom face of its lowest box is used.
-    /// Explicit mass points have no bottom face, so they need a footprint.
+    /// A cargo item on `footprint`; without one, on the bounding rectangle of the bottoms of its
+    /// parts at the lowest level ([`Footprint::under`]). Explicit mass points have no bottom
+    /// face, so they need a footprint.
     pub fn new(
         distribution: MassDistribution,
         footprint: Option<Footprint>,
@@ -48,11 +49,7 @@ impl Cargo {
     ) -> Result<Self, InvalidQuantity> {
         let footprint = match footprint {
             Some(footprint) => footprint,
-            None => distribution
-                .parts()
-                .iter()
-                .min_by(|a, b| a.bottom_z().total_cmp(&b.bottom_z()))
-                .map(Footprint::bottom_of)
+            None => Footprint::under(distribution.parts())
                 .ok_or_else(|| InvalidQuantity::new("is required for a points geometry"))?,
         };
         let moments = distribution.moments();
@@ -127,7 +124,10 @@ mod tests {
     use crate::engine::ShipPoint;
     use crate::engine::distribution::MassPoint;
     use crate::engine::distribution::tests::block;
-    use crate::engine::quantities::Mass;
+    use crate::engine::instant::RigidBodyState;
+    use crate::engine::loads::CargoLoads;
+    use crate::engine::quantities::{Gravity, Mass};
+    use approx::assert_relative_eq;
 
     #[test]
     fn composite_stands_on_its_lowest_part() {
@@ -143,6 +143,59 @@ mod tests {
         assert_eq!(cargo.footprint().contact_z(), 0.0);
         assert_eq!(cargo.footprint().length(), 8.0);
         assert_eq!(cargo.footprint().breadth(), 3.0);
+    }
+
+    #[test]
+    fn skids_stand_on_the_rectangle_that_spans_both() {
+        // Two 5 t skids 10 × 0.5 × 0.5 m at y = ±2 under a 190 t box 10 × 4.5 × 4 m: the skids'
+        // bottoms span y = −2.25 … 2.25, so the footprint is 10 × 4.5 m centred on (0, 0, 0).
+        // At rest the 200 t weight (1962 kN) acts at y = 0, 2.25 m inside each side edge:
+        // restoring moment 1962 × 2.25 = 4414.5 kN·m about each. (The first skid alone gave a
+        // starboard edge at y = 1.75 and a restoring moment of −1962 × 1.75 = −3433.5 kN·m.)
+        let cargo = Cargo::new(
+            MassDistribution::continuum(vec![
+                block(5.0, [0.0, 2.0, 0.25], [10.0, 0.5, 0.5]),
+                block(5.0, [0.0, -2.0, 0.25], [10.0, 0.5, 0.5]),
+                block(190.0, [0.0, 0.0, 2.5], [10.0, 4.5, 4.0]),
+            ])
+            .unwrap(),
+            None,
+            FrictionCoefficient::new(0.3).unwrap(),
+        )
+        .unwrap();
+        assert_eq!(cargo.footprint().center(), ShipPoint::new(0.0, 0.0, 0.0));
+        assert_eq!(cargo.footprint().length(), 10.0);
+        assert_eq!(cargo.footprint().breadth(), 4.5);
+        let at_rest = RigidBodyState::default().field(ShipPoint::origin(), Gravity::STANDARD);
+        let loads = CargoLoads::new(&cargo, &at_rest);
+        assert_relative_eq!(loads.tip_port.restoring, 4414.5, epsilon = 1e-9);
+        assert_relative_eq!(loads.tip_starboard.restoring, 4414.5, epsilon = 1e-9);
+    }
+
+    #[test]
+    fn only_the_parts_at_the_lowest_level_define_the_footprint() {
+        // A 50 t hull 20 × 5 × 3 m (bottom z = 1) on a 10 t keel box 10 × 1 × 1 m (bottom z = 0)
+        // and a 1 t leg 1 × 1 × 1.0005 m at x = 8 whose bottom is 0.5 mm above the keel's:
+        // within 1 mm, so it counts; a second leg at x = −8, 20 mm up, does not (nor does the
+        // hull). Footprint: the keel's x −5 … 5 and the low leg's x 7.5 … 8.5 give x −5 … 8.5
+        // (length 13.5, centre 1.75); y −0.5 … 0.5 (breadth 1); contact plane z = 0.
+        let cargo = Cargo::new(
+            MassDistribution::continuum(vec![
+                block(50.0, [0.0, 0.0, 2.5], [20.0, 5.0, 3.0]),
+                block(10.0, [0.0, 0.0, 0.5], [10.0, 1.0, 1.0]),
+                block(1.0, [8.0, 0.0, 0.0005 + 0.50025], [1.0, 1.0, 1.0005]),
+                block(1.0, [-8.0, 0.0, 0.02 + 0.49], [1.0, 1.0, 0.98]),
+            ])
+            .unwrap(),
+            None,
+            FrictionCoefficient::new(0.3).unwrap(),
+        )
+        .unwrap();
+        let footprint = cargo.footprint();
+        assert_eq!(footprint.contact_z(), 0.0);
+        assert_relative_eq!(footprint.center().x, 1.75, epsilon = 1e-12);
+        assert_relative_eq!(footprint.length(), 13.5, epsilon = 1e-12);
+        assert_relative_eq!(footprint.breadth(), 1.0, epsilon = 1e-12);
     }
 
     #[test]

@@ -1,9 +1,29 @@
 //! The footprint: the rectangle (edges parallel to the ship axes) on which a cargo item stands,
 //! and the tipping edges around it (`docs/model.md` §4, §6).
+//!
+//! Without a given footprint, box parts stand on the bounding rectangle of the bottoms of every
+//! part at the lowest level: two skids under a box stand on the rectangle that spans both, not
+//! on one skid.
 
 use super::ShipPoint;
 use super::distribution::UniformBox;
+use super::plan_coverage::{PlanRectangle, covers};
 use super::quantities::Dimension;
+
+/// How far apart two bottoms (or a bottom and the contact plane, or two plan edges) may be and
+/// still count as one, in m: the 1 mm a drawing's rounding leaves.
+pub const CONTACT_TOLERANCE_M: f64 = 0.001;
+
+/// The parts whose bottoms lie within [`CONTACT_TOLERANCE_M`] of the lowest bottom.
+fn lowest_parts(parts: &[UniformBox]) -> impl Iterator<Item = &UniformBox> {
+    let lowest = parts
+        .iter()
+        .map(UniformBox::bottom_z)
+        .fold(f64::INFINITY, f64::min);
+    parts
+        .iter()
+        .filter(move |part| part.bottom_z() - lowest <= CONTACT_TOLERANCE_M)
+}
 
 /// The contact rectangle of a cargo item: centre `(x_c, y_c)`, contact plane height `z_b`,
 /// length along x and breadth along y.
@@ -32,6 +52,51 @@ impl Footprint {
             length: part.extents().x,
             breadth: part.extents().y,
         }
+    }
+
+    /// The default footprint of box parts: the bounding rectangle of the bottoms of every part
+    /// at the lowest level, in the plane of the lowest bottom; `None` without parts.
+    pub fn under(parts: &[UniformBox]) -> Option<Self> {
+        let bounds = lowest_parts(parts)
+            .map(PlanRectangle::of)
+            .reduce(PlanRectangle::bounding)?;
+        let contact_z = lowest_parts(parts)
+            .map(UniformBox::bottom_z)
+            .fold(f64::INFINITY, f64::min);
+        let (x, y) = bounds.center();
+        Some(Self {
+            center: ShipPoint::new(x, y, contact_z),
+            length: bounds.length(),
+            breadth: bounds.breadth(),
+        })
+    }
+
+    /// Whether this footprint is the whole bottom face of `parts`: it lies in the plane of
+    /// their lowest bottom, every part stands within it in plan, and the bottoms of the parts
+    /// at the lowest level cover it, each within [`CONTACT_TOLERANCE_M`]. Only then does the
+    /// deck press on every bit of the plan under the cargo, as the mass-point sum of the twist
+    /// friction assumes (`docs/model.md` §5).
+    pub fn is_whole_bottom_face_of(&self, parts: &[UniformBox]) -> bool {
+        let Some(lowest) = lowest_parts(parts).next() else {
+            return false;
+        };
+        let own = self.plan().grown_by(CONTACT_TOLERANCE_M);
+        let in_plane = (lowest.bottom_z() - self.contact_z()).abs() <= CONTACT_TOLERANCE_M;
+        let within = parts
+            .iter()
+            .all(|part| own.contains(&PlanRectangle::of(part)));
+        let bottoms: Vec<PlanRectangle> = lowest_parts(parts)
+            .map(|part| PlanRectangle::of(part).grown_by(CONTACT_TOLERANCE_M))
+            .collect();
+        in_plane && within && covers(&bottoms, &self.plan())
+    }
+
+    fn plan(&self) -> PlanRectangle {
+        PlanRectangle::centred(
+            (self.center.x, self.center.y),
+            self.length / 2.0,
+            self.breadth / 2.0,
+        )
     }
 
     /// The centre `(x_c, y_c, z_b)`, in m.
@@ -91,5 +156,55 @@ mod tests {
         assert_eq!(footprint.starboard_edge_y(), -30.75);
         assert_eq!(footprint.forward_edge_x(), 171.0);
         assert_eq!(footprint.aft_edge_x(), 85.0);
+    }
+
+    #[test]
+    fn whole_bottom_face_needs_full_contact_and_no_overhang() {
+        let whole = |parts: &[UniformBox]| {
+            Footprint::under(parts)
+                .unwrap()
+                .is_whole_bottom_face_of(parts)
+        };
+        // A single box stands on all of its bottom face.
+        assert!(whole(&[block(1.0, [0.0, 0.0, 1.0], [2.0, 3.0, 2.0])]));
+        // A transformer 6 × 2.5 m on a base 8 × 3 m: the base fills the footprint and the
+        // transformer stays inside it.
+        assert!(whole(&[
+            block(100.0, [0.0, 0.0, 3.0], [6.0, 2.5, 3.0]),
+            block(20.0, [0.0, 0.0, 0.25], [8.0, 3.0, 0.5]),
+        ]));
+        // Two 5 × 4.5 m halves of a base, 0.5 mm apart: a gap within 1 mm closes.
+        assert!(whole(&[
+            block(10.0, [-2.50025, 0.0, 0.25], [5.0, 4.5, 0.5]),
+            block(10.0, [2.50025, 0.0, 0.25], [5.0, 4.5, 0.5]),
+        ]));
+        // Two skids leave the middle 3.5 m of the 4.5 m breadth open.
+        assert!(!whole(&[
+            block(5.0, [0.0, 2.0, 0.25], [10.0, 0.5, 0.5]),
+            block(5.0, [0.0, -2.0, 0.25], [10.0, 0.5, 0.5]),
+            block(190.0, [0.0, 0.0, 2.5], [10.0, 4.5, 4.0]),
+        ]));
+        // A 3 × 3 m item on a 0.2 × 0.2 m pedestal overhangs its footprint.
+        assert!(!whole(&[
+            block(1.0, [0.0, 0.0, 0.1], [0.2, 0.2, 0.2]),
+            block(499.0, [0.0, 0.0, 1.7], [3.0, 3.0, 3.0]),
+        ]));
+        // A footprint given below the bottom (on dunnage, say) or smaller than it is not the
+        // bottom face.
+        let part = block(1.0, [0.0, 0.0, 1.0], [2.0, 3.0, 2.0]);
+        let dimension = |value| Dimension::new(value).unwrap();
+        let lower = Footprint::new(
+            ShipPoint::new(0.0, 0.0, -0.1),
+            dimension(2.0),
+            dimension(3.0),
+        );
+        let smaller = Footprint::new(
+            ShipPoint::new(0.0, 0.0, 0.0),
+            dimension(1.0),
+            dimension(3.0),
+        );
+        assert!(!lower.is_whole_bottom_face_of(std::slice::from_ref(&part)));
+        assert!(!smaller.is_whole_bottom_face_of(std::slice::from_ref(&part)));
+        assert!(!Footprint::bottom_of(&part).is_whole_bottom_face_of(&[]));
     }
 }

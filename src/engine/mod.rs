@@ -20,6 +20,7 @@ pub mod instant;
 pub mod limits;
 pub mod loads;
 pub mod motion_case;
+pub mod plan_coverage;
 pub mod quantities;
 pub mod rules;
 pub mod securing;
