@@ -12,6 +12,7 @@
 pub mod analysis;
 pub mod balances;
 pub mod cargo;
+pub mod contact_pressure;
 pub mod css_accelerations;
 pub mod distribution;
 pub mod field;
