@@ -59,7 +59,8 @@ fn twelve_fields() -> Vec<LabelledField> {
 }
 
 /// Twelve instants in which the lift-off plane crosses the paper's bow cargo
-/// (f_z = −0.81 − α_x·y at heave −9 m/s², y from −30.75 to −8.25 m): the worst case.
+/// (f_z = −0.81 − α_x·y at heave −9 m/s², y from −30.75 to −8.25 m): mass lifts, so the twist
+/// friction comes from the no-tension contact pressure, solved by Newton's method.
 fn twelve_lifting_fields() -> Vec<LabelledField> {
     let cases: Vec<LoadCase> = (0..12)
         .map(|index| LoadCase {

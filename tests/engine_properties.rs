@@ -17,6 +17,7 @@ use seafast::engine::quantities::{
     CombinationFactor, FrictionCoefficient, Gravity, GridCounts, TiltAngle,
 };
 use seafast::engine::trends::{TrendKind, Trends};
+use seafast::engine::twist::TwistFrictionBasis;
 use seafast::engine::{ShipMatrix, ShipPoint, ShipVector};
 use support::{block, paper_statistics};
 
@@ -209,8 +210,14 @@ proptest! {
             prop_assert!((edge.overturning - overturning).abs() <= 1e-9 * scale);
             prop_assert!((edge.restoring - restoring).abs() <= 1e-9 * scale);
         }
-        prop_assert!((loads.twist_friction_capacity - twist_capacity).abs() <= 1e-9 * scale,
-            "{} vs {}", loads.twist_friction_capacity, twist_capacity);
+        // A box on its own bottom face uses the mass-point sum exactly while no point lifts;
+        // once one does, the contact pressure over the footprint (tests/contact_properties.rs).
+        let pressed = points.iter().all(|point| point.force.z <= 0.0);
+        prop_assert_eq!(loads.twist_friction_basis == TwistFrictionBasis::MassPoints, pressed);
+        if pressed {
+            prop_assert!((loads.twist_friction_capacity - twist_capacity).abs() <= 1e-9 * scale,
+                "{} vs {}", loads.twist_friction_capacity, twist_capacity);
+        }
     }
 
     #[test]

@@ -7,6 +7,7 @@ use crate::engine::analysis::{self, Analysis, CargoResult, CssResult, LabelledFi
 use crate::engine::balances::{Balance, Check};
 use crate::engine::loads::MassPointLoad;
 use crate::engine::trends::{Direction, Trend, TrendKind, TrendUnit as EngineUnit};
+use crate::engine::twist::TwistFrictionBasis;
 
 use super::AppState;
 use super::body::{AnswerEncoding, JsonBody, JsonResponse};
@@ -18,7 +19,7 @@ use super::wire::{
     CheckComparisonOutput, CssAnnex13Output, CssFactorsOutput, DeviceContributionOutput,
     FieldDescriptionOutput, FieldOutput, GoverningCheckOutput, GoverningOutput, Horizontal,
     MassPointOutput, SecuringCheckOutput, SecuringChecksOutput, SecuringOutput, SourceOutput,
-    TrendDirection, TrendOutput, TrendTable, TrendUnit,
+    TrendDirection, TrendOutput, TrendTable, TrendUnit, TwistFrictionBasisOutput,
 };
 
 /// The batch size from which cargo items are analysed in parallel.
@@ -181,6 +182,7 @@ fn respond(
             friction_capacity_kn: None,
             twist_moment_knm: None,
             twist_friction_capacity_knm: None,
+            twist_friction_basis: None,
             trends: None,
             mass_points: None,
             css_annex13: None,
@@ -278,6 +280,10 @@ fn with_direct(result: &CargoResult, output: CargoResultOutput) -> CargoResultOu
         friction_capacity_kn: Some(loads.friction_capacity),
         twist_moment_knm: Some(loads.twist_moment),
         twist_friction_capacity_knm: Some(loads.twist_friction_capacity),
+        twist_friction_basis: Some(match loads.twist_friction_basis {
+            TwistFrictionBasis::MassPoints => TwistFrictionBasisOutput::MassPoints,
+            TwistFrictionBasis::ContactPressure => TwistFrictionBasisOutput::ContactPressure,
+        }),
         trends: Some(TrendTable::from_fn(|kind| {
             trend_output(kind, result.trends.get(kind))
         })),

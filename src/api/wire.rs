@@ -910,6 +910,19 @@ pub enum TrendUnit {
     KilonewtonMetre,
 }
 
+/// Which normal force the twist friction capacity was integrated from (`docs/model.md` §5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum TwistFrictionBasisOutput {
+    /// Each mass point's own normal force at its distance from the twist axis [P14]: the
+    /// footprint is the cargo's whole bottom face and no mass lifts.
+    MassPoints,
+    /// The linear no-tension contact pressure over the footprint that balances N and its
+    /// moments: a footprint smaller than or different from the plan, points, skids or legs,
+    /// or mass lifting.
+    ContactPressure,
+}
+
 /// Which way a cargo item would move.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, ToSchema)]
 #[serde(rename_all = "snake_case")]
@@ -1016,9 +1029,13 @@ pub struct CargoResultOutput {
     /// kN·m (direct method).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub twist_moment_knm: Option<f64>,
-    /// μ·Σ max(−F_zi, 0)·d_i, in kN·m (direct method).
+    /// μ times the normal force weighted by its distance from the twist axis, in kN·m (direct
+    /// method): where the cargo touches the deck, never more than μ·N·d_max.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub twist_friction_capacity_knm: Option<f64>,
+    /// Which normal force the twist friction capacity was integrated from (direct method).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub twist_friction_basis: Option<TwistFrictionBasisOutput>,
     /// Every motion trend (direct method).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub trends: Option<TrendTable<TrendOutput>>,

@@ -15,6 +15,7 @@
 
 use super::cargo::Cargo;
 use super::field::SpecificForceField;
+use super::twist::TwistFrictionBasis;
 use super::{ShipMatrix, ShipPoint, ShipVector};
 
 /// Axis indices of ship axes.
@@ -51,8 +52,15 @@ pub struct CargoLoads {
     /// Twist moment about the vertical through the footprint centre, in kN·m
     /// (positive counterclockwise seen from above).
     pub twist_moment: f64,
-    /// Twist friction capacity `μ·Σ max(−F_zi, 0)·d_i`, in kN·m.
+    /// Where the deck's normal force must act to balance the loads, relative to the footprint
+    /// centre along x and y, in m (`None` without a normal force). Outside the footprint the
+    /// cargo item tips.
+    pub center_of_pressure: Option<(f64, f64)>,
+    /// Twist friction capacity: μ times the normal force weighted by its distance from the
+    /// twist axis, in kN·m.
     pub twist_friction_capacity: f64,
+    /// Which normal force the twist friction capacity was integrated from.
+    pub twist_friction_basis: TwistFrictionBasis,
     /// About the port edge (y = y_port).
     pub tip_port: EdgeMoments,
     /// About the starboard edge (y = y_stbd).
@@ -110,6 +118,24 @@ impl CargoLoads {
             overturning: sign * sums.lever(force_axis, Z, base),
             restoring: sign * sums.lever(Z, lever_axis, edge),
         };
+        let (tip_port, tip_forward) = (
+            edge(1.0, Y, Y, footprint.port_edge_y()),
+            edge(1.0, X, X, footprint.forward_edge_x()),
+        );
+        // Moment balance about the port and forward edges: N at distance (restoring −
+        // overturning)/N inside each edge holds the cargo.
+        let center_of_pressure = (normal_force > 0.0).then(|| {
+            let inside = |edge: EdgeMoments| (edge.restoring - edge.overturning) / normal_force;
+            (
+                footprint.length() / 2.0 - inside(tip_forward),
+                footprint.breadth() / 2.0 - inside(tip_port),
+            )
+        });
+        let (weighted_normal_force, twist_friction_basis) = cargo.twist().normal_force_moment(
+            field,
+            normal_force,
+            center_of_pressure.unwrap_or_default(),
+        );
         Self {
             mass: moments.mass,
             center_of_gravity: moments.center_of_gravity,
@@ -119,13 +145,12 @@ impl CargoLoads {
             normal_force,
             friction_capacity: mu * normal_force,
             twist_moment: sums.lever(Y, X, center.x) - sums.lever(X, Y, center.y),
-            twist_friction_capacity: mu
-                * cargo
-                    .twist()
-                    .normal_force_moment(cargo.distribution(), field),
-            tip_port: edge(1.0, Y, Y, footprint.port_edge_y()),
+            center_of_pressure,
+            twist_friction_capacity: mu * weighted_normal_force,
+            twist_friction_basis,
+            tip_port,
             tip_starboard: edge(-1.0, Y, Y, footprint.starboard_edge_y()),
-            tip_forward: edge(1.0, X, X, footprint.forward_edge_x()),
+            tip_forward,
             tip_aft: edge(-1.0, X, X, footprint.aft_edge_x()),
         }
     }
@@ -169,6 +194,7 @@ mod tests {
     use crate::engine::distribution::tests::block;
     use crate::engine::instant::RigidBodyState;
     use crate::engine::quantities::{FrictionCoefficient, Gravity, GridCounts, TiltAngle};
+    use crate::engine::twist::TwistFrictionBasis;
     use approx::assert_relative_eq;
 
     fn paper_cargo(
@@ -222,6 +248,57 @@ mod tests {
         assert_relative_eq!(loads.tip_port.overturning, 0.0, epsilon = 1e-9);
         // Forward edge: 43 m lever → 126 549 kN·m.
         assert_relative_eq!(loads.tip_forward.restoring, 126_549.0, epsilon = 1e-6);
+    }
+
+    #[test]
+    fn partial_lift_off_spreads_n_as_the_triangular_footing() {
+        // A 100 t box 20 × 4 × 2 m on its bottom face, μ = 0.3, in f = (0, 0, −9.81 + 5·y):
+        // the port edge (y = 2) has f_z = +0.19, so mass lifts and the contact pressure
+        // applies. No horizontal force, so no overturning moment; N = 981 kN and the restoring
+        // moment about the port edge is Σ F_z·(y − 2) = M·(19.62 + 5·B²/12) = 2628.67 kN·m,
+        // so the reaction acts 2.67958 m inside it: e_v = 2 − 2.67958 = −0.67958 m, beyond the
+        // kern (B/6 = 0.667). Contact: w = 3·(2 − 0.67958) = 3.96125 m from the starboard edge,
+        // p(v) = 2N/(w·L)·(1 − (v + 2)/w), uniform along x. Capacity μ·∫∫ p·r, by a midpoint
+        // sum; it stays within μ·N·d_max = 0.3·981·√104 = 3001.3 kN·m.
+        let cargo = Cargo::new(
+            continuum(vec![block(100.0, [0.0, 0.0, 1.0], [20.0, 4.0, 2.0])]),
+            None,
+            FrictionCoefficient::new(0.3).unwrap(),
+        )
+        .unwrap();
+        let mut gradient = ShipMatrix::zeros();
+        gradient[(2, 1)] = 5.0;
+        let field = SpecificForceField::new(
+            ShipPoint::origin(),
+            ShipVector::zeros(),
+            ShipVector::new(0.0, 0.0, -9.81),
+            gradient,
+        );
+        let loads = CargoLoads::new(&cargo, &field);
+        assert_eq!(
+            loads.twist_friction_basis,
+            TwistFrictionBasis::ContactPressure
+        );
+        let (e_u, e_v) = loads.center_of_pressure.unwrap();
+        assert_relative_eq!(e_u, 0.0, epsilon = 1e-12);
+        assert_relative_eq!(e_v, -5.0 * 16.0 / (12.0 * 9.81), max_relative = 1e-12);
+        let width = 3.0 * (2.0 + e_v);
+        let n = 2000;
+        let (du, dv) = (20.0 / n as f64, 4.0 / n as f64);
+        let mut reference = 0.0;
+        for i in 0..n {
+            for j in 0..n {
+                let (u, v) = (-10.0 + (i as f64 + 0.5) * du, -2.0 + (j as f64 + 0.5) * dv);
+                let pressure = (2.0 * 981.0 / (width * 20.0) * (1.0 - (v + 2.0) / width)).max(0.0);
+                reference += pressure * u.hypot(v) * du * dv;
+            }
+        }
+        assert_relative_eq!(
+            loads.twist_friction_capacity,
+            0.3 * reference,
+            max_relative = 1e-5
+        );
+        assert!(loads.twist_friction_capacity < 0.3 * 981.0 * 104f64.sqrt());
     }
 
     #[test]

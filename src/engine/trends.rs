@@ -226,6 +226,7 @@ mod tests {
     use crate::engine::distribution::{MassDistribution, UniformBox};
     use crate::engine::instant::RigidBodyState;
     use crate::engine::quantities::{FrictionCoefficient, GridCounts, TiltAngle};
+    use crate::engine::twist::TwistFrictionBasis;
     use crate::engine::{ShipPoint, ShipVector};
     use approx::assert_relative_eq;
 
@@ -341,6 +342,84 @@ mod tests {
         assert_eq!(slide.capacity, 0.0);
         assert_eq!(slide.utilization(), None);
         assert!(!slide.occurs());
+    }
+
+    /// r̄ of an a × a square about its centre: a·(√2 + ln(1 + √2))/6 (`docs/model.md` §5).
+    fn square_mean_distance(a: f64) -> f64 {
+        a * (2f64.sqrt() + (1.0 + 2f64.sqrt()).ln()) / 6.0
+    }
+
+    #[test]
+    fn a_pedestal_twists_where_the_whole_plan_would_not() {
+        // 500 t, 3 × 3 × 3 m on a 0.2 × 0.2 m pedestal, μ = 0.3, yaw acceleration 0.5 rad/s²
+        // about its centre of gravity. f = −α × ρ = (α·y, −α·x, 0), so the twist demand is
+        // |Σ m·(f_y·x − f_x·y)| = α·Σ m(x² + y²) = 0.5·500·(9 + 9)/12 = 375 kN·m, with no
+        // overturning moment (the box is symmetric). The centre of pressure is the pedestal's
+        // centre: full contact, capacity μ·N·r̄ = 0.3·4905·0.2·(√2 + ln(1 + √2))/6 = 112.60 kN·m
+        // (the 3 × 3 plan's r̄ gave 1689), so it twists. Both as a box on a given footprint
+        // and as a composite with a 1 t pedestal (demand 0.5·(499·18 + 1·0.08)/12 = 374.25).
+        let yawing = RigidBodyState {
+            angular_acceleration: ShipVector::new(0.0, 0.0, 0.5),
+            ..RigidBodyState::default()
+        };
+        let dimension = |value| crate::engine::quantities::Dimension::new(value).unwrap();
+        let pedestal = crate::engine::footprint::Footprint::new(
+            ShipPoint::new(0.0, 0.0, -0.2),
+            dimension(0.2),
+            dimension(0.2),
+        );
+        let on_footprint = Cargo::new(
+            MassDistribution::continuum(vec![block(500.0, [0.0, 0.0, 1.5], [3.0, 3.0, 3.0])])
+                .unwrap(),
+            Some(pedestal),
+            FrictionCoefficient::new(0.3).unwrap(),
+        )
+        .unwrap();
+        let composite = Cargo::new(
+            MassDistribution::continuum(vec![
+                block(499.0, [0.0, 0.0, 1.5], [3.0, 3.0, 3.0]),
+                block(1.0, [0.0, 0.0, -0.1], [0.2, 0.2, 0.2]),
+            ])
+            .unwrap(),
+            None,
+            FrictionCoefficient::new(0.3).unwrap(),
+        )
+        .unwrap();
+        let capacity = 0.3 * 4905.0 * square_mean_distance(0.2);
+        assert_relative_eq!(capacity, 112.60, epsilon = 0.01);
+        for (cargo, demand) in [(on_footprint, 375.0), (composite, 374.253_333)] {
+            let field = yawing.field(cargo.moments().center_of_gravity, Gravity::STANDARD);
+            let loads = CargoLoads::new(&cargo, &field);
+            assert_eq!(
+                loads.twist_friction_basis,
+                TwistFrictionBasis::ContactPressure
+            );
+            let twist = Trends::evaluate(&loads, Gravity::STANDARD);
+            let twist = twist.get(TrendKind::Twist);
+            assert_relative_eq!(twist.demand, demand, epsilon = 1e-6);
+            assert_relative_eq!(twist.capacity, capacity, max_relative = 1e-12);
+            assert!(twist.occurs());
+        }
+    }
+
+    #[test]
+    fn a_cargo_lifting_off_entirely_has_no_twist_friction() {
+        // Heave −12 m/s² (f_z = +2.19 everywhere) with a yaw acceleration of 0.1 rad/s²: no
+        // normal force, so capacity 0 and the twist demand 0.1·10·(16 + 4)/12 = 1.667 kN·m
+        // (a 10 t box 4 × 2 m) occurs; lift occurs too.
+        let cargo = cargo_of(block(10.0, [0.0, 0.0, 0.5], [4.0, 2.0, 1.0]), 0.3);
+        let trends = trends_at(
+            &cargo,
+            RigidBodyState {
+                linear_acceleration: ShipVector::new(0.0, 0.0, -12.0),
+                angular_acceleration: ShipVector::new(0.0, 0.0, 0.1),
+                ..RigidBodyState::default()
+            },
+        );
+        let twist = trends.get(TrendKind::Twist);
+        assert_eq!(twist.capacity, 0.0);
+        assert_relative_eq!(twist.demand, 0.1 * 10.0 * 20.0 / 12.0, epsilon = 1e-9);
+        assert!(twist.occurs() && trends.get(TrendKind::Lift).occurs());
     }
 
     #[test]

@@ -1,42 +1,45 @@
-//! Twist friction capacity (`docs/model.md` §5, [P14]):
+//! Twist friction capacity (`docs/model.md` §5): μ times the normal force weighted by its
+//! distance from the twist axis, the vertical through the footprint centre `c`. Friction acts
+//! only where the cargo touches the deck, so which normal force counts depends on the contact:
 //!
-//! ```text
-//! M_f = μ · Σ max(−F_zi, 0) · √((x_i − x_c)² + (y_i − y_c)²)
-//! ```
+//! - **Mass points** [P14], where the footprint is the cargo's whole bottom face (a box on its
+//!   own bottom, or a composite whose lowest parts fill the footprint and whose parts all stand
+//!   within it) and no mass lifts (f_z ≤ 0 on the whole distribution, decided at the corners of
+//!   its support boxes): each point presses on the deck right under it, so
 //!
-//! each point's share of the normal force acting at its horizontal distance `d` from the
-//! footprint centre `c`. While no mass lifts (f_z ≤ 0 on the whole distribution, which for a
-//! linear f_z is decided at the corners of its support boxes), the sum is linear in the field:
+//!   ```text
+//!   M_f = μ · Σ max(−F_zi, 0) · √((x_i − x_c)² + (y_i − y_c)²)
+//!   ```
 //!
-//! ```text
-//! Σ m·(−f_z)·d = −[f_z(c′)·D0 + J_zx·Du + J_zy·Dv + J_zz·Dζ]
-//! D0 = Σ m·d,  Du = Σ m·u·d,  Dv = Σ m·v·d,  Dζ = Σ m·ζ·d,   (u, v, ζ) = r − c′
-//! ```
+//!   and, linear in the field while nothing lifts,
 //!
-//! with `c′ = (x_c, y_c, z_b)` and the distance moments `D` computed once per cargo. For a
-//! continuum box they follow from the corner-anchored closed forms
+//!   ```text
+//!   Σ m·(−f_z)·d = −[f_z(c′)·D0 + J_zx·Du + J_zy·Dv + J_zz·Dζ]
+//!   D0 = Σ m·d,  Du = Σ m·u·d,  Dv = Σ m·v·d,  Dζ = Σ m·ζ·d,   (u, v, ζ) = r − c′
+//!   ```
 //!
-//! ```text
-//! A(X, Y) = ∫0^X ∫0^Y d       = [2XY·d + X³·ln((Y + d)/X) + Y³·ln((X + d)/Y)] / 6
-//! B(X, Y) = ∫0^X ∫0^Y x·d     = [Y(2Y² + 5X²)·d/8 + 3X⁴·ln((Y + d)/X)/8 − Y⁴/4] / 3
-//! ```
+//!   with `c′ = (x_c, y_c, z_b)` and the distance moments `D` computed once per cargo. For a
+//!   continuum box they follow from the corner-anchored closed forms
 //!
-//! (d = √(X² + Y²)) by inclusion–exclusion over the four corners of the part's plan.
+//!   ```text
+//!   A(X, Y) = ∫0^X ∫0^Y d       = [2XY·d + X³·ln((Y + d)/X) + Y³·ln((X + d)/Y)] / 6
+//!   B(X, Y) = ∫0^X ∫0^Y x·d     = [Y(2Y² + 5X²)·d/8 + 3X⁴·ln((Y + d)/X)/8 − Y⁴/4] / 3
+//!   ```
 //!
-//! Where some mass lifts, mass points are summed exactly; a continuum part is integrated
-//! over its height in closed form and over its plan by quadtree: cells where the clipped
-//! integrand is linear use the closed forms, cells crossing a lift-off line are split down to
-//! [`MAX_DEPTH`] and then use 3×3 Gauss–Legendre. The tests hold this to 1e-4 relative.
+//!   (d = √(X² + Y²)) by inclusion–exclusion over the four corners of the part's plan.
+//! - **Contact pressure** otherwise (a footprint smaller than or different from the plan, an
+//!   explicit points geometry, a composite on skids or legs, any mass lifting): `N` spread over
+//!   the footprint as the linear no-tension pressure that balances it and its moments
+//!   ([`super::contact_pressure`]), `M_f = μ·∫ p·r dA`. With no normal force there is no
+//!   friction.
+//!
+//! Either way `M_f ≤ μ·N·d_max`, `d_max` the largest distance from `c` to a footprint point.
 
+use super::contact_pressure::ContactPressure;
 use super::distribution::{DistributionKind, MassDistribution, MassPoint, SupportBox, UniformBox};
 use super::field::SpecificForceField;
 use super::footprint::Footprint;
 use super::{ShipPoint, ShipVector};
-
-/// Deepest quadtree level of the lift-off integration (cells of 1/64 of the plan's side).
-pub(crate) const MAX_DEPTH: u32 = 6;
-/// Shallowest level at which a smooth cell may be integrated by quadrature.
-const MIN_QUADRATURE_DEPTH: u32 = 3;
 
 /// `∫0^X ∫0^Y √(x² + y²) dy dx` for X, Y ≥ 0, in m³.
 fn corner_distance_integral(x: f64, y: f64) -> f64 {
@@ -94,54 +97,6 @@ impl PlanCell {
             }
         }
         total
-    }
-
-    fn corners(&self) -> [(f64, f64); 4] {
-        let [u1, u2] = self.u;
-        let [v1, v2] = self.v;
-        [(u1, v1), (u2, v1), (u1, v2), (u2, v2)]
-    }
-
-    fn contains_origin(&self) -> bool {
-        self.u[0] <= 0.0 && self.u[1] >= 0.0 && self.v[0] <= 0.0 && self.v[1] >= 0.0
-    }
-
-    fn quarters(&self) -> [PlanCell; 4] {
-        let um = (self.u[0] + self.u[1]) / 2.0;
-        let vm = (self.v[0] + self.v[1]) / 2.0;
-        [
-            PlanCell {
-                u: [self.u[0], um],
-                v: [self.v[0], vm],
-            },
-            PlanCell {
-                u: [um, self.u[1]],
-                v: [self.v[0], vm],
-            },
-            PlanCell {
-                u: [self.u[0], um],
-                v: [vm, self.v[1]],
-            },
-            PlanCell {
-                u: [um, self.u[1]],
-                v: [vm, self.v[1]],
-            },
-        ]
-    }
-
-    /// 3×3 Gauss–Legendre quadrature of `integrand` over the cell.
-    fn quadrature(&self, integrand: impl Fn(f64, f64) -> f64) -> f64 {
-        const NODES: [f64; 3] = [-0.774_596_669_241_483_4, 0.0, 0.774_596_669_241_483_4];
-        const WEIGHTS: [f64; 3] = [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0];
-        let (uc, uh) = ((self.u[0] + self.u[1]) / 2.0, (self.u[1] - self.u[0]) / 2.0);
-        let (vc, vh) = ((self.v[0] + self.v[1]) / 2.0, (self.v[1] - self.v[0]) / 2.0);
-        let mut sum = 0.0;
-        for (nu, wu) in NODES.iter().zip(WEIGHTS) {
-            for (nv, wv) in NODES.iter().zip(WEIGHTS) {
-                sum += wu * wv * integrand(uc + nu * uh, vc + nv * vh);
-            }
-        }
-        sum * uh * vh
     }
 }
 
@@ -229,80 +184,6 @@ impl VerticalField {
             &self.gradient,
         )
     }
-
-    /// The smallest f_z over a support box.
-    fn minimum_over(&self, support: &SupportBox, footprint_center: ShipPoint) -> f64 {
-        -support.maximum_of_linear(
-            -self.at(&(support.center - footprint_center)),
-            &-self.gradient,
-        )
-    }
-}
-
-/// A continuum box part on which some mass lifts, integrated by quadtree.
-struct LiftedBox<'a> {
-    vertical: &'a VerticalField,
-    density_per_volume: f64,
-    heights: [f64; 2],
-}
-
-impl LiftedBox<'_> {
-    /// The compressive specific force `−f_z` at the bottom and top of the column at (u, v).
-    fn column_ends(&self, u: f64, v: f64) -> [f64; 2] {
-        self.heights
-            .map(|height| -self.vertical.at(&ShipVector::new(u, v, height)))
-    }
-
-    /// `∫ max(−f_z, 0) dζ` over the column's height, in m²/s².
-    fn column_integral(&self, u: f64, v: f64) -> f64 {
-        let [bottom, top] = self.column_ends(u, v);
-        let height = self.heights[1] - self.heights[0];
-        if bottom >= 0.0 && top >= 0.0 {
-            height * (bottom + top) / 2.0
-        } else if bottom <= 0.0 && top <= 0.0 {
-            0.0
-        } else {
-            // Only a triangle of the linear profile is in compression.
-            let peak = bottom.max(top);
-            height * peak * peak / (2.0 * (bottom - top).abs())
-        }
-    }
-
-    fn integrate(&self, cell: PlanCell, depth: u32) -> f64 {
-        const BOTTOM: usize = 0;
-        const TOP: usize = 1;
-        let ends = cell.corners().map(|(u, v)| self.column_ends(u, v));
-        let all = |end: usize, test: fn(f64) -> bool| ends.iter().all(|pair| test(pair[end]));
-        let compressed = |value: f64| value >= 0.0;
-        let lifted = |value: f64| value <= 0.0;
-        if all(BOTTOM, compressed) && all(TOP, compressed) {
-            // The column integral is linear in (u, v): exact.
-            let height = self.heights[1] - self.heights[0];
-            let middle = (self.heights[0] + self.heights[1]) / 2.0;
-            let [area, u_moment, v_moment] = cell.distance_integrals();
-            let at_middle = self.vertical.at(&ShipVector::new(0.0, 0.0, middle));
-            return -self.density_per_volume
-                * height
-                * (at_middle * area
-                    + self.vertical.gradient.x * u_moment
-                    + self.vertical.gradient.y * v_moment);
-        }
-        if all(BOTTOM, lifted) && all(TOP, lifted) {
-            return 0.0;
-        }
-        let smooth = (all(BOTTOM, compressed) || all(BOTTOM, lifted))
-            && (all(TOP, compressed) || all(TOP, lifted));
-        let needs_split = !smooth || cell.contains_origin() || depth < MIN_QUADRATURE_DEPTH;
-        if needs_split && depth < MAX_DEPTH {
-            cell.quarters()
-                .iter()
-                .map(|quarter| self.integrate(*quarter, depth + 1))
-                .sum()
-        } else {
-            self.density_per_volume
-                * cell.quadrature(|u, v| self.column_integral(u, v) * u.hypot(v))
-        }
-    }
 }
 
 /// A portion of a distribution with its own support box: a box part, or all explicit points.
@@ -312,125 +193,91 @@ struct Portion {
     support: SupportBox,
 }
 
-/// How a portion stands in a field.
-enum Contact {
-    /// No mass of it lifts: its distance moments give the exact value.
-    Compressed,
-    /// All of it lifts: it carries no normal force.
-    Lifted,
-    /// The lift-off plane crosses it.
-    Partial,
+/// Which normal force the twist friction capacity was integrated from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TwistFrictionBasis {
+    /// Each mass point's own normal force at its distance [P14].
+    MassPoints,
+    /// The no-tension contact pressure over the footprint.
+    ContactPressure,
 }
 
 /// What a cargo item needs, computed once, to give its twist friction capacity in any field.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TwistFriction {
-    footprint_center: ShipPoint,
-    portions: Vec<Portion>,
+    footprint: Footprint,
+    /// The distance moments of each portion, when the footprint is the whole bottom face.
+    mass_points: Option<Vec<Portion>>,
 }
 
 impl TwistFriction {
-    /// Prepares the distance moments of `distribution` about the centre of `footprint`.
+    /// Prepares the twist friction of `distribution` on `footprint`.
     pub fn new(distribution: &MassDistribution, footprint: &Footprint) -> Self {
-        let footprint_center = footprint.center();
+        let center = footprint.center();
         let sum_over = |points: &mut dyn Iterator<Item = MassPoint>| {
             points
-                .map(|point| {
-                    DistanceMoments::of_point(point.mass(), point.position() - footprint_center)
-                })
+                .map(|point| DistanceMoments::of_point(point.mass(), point.position() - center))
                 .fold(DistanceMoments::default(), DistanceMoments::add)
         };
-        let moments: Vec<DistanceMoments> = match distribution.kind() {
-            DistributionKind::Continuum(parts) => parts
-                .iter()
-                .map(|part| DistanceMoments::of_continuum_box(part, footprint_center))
-                .collect(),
-            DistributionKind::Grid(parts, grid) => parts
-                .iter()
-                .map(|part| sum_over(&mut part.cell_centres(*grid)))
-                .collect(),
-            DistributionKind::Points(points) => vec![sum_over(&mut points.iter().copied())],
-        };
-        let portions = moments
-            .into_iter()
-            .zip(distribution.support())
-            .map(|(moments, support)| Portion { moments, support })
-            .collect();
+        let moments: Option<Vec<DistanceMoments>> = footprint
+            .is_whole_bottom_face_of(distribution.parts())
+            .then(|| match distribution.kind() {
+                DistributionKind::Continuum(parts) => parts
+                    .iter()
+                    .map(|part| DistanceMoments::of_continuum_box(part, center))
+                    .collect(),
+                DistributionKind::Grid(parts, grid) => parts
+                    .iter()
+                    .map(|part| sum_over(&mut part.cell_centres(*grid)))
+                    .collect(),
+                // Explicit points have no bottom face.
+                DistributionKind::Points(_) => Vec::new(),
+            });
+        let mass_points = moments.map(|moments| {
+            moments
+                .into_iter()
+                .zip(distribution.support())
+                .map(|(moments, support)| Portion { moments, support })
+                .collect()
+        });
         Self {
-            footprint_center,
-            portions,
+            footprint: footprint.clone(),
+            mass_points,
         }
     }
 
-    /// `Σ max(−F_zi, 0)·d_i`, the normal force weighted by its distance from the footprint
-    /// centre, in kN·m; the twist friction capacity is μ times this. Exact in O(1) per portion
-    /// while nothing lifts; a portion crossed by the lift-off plane costs a quadtree (continuum)
-    /// or a sum over its points.
+    /// The normal force weighted by its distance from the footprint centre, in kN·m (the twist
+    /// friction capacity is μ times it), and the basis it was taken on. `normal_force` (kN)
+    /// is N and `center_of_pressure` (m, from the footprint centre along x and y) where the
+    /// deck's reaction must act to balance the loads; both come from the tipping statics.
     pub fn normal_force_moment(
         &self,
-        distribution: &MassDistribution,
         field: &SpecificForceField,
-    ) -> f64 {
-        let vertical = VerticalField::new(field, self.footprint_center);
-        self.portions
-            .iter()
-            .enumerate()
-            .map(
-                |(index, portion)| match self.contact(&vertical, &portion.support) {
-                    Contact::Compressed => portion.moments.compressed(&vertical),
-                    Contact::Lifted => 0.0,
-                    Contact::Partial => self.partially_lifted(distribution, index, &vertical),
-                },
-            )
-            .sum()
-    }
-
-    fn contact(&self, vertical: &VerticalField, support: &SupportBox) -> Contact {
-        if vertical.maximum_over(support, self.footprint_center) <= 0.0 {
-            Contact::Compressed
-        } else if vertical.minimum_over(support, self.footprint_center) >= 0.0 {
-            Contact::Lifted
-        } else {
-            Contact::Partial
-        }
-    }
-
-    fn partially_lifted(
-        &self,
-        distribution: &MassDistribution,
-        index: usize,
-        vertical: &VerticalField,
-    ) -> f64 {
-        let clipped_sum = |points: &mut dyn Iterator<Item = MassPoint>| -> f64 {
-            points
-                .map(|point| {
-                    let offset = point.position() - self.footprint_center;
-                    point.mass() * (-vertical.at(&offset)).max(0.0) * offset.x.hypot(offset.y)
-                })
-                .sum()
-        };
-        match distribution.kind() {
-            DistributionKind::Continuum(parts) => self.lifted_box(&parts[index], vertical),
-            DistributionKind::Grid(parts, grid) => {
-                clipped_sum(&mut parts[index].cell_centres(*grid))
+        normal_force: f64,
+        center_of_pressure: (f64, f64),
+    ) -> (f64, TwistFrictionBasis) {
+        let center = self.footprint.center();
+        let vertical = VerticalField::new(field, center);
+        if let Some(portions) = &self.mass_points {
+            let pressed = portions
+                .iter()
+                .all(|portion| vertical.maximum_over(&portion.support, center) <= 0.0);
+            if pressed {
+                let sum = portions
+                    .iter()
+                    .map(|portion| portion.moments.compressed(&vertical))
+                    .sum();
+                return (sum, TwistFrictionBasis::MassPoints);
             }
-            DistributionKind::Points(points) => clipped_sum(&mut points.iter().copied()),
         }
-    }
-
-    fn lifted_box(&self, part: &UniformBox, vertical: &VerticalField) -> f64 {
-        let offset = part.center() - self.footprint_center;
-        let half = part.extents() / 2.0;
-        let lifted = LiftedBox {
-            vertical,
-            density_per_volume: part.mass() / part.extents().product(),
-            heights: [offset.z - half.z, offset.z + half.z],
-        };
-        let plan = PlanCell {
-            u: [offset.x - half.x, offset.x + half.x],
-            v: [offset.y - half.y, offset.y + half.y],
-        };
-        lifted.integrate(plan, 0)
+        let moment = ContactPressure::balancing(
+            self.footprint.length(),
+            self.footprint.breadth(),
+            normal_force,
+            center_of_pressure,
+        )
+        .map_or(0.0, |pressure| pressure.distance_moment());
+        (moment, TwistFrictionBasis::ContactPressure)
     }
 }
 
@@ -540,74 +387,59 @@ mod tests {
 
     #[test]
     fn uniform_weight_on_a_centred_box_acts_at_the_mean_distance() {
-        // 300 t on its own 86 × 22.5 m footprint at f_z = −9.81: Σ N·d = 300·9.81·r̄.
+        // 300 t on its own 86 × 22.5 m footprint at f_z = −9.81: Σ N·d = 300·9.81·r̄, by the
+        // mass points (the footprint is the whole bottom face and nothing lifts).
         let part = block(300.0, [0.0, 0.0, 2.0], [86.0, 22.5, 4.0]);
         let footprint = Footprint::bottom_of(&part);
         let distribution = MassDistribution::continuum(vec![part]).unwrap();
         let twist = TwistFriction::new(&distribution, &footprint);
         let field = uniform_field(ShipVector::new(0.0, 0.0, -9.81), ShipMatrix::zeros());
-        let mean = mean_distance(86.0, 22.5);
+        let (moment, basis) = twist.normal_force_moment(&field, 2943.0, (0.0, 0.0));
+        assert_eq!(basis, TwistFrictionBasis::MassPoints);
         assert_relative_eq!(
-            twist.normal_force_moment(&distribution, &field),
-            300.0 * 9.81 * mean,
+            moment,
+            300.0 * 9.81 * mean_distance(86.0, 22.5),
             max_relative = 1e-12
         );
     }
 
-    /// Exact sum over a fine grid (one layer: the fields of these tests do not vary with height
-    /// in the lifted part), the reference for lifted continuum parts.
-    fn fine_grid_reference(
-        part: &UniformBox,
-        footprint: &Footprint,
-        field: &SpecificForceField,
-    ) -> f64 {
-        let distribution =
-            MassDistribution::grid(vec![part.clone()], GridCounts::new(1000, 1000, 1).unwrap())
-                .unwrap();
-        TwistFriction::new(&distribution, footprint).normal_force_moment(&distribution, field)
-    }
-
     #[test]
-    fn partial_lift_off_in_plan_converges_to_the_fine_grid() {
-        // f_z = −9.81 + 1.2·(y − y_c) + 0.05·(x − x_c): f_z = 0 on the line
-        // y = (9.81 − 0.05·x)/1.2, i.e. y = 8.175 at x = 0, inside the 22.5 m breadth, so a
-        // strip along the port edge lifts.
+    fn lifting_mass_or_a_partial_contact_switches_to_the_contact_pressure() {
+        // The same box with f_z = −9.81 + 5·(y − y_c): at the port edge (y = 11.25) f_z > 0,
+        // so mass lifts and the contact pressure is used, whatever N and e the statics give.
         let part = block(300.0, [0.0, 0.0, 2.0], [86.0, 22.5, 4.0]);
         let footprint = Footprint::bottom_of(&part);
-        let mut gradient = ShipMatrix::zeros();
-        gradient[(2, 1)] = 1.2;
-        gradient[(2, 0)] = 0.05;
-        let field = uniform_field(ShipVector::new(0.0, 0.0, -9.81), gradient);
         let distribution = MassDistribution::continuum(vec![part.clone()]).unwrap();
-        let continuum = TwistFriction::new(&distribution, &footprint)
-            .normal_force_moment(&distribution, &field);
-        let reference = fine_grid_reference(&part, &footprint, &field);
-        assert_relative_eq!(continuum, reference, max_relative = 1e-4);
-        // And it is less than the unclipped (linear) value, which counts the lifted strip as
-        // negative normal force.
-        let linear = TwistFriction::new(&distribution, &footprint).portions[0]
-            .moments
-            .compressed(&VerticalField::new(&field, footprint.center()));
-        assert!(continuum > linear);
-    }
-
-    #[test]
-    fn lift_off_over_the_height_has_a_closed_form_check() {
-        // f_z = −2 + 1·ζ on a 4 m high box: the lower half (ζ < 2) is in compression with
-        // ∫0^2 (2 − ζ) dζ = 2 per unit density, the upper half lifts. The column integral is
-        // the same everywhere in plan, so Σ N·d = ρ·2·∫∫ d = (M/(L·B·H))·2·r̄·L·B = M·r̄/2.
-        let part = block(300.0, [0.0, 0.0, 2.0], [86.0, 22.5, 4.0]);
-        let footprint = Footprint::bottom_of(&part);
         let mut gradient = ShipMatrix::zeros();
-        gradient[(2, 2)] = 1.0;
-        let field = uniform_field(ShipVector::new(0.0, 0.0, -2.0), gradient);
-        let distribution = MassDistribution::continuum(vec![part]).unwrap();
-        let value = TwistFriction::new(&distribution, &footprint)
-            .normal_force_moment(&distribution, &field);
+        gradient[(2, 1)] = 5.0;
+        let field = uniform_field(ShipVector::new(0.0, 0.0, -9.81), gradient);
+        let twist = TwistFriction::new(&distribution, &footprint);
+        let (moment, basis) = twist.normal_force_moment(&field, 2943.0, (0.0, 0.0));
+        assert_eq!(basis, TwistFrictionBasis::ContactPressure);
+        // With e = 0, full contact: N·r̄.
         assert_relative_eq!(
-            value,
-            300.0 * mean_distance(86.0, 22.5) / 2.0,
-            max_relative = 1e-4
+            moment,
+            2943.0 * mean_distance(86.0, 22.5),
+            max_relative = 1e-12
+        );
+        // A footprint smaller than the bottom face never uses the mass points, even at rest.
+        let dimension = |value| crate::engine::quantities::Dimension::new(value).unwrap();
+        let pad = Footprint::new(
+            ShipPoint::new(0.0, 0.0, 0.0),
+            dimension(2.0),
+            dimension(2.0),
+        );
+        let at_rest = uniform_field(ShipVector::new(0.0, 0.0, -9.81), ShipMatrix::zeros());
+        let (moment, basis) = TwistFriction::new(&distribution, &pad).normal_force_moment(
+            &at_rest,
+            2943.0,
+            (0.0, 0.0),
+        );
+        assert_eq!(basis, TwistFrictionBasis::ContactPressure);
+        assert_relative_eq!(
+            moment,
+            2943.0 * mean_distance(2.0, 2.0),
+            max_relative = 1e-12
         );
     }
 
@@ -621,7 +453,10 @@ mod tests {
             MassDistribution::grid(vec![part.clone()], GridCounts::new(4, 4, 4).unwrap()).unwrap(),
         ] {
             let twist = TwistFriction::new(&distribution, &footprint);
-            assert_eq!(twist.normal_force_moment(&distribution, &field), 0.0);
+            assert_eq!(
+                twist.normal_force_moment(&field, 0.0, (0.0, 0.0)),
+                (0.0, TwistFrictionBasis::ContactPressure)
+            );
         }
     }
 }

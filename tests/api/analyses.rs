@@ -174,3 +174,57 @@ async fn a_repeated_key_takes_its_last_value() {
         1e-9,
     );
 }
+
+#[tokio::test]
+async fn a_cargo_on_two_skids_stands_on_both_and_names_its_twist_basis() {
+    // Two 5 t skids 10 × 0.5 × 0.5 m at y = ±2 under a 190 t box 10 × 4.5 × 4 m, level ship
+    // at rest: the footprint spans both skids (10 × 4.5 m), so the restoring moment about
+    // either side edge is 200·9.81·2.25 = 4414.5 kN·m and nothing occurs. The skids leave the
+    // middle of the footprint open: the twist friction comes from the contact pressure, here
+    // uniform, μ·N·r̄ with r̄ of a 10 × 4.5 m rectangle: p = 5, q = 2.25, d = 5.48293,
+    // 2pqd = 123.3659, p³·ln((q+d)/p) = 125·ln(1.546586) = 54.5062,
+    // q³·ln((p+d)/q) = 11.390625·ln(4.659080) = 17.5281; r̄ = 195.4002·2/(3·10·4.5) = 2.894818 m
+    // ⇒ 0.3·1962·2.894818 = 1703.89 kN·m.
+    let part = |mass: f64, y: f64, z: f64, breadth: f64, height: f64| {
+        json!({"mass_t": mass, "center_m": {"x": 0.0, "y": y, "z": z},
+               "length_m": 10.0, "breadth_m": breadth, "height_m": height})
+    };
+    let request = json!({
+        "ship": {},
+        "cargo": [{
+            "id": "on-skids",
+            "friction_coefficient": 0.3,
+            "geometry": {"type": "composite", "parts": [
+                part(5.0, 2.0, 0.25, 0.5, 0.5),
+                part(5.0, -2.0, 0.25, 0.5, 0.5),
+                part(190.0, 0.0, 2.5, 4.5, 4.0),
+            ]}
+        }],
+        "load_cases": [{"id": "still", "type": "instant"}]
+    });
+    let answer = post_json("/v1/analyses", &request).await;
+    assert_eq!(answer.status, StatusCode::OK, "{}", answer.body);
+    let still = result(&answer.body, "on-skids", "still");
+    for edge in ["tip_port", "tip_starboard"] {
+        close(&still["trends"][edge]["capacity"], 4414.5, 1e-9);
+    }
+    assert!(
+        still["trends"]
+            .as_object()
+            .unwrap()
+            .values()
+            .all(|trend| trend["occurs"] == false)
+    );
+    assert_eq!(still["twist_friction_basis"], "contact_pressure");
+    close(&still["twist_friction_capacity_knm"], 1703.89, 0.01);
+    // A single box on its own bottom face keeps the paper's mass-point sum.
+    let single = post_json(
+        "/v1/analyses",
+        &one_box(json!([{"id": "still", "type": "instant"}])),
+    )
+    .await;
+    assert_eq!(
+        result(&single.body, "crate", "still")["twist_friction_basis"],
+        "mass_points"
+    );
+}
