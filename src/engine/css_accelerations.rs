@@ -95,6 +95,20 @@ pub enum CssShipField {
     Gm,
 }
 
+/// `value` (below `limit`) rounded to two decimals, or to as many more as it takes to read
+/// below `limit`: 20.97/3 = 6.989999… reads "6.99" (truncating read "6.98"), 6.999 reads
+/// "6.999", never "7.00".
+fn below_limit_shown(value: f64, limit: f64) -> String {
+    let mut decimals = 2;
+    loop {
+        let shown = format!("{value:.decimals$}");
+        if decimals >= 15 || shown.parse::<f64>().is_ok_and(|read| read < limit) {
+            return shown;
+        }
+        decimals += 1;
+    }
+}
+
 /// The ship particulars the Code needs, validated: 50 ≤ L_pp ≤ 300 m, 0 < v ≤ 40 kn, B > 0 m,
 /// GM > 0 m and B/GM ≥ 7 (Table 4's lower limit).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -138,13 +152,12 @@ impl CssShip {
         if let (Some(breadth), Some(gm)) = (breadth, gm) {
             let ratio = breadth / gm;
             if ratio < MIN_B_OVER_GM {
-                // Shown truncated, so that a B/GM of 6.999 never reads as "7.00".
-                let shown = (ratio * 100.0).floor() / 100.0;
+                let shown = below_limit_shown(ratio, MIN_B_OVER_GM);
                 errors.push((
                     CssShipField::Gm,
                     InvalidQuantity::new(format!(
                         "must give B/GM of at least {MIN_B_OVER_GM} (the lower limit of the \
-                         CSS Code's Table 4); B/GM is {shown:.2}"
+                         CSS Code's Table 4); B/GM is {shown}"
                     )),
                 ));
             }
@@ -642,6 +655,22 @@ mod tests {
         let message = errors[0].1.message();
         assert!(message.contains("at least 7"), "{message}");
         assert!(message.contains("6.90"), "{message}");
+        // B = 20.97 m, GM = 3 m: B/GM = 6.99, held as 6.98999…; rounded to two decimals it
+        // reads 6.99 (truncated it read 6.98).
+        let errors = CssShip::new(100.0, 20.97, 15.0, 3.0).unwrap_err();
+        assert!(
+            errors[0].1.message().ends_with("B/GM is 6.99"),
+            "{:?}",
+            errors[0].1
+        );
+        // B = 20.997 m, GM = 3 m: B/GM = 6.999 rounds to 7.00 at two decimals, which would
+        // read as accepted; three decimals keep it below 7.
+        let errors = CssShip::new(100.0, 20.997, 15.0, 3.0).unwrap_err();
+        assert!(
+            errors[0].1.message().ends_with("B/GM is 6.999"),
+            "{:?}",
+            errors[0].1
+        );
         // B = 14 m, GM = 2 m: B/GM = 7 exactly is accepted.
         assert_eq!(ship(100.0, 14.0, 15.0, 2.0).b_over_gm(), 7.0);
     }
