@@ -7,7 +7,7 @@ use crate::engine::analysis::{CssCase, LabelledField, LoadCase, LoadCaseSource, 
 use crate::engine::balances::{CssMethod, CssOptions};
 use crate::engine::cargo::{Cargo, Securing, Stowage};
 use crate::engine::css_accelerations::{
-    CssShip, CssShipField, ExposedAreas, Rounding, StowageLevel,
+    self, CssShip, CssShipField, ExposedAreas, Rounding, StowageLevel,
 };
 use crate::engine::distribution::{MassDistribution, MassPoint, UniformBox};
 use crate::engine::footprint::Footprint;
@@ -247,6 +247,9 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
     } else {
         vec![None]
     };
+    if needs.stowage {
+        css_positions(&mut errors, &cargo_pointer, request, &cargo);
+    }
 
     let valid = (|| {
         Some(Analysis {
@@ -612,6 +615,43 @@ fn css_particulars(
                 errors.push_unless_reported(&pointer.key(name), problem.message());
             }
             None
+        }
+    }
+}
+
+/// Rejects a cargo item whose centre of gravity lies beyond the ship for CSS Annex 13
+/// (`docs/css-annex13.md` §2): x/L outside −0.05 … 1.05, at the box's `center_m/x`, else at
+/// the geometry as a whole. Checked only once `ship.length_pp_m` and `aft_perpendicular_x_m`
+/// are each valid; their own errors are reported at `/ship`.
+fn css_positions(
+    errors: &mut Errors,
+    cargo_pointer: &Pointer,
+    request: &AnalysisRequest,
+    cargo: &[Option<Cargo>],
+) {
+    let ship = &request.ship;
+    let (Some(length_pp), Some(aft)) = (ship.length_pp_m, ship.aft_perpendicular_x_m) else {
+        return;
+    };
+    if !(css_accelerations::MIN_LENGTH_PP_M..=css_accelerations::MAX_LENGTH_PP_M)
+        .contains(&length_pp)
+        || Coordinate::new(aft).is_err()
+    {
+        return;
+    }
+    for (index, (input, item)) in request.cargo.iter().zip(cargo).enumerate() {
+        let Some(item) = item else { continue };
+        let x = item.moments().center_of_gravity.x;
+        let fraction = css_accelerations::position_fraction(x, aft, length_pp);
+        if let Err(problem) = css_accelerations::on_the_ship(fraction) {
+            let item_pointer = cargo_pointer.index(index);
+            let geometry = item_pointer.key("geometry");
+            match input.geometry {
+                GeometryInput::Box(_) => {
+                    errors.push(&geometry.key("center_m").key("x"), problem.message())
+                }
+                _ => errors.push(&geometry, problem.message()),
+            }
         }
     }
 }

@@ -1199,7 +1199,8 @@ pub struct CssFactorsOutput {
 /// The CSS Annex 13 numbers of one cargo item, line by line.
 #[derive(Debug, Clone, Serialize, ToSchema)]
 pub struct CssAnnex13Output {
-    /// The cargo's longitudinal position x/L from the aft perpendicular.
+    /// The cargo's longitudinal position x/L from the aft perpendicular, within −0.05 … 1.05
+    /// (a centre of gravity beyond is rejected: it is not on the ship).
     pub position_fraction: f64,
     /// Whether x/L lies outside 0.1–0.9 (the end column of Table 2 is used).
     pub outside_table: bool,

@@ -4,7 +4,9 @@
 use super::ShipPoint;
 use super::balances::{Balance, Check, CssOptions, css_balances, direct_balances};
 use super::cargo::Cargo;
-use super::css_accelerations::{CssAccelerations, CssShip, Rounding, css_accelerations};
+use super::css_accelerations::{
+    CssAccelerations, CssShip, Rounding, css_accelerations, position_fraction,
+};
 use super::field::SpecificForceField;
 use super::instant::RigidBodyState;
 use super::loads::{CargoLoads, MassPointLoad, mass_point_loads};
@@ -377,8 +379,11 @@ pub fn assess_one(
 ) -> Option<(CssAccelerations, Vec<Balance>)> {
     let stowage = item.stowage()?;
     let moments = item.moments();
-    let position_fraction =
-        (moments.center_of_gravity.x - css.aft_perpendicular_x) / css.ship.length_pp();
+    let position_fraction = position_fraction(
+        moments.center_of_gravity.x,
+        css.aft_perpendicular_x,
+        css.ship.length_pp(),
+    );
     let accelerations = css_accelerations(
         &css.ship,
         stowage.level,

@@ -41,6 +41,11 @@ pub const MAX_LENGTH_PP_M: f64 = 300.0;
 pub const MAX_SPEED_KNOTS: f64 = 40.0;
 /// Smallest B/GM of Table 4, dimensionless; the Code's extension below it is not available.
 pub const MIN_B_OVER_GM: f64 = 7.0;
+/// Lowest position x/L accepted: 5 % of L abaft the aft perpendicular (a stern overhang).
+/// Below it the centre of gravity lies beyond the ship and no column of Table 2 applies.
+pub const MIN_POSITION_FRACTION: f64 = -0.05;
+/// Highest position x/L accepted: 5 % of L before the forward perpendicular (a bow overhang).
+pub const MAX_POSITION_FRACTION: f64 = 1.05;
 /// Wind pressure on the exposed area of cargo on deck, in kN/m² [E].
 pub const WIND_PRESSURE_KN_M2: f64 = 1.0;
 /// Sea-sloshing pressure on the exposed area of cargo on deck, in kN/m² [E].
@@ -257,6 +262,27 @@ pub struct CssAccelerations {
     pub sloshing: (f64, f64),
     /// The external forces (F_x, F_y, F_z), in kN, with F_z = m·a_z.
     pub external_forces: ShipVector,
+}
+
+/// The position x/L of a centre of gravity at `x_m` (m) on a ship whose aft perpendicular is at
+/// `aft_perpendicular_x_m` (m) and whose length between perpendiculars is `length_pp_m` (m).
+pub fn position_fraction(x_m: f64, aft_perpendicular_x_m: f64, length_pp_m: f64) -> f64 {
+    (x_m - aft_perpendicular_x_m) / length_pp_m
+}
+
+/// Accepts a position x/L on the ship: within [`MIN_POSITION_FRACTION`] …
+/// [`MAX_POSITION_FRACTION`]. Between Table 2's end columns (0.1, 0.9) and these bounds the end
+/// column is used and the result says `outside_table`; beyond them the cargo is not on the ship.
+pub fn on_the_ship(position_fraction: f64) -> Result<f64, InvalidQuantity> {
+    if (MIN_POSITION_FRACTION..=MAX_POSITION_FRACTION).contains(&position_fraction) {
+        Ok(position_fraction)
+    } else {
+        Err(InvalidQuantity::new(format!(
+            "puts the centre of gravity at x/L = {position_fraction:.3} from the aft \
+             perpendicular, beyond the ship: CSS Annex 13 needs {MIN_POSITION_FRACTION} ≤ x/L ≤ \
+             {MAX_POSITION_FRACTION} (x/L = (x − ship.aft_perpendicular_x_m) / ship.length_pp_m)"
+        )))
+    }
 }
 
 /// Computes section 1 for a cargo of `mass_t` (t) at `position_fraction` (x/L from the aft
@@ -592,6 +618,24 @@ mod tests {
         // The ends themselves are inside the table.
         assert!(!basic_accelerations(StowageLevel::OnDeckLow, 0.1).1);
         assert!(!basic_accelerations(StowageLevel::OnDeckLow, 0.9).1);
+    }
+
+    #[test]
+    fn positions_beyond_five_percent_of_the_length_off_either_end_are_not_on_the_ship() {
+        // L = 134 m, aft perpendicular at x = −2 m: x = 174.2 m gives (174.2 + 2)/134 = 1.3149…,
+        // x = −9 m gives (−9 + 2)/134 = −0.0522…, both beyond the ship; the bounds −0.05 and
+        // 1.05 themselves are on it, 1e-4 past them is not.
+        let at = |x| position_fraction(x, -2.0, 134.0);
+        assert_relative_eq!(at(174.2), 176.2 / 134.0, epsilon = 1e-15);
+        let message = on_the_ship(at(174.2)).unwrap_err();
+        assert!(message.message().contains("x/L = 1.315"), "{message:?}");
+        assert!(on_the_ship(at(-9.0)).is_err());
+        assert!(on_the_ship(1.0501).is_err());
+        assert!(on_the_ship(-0.0501).is_err());
+        assert!(on_the_ship(f64::NAN).is_err());
+        for inside in [-0.05, 1.05, 0.0, 0.95, 1.0] {
+            assert_eq!(on_the_ship(inside), Ok(inside));
+        }
     }
 
     #[test]

@@ -3,7 +3,7 @@
 use axum::http::StatusCode;
 use serde_json::{Value, json};
 
-use crate::helpers::{Case, assert_all_rejected, close, example, post_json};
+use crate::helpers::{Case, assert_all_rejected, close, css_box, example, post_json};
 
 fn css_example() -> Value {
     example("css-annex13.json")
@@ -112,6 +112,35 @@ async fn css_cases_need_their_particulars_with_pointers() {
         ],
     };
     assert_all_rejected("/v1/analyses", &[case]).await;
+}
+
+#[tokio::test]
+async fn positions_between_the_tables_ends_and_the_ships_ends_are_flagged_not_rejected() {
+    // L = 134 m, aft perpendicular at 0: x/L = x/134. 127.3 m → 0.95 and 140.03 m → 1.045
+    // (within 1.05) use the 0.9 column; −6.03 m → −0.045 (within −0.05) uses the 0.1 column.
+    // On deck low, a_y,basic is 6.7 at 0.9L and 6.5 at 0.1L. 67 m → 0.5 is inside the table and
+    // not flagged (a_y,basic 6.1 at 0.5L).
+    for (x, fraction, basic_y, outside) in [
+        (127.3, 0.95, 6.7, true),
+        (140.03, 1.045, 6.7, true),
+        (-6.03, -0.045, 6.5, true),
+        (67.0, 0.5, 6.1, false),
+    ] {
+        let answer = post_json("/v1/analyses", &css_box(x)).await;
+        assert_eq!(answer.status, StatusCode::OK, "x = {x}: {}", answer.body);
+        let block = &answer.body["results"][0]["css_annex13"];
+        close(&block["position_fraction"], fraction, 1e-12);
+        assert_eq!(block["outside_table"], outside, "x = {x}");
+        close(&block["basic_accelerations_m_s2"]["y"], basic_y, 1e-12);
+    }
+    // Just past the bounds, 1.055 and −0.055, the answer is a 422 at the box's x.
+    for x in [141.37, -7.37] {
+        let answer = post_json("/v1/analyses", &css_box(x)).await;
+        assert_eq!(answer.status, StatusCode::UNPROCESSABLE_ENTITY, "x = {x}");
+        assert_eq!(answer.pointers(), ["/cargo/0/geometry/center_m/x"]);
+        let message = answer.body["errors"][0]["message"].as_str().unwrap();
+        assert!(message.contains("beyond the ship"), "{message}");
+    }
 }
 
 /// A change to a valid request.

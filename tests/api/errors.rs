@@ -668,6 +668,31 @@ fn analysis_cases() -> Vec<Case> {
                 "/cargo/8/geometry/height_m",
             ],
         ),
+        // CSS Annex 13 positions beyond the ship: L = 134 m, aft perpendicular at 0, so
+        // x/L = x/134; the bounds are −0.05 (x = −6.7 m) and 1.05 (x = 140.7 m).
+        case(
+            "CSS box at x/L = 1.055 (x = 141.37 m), beyond the bow",
+            css_box(141.37),
+            &["/cargo/0/geometry/center_m/x"],
+        ),
+        case(
+            "CSS box at x/L = −0.055 (x = −7.37 m), beyond the stern",
+            css_box(-7.37),
+            &["/cargo/0/geometry/center_m/x"],
+        ),
+        case(
+            "CSS composite at x/L = 1.3 (both parts at x = 174.2 m)",
+            set(
+                set(
+                    example("css-annex13.json"),
+                    "/cargo/0/geometry/parts/0/center_m/x",
+                    json!(174.2),
+                ),
+                "/cargo/0/geometry/parts/1/center_m/x",
+                json!(174.2),
+            ),
+            &["/cargo/0/geometry"],
+        ),
         // Work caps.
         case(
             "400 cargo × 251 instants = 100 400 evaluations (cap 100 000)",
@@ -767,6 +792,10 @@ async fn the_bases_of_the_catalogue_are_valid() {
             ])),
         ),
         (ANALYSES, "paper example", paper_example()),
+        // Just inside the bounds of CSS Annex 13's positions: x/L = 140.03/134 = 1.045 and
+        // −6.03/134 = −0.045.
+        (ANALYSES, "CSS box at x/L = 1.045", css_box(140.03)),
+        (ANALYSES, "CSS box at x/L = −0.045", css_box(-6.03)),
         (ANALYSES, "40 cargo × 25 instants", many(40, 25)),
         (
             ACCELERATIONS,

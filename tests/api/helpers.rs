@@ -106,6 +106,20 @@ pub fn one_box(load_cases: Value) -> Value {
     })
 }
 
+/// The CSS Annex 13 example (L = 134 m, aft perpendicular at x = 0) reduced to its case `css`
+/// and one unlashed 20 t box of 4 × 2 × 2 m on deck with its centre of gravity at `x`, so that
+/// x/L = x/134.
+pub fn css_box(x: f64) -> Value {
+    let mut body = example("css-annex13.json");
+    body["load_cases"] = serde_json::json!([body["load_cases"][0].clone()]);
+    let cargo = &mut body["cargo"][0];
+    cargo.as_object_mut().unwrap().remove("securing");
+    cargo["geometry"] = serde_json::json!({"type": "box", "mass_t": 20.0,
+        "center_m": {"x": x, "y": 0.0, "z": 11.0}, "length_m": 4.0, "breadth_m": 2.0,
+        "height_m": 2.0});
+    body
+}
+
 /// Asserts that a JSON number is within `tolerance` of `expected`.
 pub fn close(actual: &Value, expected: f64, tolerance: f64) {
     let actual = actual
