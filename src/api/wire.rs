@@ -1307,6 +1307,13 @@ pub struct FieldDescriptionOutput {
     /// The standard or method it comes from.
     pub source: SourceOutput,
     /// The rule's intermediate values, by name with unit (empty for instants and motion cases).
+    /// A `dnv_rules` case gives `a0`, `roll_axis_height_m`, `roll_period_s`, `roll_deg`,
+    /// `pitch_period_s`, `pitch_deg`, `surge_m_s2`, `sway_m_s2`, `heave_m_s2`, `roll_rad_s2`,
+    /// `pitch_rad_s2`, `speed_knots` (v), `c`, `heave_speed_factor` (s_h),
+    /// `pitch_speed_factor` (s_p), `draught_factor` (f_T), `probability_factor`
+    /// (f_p = f_ps·f_r), `roll_radius_of_gyration_m` (k_r) and `gm_m` (both as used),
+    /// `f_beta` and its nine factors `C_XS` … `C_ZP`; a `noble_denton` case gives its signed
+    /// `roll_deg` or `pitch_deg`, `period_s`, `angular_acceleration_rad_s2` and `heave_g`.
     pub parameters: std::collections::BTreeMap<String, f64>,
     /// The field, so that anyone can evaluate it at any point.
     pub field: FieldOutput,

@@ -68,6 +68,32 @@ async fn noble_denton_test_vector_through_the_api() {
 }
 
 #[tokio::test]
+async fn dnv_parameters_echo_the_speed_and_length_factors_and_the_ship_values_used() {
+    // The test vector ship (L 170.4 ≥ 150 m) with service restriction R2 (f_r = 0.8) and
+    // f_ps = 0.5: f_p = 0.5·0.8 = 0.4; v = 5 kn, c = 1, s_h = s_p = 1 (L ≥ 150);
+    // f_T = 8.7/8.7 = 1; k_r as given, 10.57 m; GM not given: 0.07·30.2 = 2.114 m, above the
+    // floor 0.05·30.2 = 1.51 m.
+    let mut request = example("dnv-rules.json");
+    request["load_cases"][0]["service_restriction"] = json!("R2");
+    request["load_cases"][0]["scenario_factor"] = json!(0.5);
+    let answer = post_json("/v1/analyses", &request).await;
+    assert_eq!(answer.status, StatusCode::OK, "{}", answer.body);
+    let parameters = &answer.body["load_cases"][0]["parameters"];
+    for (name, expected) in [
+        ("probability_factor", 0.4),
+        ("speed_knots", 5.0),
+        ("c", 1.0),
+        ("heave_speed_factor", 1.0),
+        ("pitch_speed_factor", 1.0),
+        ("draught_factor", 1.0),
+        ("roll_radius_of_gyration_m", 10.57),
+        ("gm_m", 2.114),
+    ] {
+        close(&parameters[name], expected, 1e-12);
+    }
+}
+
+#[tokio::test]
 async fn every_field_is_described_and_evaluates_to_the_results() {
     let answer = post_json("/v1/analyses", &example("dnv-rules.json")).await;
     assert_eq!(answer.status, StatusCode::OK, "{}", answer.body);

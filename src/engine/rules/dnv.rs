@@ -361,6 +361,9 @@ pub struct Motions {
     pub pitch_speed_factor: f64,
     /// The draught factor f_T = T_LC/T_SC limited to 0.5 … 1.0, dimensionless.
     pub draught_factor: f64,
+    /// The probability factor f_p = f_ps·f_r (scenario factor × service restriction factor),
+    /// dimensionless.
+    pub probability_factor: f64,
     /// The surge acceleration a_surge, in m/s².
     pub surge_m_s2: f64,
     /// The sway acceleration a_sway, in m/s².
@@ -438,6 +441,7 @@ pub fn motions(
         heave_speed_factor,
         pitch_speed_factor,
         draught_factor: f_t,
+        probability_factor: f_p,
         surge_m_s2: 0.2 * (1.6 + 1.5 / sqrt_gl) * scale,
         sway_m_s2: 0.3 * (2.25 - 20.0 / sqrt_gl) * scale,
         heave_m_s2: c * heave_speed_factor * (1.15 - 6.5 / sqrt_gl) * scale,
@@ -779,6 +783,7 @@ pub fn case(
         ("heave_speed_factor", m.heave_speed_factor),
         ("pitch_speed_factor", m.pitch_speed_factor),
         ("draught_factor", m.draught_factor),
+        ("probability_factor", m.probability_factor),
         ("roll_radius_of_gyration_m", ship.roll_radius_of_gyration),
         ("gm_m", ship.gm),
         ("f_beta", f_beta),
@@ -1111,6 +1116,7 @@ mod tests {
                 "heave_speed_factor",
                 "pitch_speed_factor",
                 "draught_factor",
+                "probability_factor",
                 "roll_radius_of_gyration_m",
                 "gm_m",
                 "f_beta",
@@ -1127,6 +1133,15 @@ mod tests {
         );
         assert_eq!(parameter(&generated, "a0"), m.a0);
         assert_eq!(parameter(&generated, "f_beta"), 1.0);
+        // R0, f_ps = 1: f_p = 1·1.0 = 1. With R2 (f_r = 0.8) and f_ps = 0.5: f_p = 0.4.
+        assert_eq!(parameter(&generated, "probability_factor"), 1.0);
+        let m = motions(&ship, ServiceRestriction::R2, 0.5, Gravity::STANDARD);
+        let generated = case(&ship, &m, LoadCase::Hsm1, &ORIGIN_FRAME, Gravity::STANDARD);
+        assert_relative_eq!(
+            parameter(&generated, "probability_factor"),
+            0.4,
+            epsilon = 1e-15
+        );
         assert_relative_eq!(parameter(&generated, "C_XS"), 0.4, epsilon = 1e-15);
         assert_relative_eq!(parameter(&generated, "C_XP"), -0.718, epsilon = 1e-15);
         assert_relative_eq!(parameter(&generated, "C_ZH"), 0.35, epsilon = 1e-15);
