@@ -10,10 +10,10 @@
 //! ```text
 //! a0 = (1.58 − 0.47·C_B)·(2.4/√L + 34/L − 600/L²)
 //! R  = min(D/4 + T_LC/2, D/2)                                    roll axis height, m
-//! T_θ = 2.3·π·k_r/√(g·GM)
-//! θ   = 9000·(1.4 − 0.035·T_θ)·f_p·f_BK/((1.15·B + 55)·π)          roll, deg
-//! T_φ = √(2π·0.6·(1 + f_T)·L/g)
-//! φ   = min(920·f_p·L^−0.84·(1 + (2.57/√(gL))^1.2), 20)             pitch, deg
+//! T_φ = 2.3·π·k_r/√(g·GM)
+//! φ   = 9000·(1.4 − 0.035·T_φ)·f_p·f_BK/((1.15·B + 55)·π)          roll, deg
+//! T_θ = √(2π·0.6·(1 + f_T)·L/g)
+//! θ   = min(920·f_p·L^−0.84·(1 + (2.57/√(gL))^1.2), 20)             pitch, deg
 //! v   = 0 (L < 100);  0.1·L − 10 (100 ≤ L < 150);  5 (L ≥ 150)     kn
 //! c   = 0.8·(0.72 + 2L/700) (L < 100);  0.4 + L/250 (100 ≤ L < 150);  1 (L ≥ 150)
 //! s_h = 1 + 0.03·v (L < 100);  1 + 0.03·v·(3 − L/50) (100 ≤ L < 150);  1 (L ≥ 150)
@@ -21,19 +21,19 @@
 //! a_surge = 0.2·(1.6 + 1.5/√(gL))·f_p·a0·g
 //! a_sway  = 0.3·(2.25 − 20/√(gL))·f_p·a0·g
 //! a_heave = c·s_h·(1.15 − 6.5/√(gL))·f_p·a0·g
-//! a_roll  = f_p·θ₁·(π/180)·(2π/T_θ)²                      θ₁ = θ with f_p = 1
-//! a_pitch = c·s_p·f_p·(1.75 − 22/√(gL))·φ₁·(π/180)·(2π/T_φ)²   φ₁ = φ with f_p = 1
+//! a_roll  = f_p·φ₁·(π/180)·(2π/T_φ)²                      φ₁ = φ with f_p = 1
+//! a_pitch = c·s_p·f_p·(1.75 − 22/√(gL))·θ₁·(π/180)·(2π/T_θ)²   θ₁ = θ with f_p = 1
 //! ```
 //!
-//! Beware the rule's letters: here θ is the roll and φ the pitch (the reverse of
-//! `docs/model.md`). For load case `k`, with its combination factors `C_..` (a function of
+//! Letters as in `docs/model.md`: φ is the roll and θ the pitch (the rule text writes them the
+//! other way round, θ for roll and φ for pitch). For load case `k`, with its combination factors `C_..` (a function of
 //! `f = f_T` and `L₁ = min(L, 250)`, see [`LoadCase::factors`]) and `f_β` = 0.8 for BSR and
 //! BSP, 1.0 otherwise, a point at rule coordinates `(x, y, z)` (x from the aft end of L, y from
 //! the centre line, + port, z from the baseline) accelerates by
 //!
 //! ```text
-//! a_X = f_β·[ −C_XG·g·sin φ + C_XS·a_surge + C_XP·a_pitch·(z − R) ]
-//! a_Y = f_β·[  C_YG·g·sin θ + C_YS·a_sway  − C_YR·a_roll·(z − R) ]
+//! a_X = f_β·[ −C_XG·g·sin θ + C_XS·a_surge + C_XP·a_pitch·(z − R) ]
+//! a_Y = f_β·[  C_YG·g·sin φ + C_YS·a_sway  − C_YR·a_roll·(z − R) ]
 //! a_Z = f_β·[  C_ZH·a_heave + C_ZR·a_roll·y − C_ZP·a_pitch·(x − 0.45·L) ]
 //! f   = −(a_X, a_Y, g + a_Z)
 //! ```
@@ -42,7 +42,7 @@
 //!
 //! ```text
 //! f(r) = gravity + inertial + J·(r − R_ref)
-//! gravity  = ( f_β·C_XG·g·sin φ,  −f_β·C_YG·g·sin θ,  −g )
+//! gravity  = ( f_β·C_XG·g·sin θ,  −f_β·C_YG·g·sin φ,  −g )
 //! inertial = −f_β·( C_XS·a_surge,  C_YS·a_sway,  C_ZH·a_heave )
 //! J_xz = −f_β·C_XP·a_pitch      (from −a_X's  −f_β·C_XP·a_pitch·(z − R))
 //! J_yz =  f_β·C_YR·a_roll       (from −a_Y's  +f_β·C_YR·a_roll·(z − R))
@@ -52,12 +52,12 @@
 //!
 //! and every other entry of `J` is 0. The rules' frame differs from the request's by a
 //! translation only ([`RuleFrame`]), so `J` is the same in both and only `R_ref` moves.
-//! The gravity part keeps `−g` on z (no cos θ·cos φ): the rule's simplification.
+//! The gravity part keeps `−g` on z (no cos φ·cos θ): the rule's simplification.
 //!
 //! Signs check against rigid-body kinematics: a roll acceleration α about +x (starboard down)
 //! accelerates a point by `(0, −α·z, α·y)`, i.e. `α = C_YR·a_roll = C_ZR·a_roll`; a pitch
 //! acceleration α about +y (bow down) by `(α·z, 0, −α·x)`, i.e. `α = C_XP·a_pitch = C_ZP·a_pitch`.
-//! In BSR-1P, `C_YG = −1` gives `f_y = +f_β·g·sin θ` (port down) and `C_YR = C_ZR = 1` a
+//! In BSR-1P, `C_YG = −1` gives `f_y = +f_β·g·sin φ` (port down) and `C_YR = C_ZR = 1` a
 //! restoring starboard-down acceleration; in HSA-1, `C_XG > 0` gives bow down and
 //! `C_XP = C_ZP = −1` a restoring bow-up acceleration.
 //!
@@ -98,7 +98,7 @@ pub const MAX_RULE_LENGTH_M: f64 = 500.0;
 pub const MIN_BLOCK_COEFFICIENT: f64 = 0.3;
 /// Largest accepted block coefficient, dimensionless.
 pub const MAX_BLOCK_COEFFICIENT: f64 = 1.0;
-/// Largest pitch amplitude φ, in degrees.
+/// Largest pitch amplitude θ, in degrees.
 pub const MAX_PITCH_DEG: f64 = 20.0;
 /// Fraction of L from the aft end at which the pitch axis lies (x of the reference point).
 pub const PITCH_AXIS_FRACTION_OF_LENGTH: f64 = 0.45;
@@ -343,13 +343,13 @@ pub struct Motions {
     pub a0: f64,
     /// The roll axis height above the baseline R, in m.
     pub roll_axis_height_m: f64,
-    /// The roll period T_θ, in s.
+    /// The roll period T_φ, in s.
     pub roll_period_s: f64,
-    /// The roll amplitude θ (with f_p), in degrees. Not limited: negative when T_θ > 40 s.
+    /// The roll amplitude φ (with f_p), in degrees. Not limited: negative when T_φ > 40 s.
     pub roll_deg: f64,
-    /// The pitch period T_φ, in s.
+    /// The pitch period T_θ, in s.
     pub pitch_period_s: f64,
-    /// The pitch amplitude φ (with f_p, at most 20°), in degrees.
+    /// The pitch amplitude θ (with f_p, at most 20°), in degrees.
     pub pitch_deg: f64,
     /// The speed v of the heave and pitch speed factors, in kn.
     pub speed_knots: f64,
@@ -396,13 +396,13 @@ pub fn motions(
     let roll_axis_height = (ship.depth / 4.0 + ship.draught / 2.0).min(ship.depth / 2.0);
 
     let roll_period = 2.3 * PI * ship.roll_radius_of_gyration / (g * ship.gm).sqrt();
-    // θ₁, the roll amplitude with f_p = 1, in degrees.
+    // φ₁, the roll amplitude with f_p = 1, in degrees.
     let roll_unit = 9000.0 * (1.4 - 0.035 * roll_period) * ship.bilge_keel_factor()
         / ((1.15 * ship.breadth + 55.0) * PI);
     let roll = f_p * roll_unit;
 
     let pitch_period = (2.0 * PI * 0.6 * (1.0 + f_t) * length / g).sqrt();
-    // φ before its limit, without f_p.
+    // θ before its limit, without f_p.
     let pitch_basic = 920.0 * length.powf(-0.84) * (1.0 + (2.57 / sqrt_gl).powf(1.2));
     let pitch = (f_p * pitch_basic).min(MAX_PITCH_DEG);
     let pitch_unit = pitch_basic.min(MAX_PITCH_DEG);
@@ -915,13 +915,13 @@ mod tests {
         // a0 = (1.58 − 0.47·0.7)·(2.4/√80 + 34/80 − 600/80²)
         //    = 1.251·(0.2683282 + 0.425 − 0.09375) = 1.251·0.5995782 = 0.7500723.
         // R = min(8/4 + 5/2, 8/2) = min(4.5, 4) = 4 m (the D/2 limit).
-        // T_θ = 2.3π·5.46/√(9.81·0.98) = 39.45212/3.100613 = 12.72398 s.
-        // θ = 9000·(1.4 − 0.035·12.72398)·0.9·1.2/((1.15·14 + 55)·π)
+        // T_φ = 2.3π·5.46/√(9.81·0.98) = 39.45212/3.100613 = 12.72398 s.
+        // φ = 9000·(1.4 − 0.035·12.72398)·0.9·1.2/((1.15·14 + 55)·π)
         //   = 9000·0.9546609·1.08/(71.1·π) = 9279.304/223.3672 = 41.54282°.
         // √(gL) = √784.8 = 28.01428; 80^−0.84 = 0.02520022; (2.57/28.01428)^1.2 = 0.05689372.
-        // φ₁ = min(920·0.02520022·1.05689372, 20) = min(24.50324, 20) = 20°;
-        // φ = min(0.9·24.50324, 20) = min(22.05292, 20) = 20°.
-        // T_φ = √(2π·0.6·(1 + 0.8333333)·80/9.81) = √56.36293 = 7.507525 s.
+        // θ₁ = min(920·0.02520022·1.05689372, 20) = min(24.50324, 20) = 20°;
+        // θ = min(0.9·24.50324, 20) = min(22.05292, 20) = 20°.
+        // T_θ = √(2π·0.6·(1 + 0.8333333)·80/9.81) = √56.36293 = 7.507525 s.
         // v = 0 kn; c = 0.8·(0.72 + 2·80/700) = 0.8·0.9485714 = 0.7588571; s_h = s_p = 1.
         // f_p·a0·g = 0.9·0.7500723·9.81 = 6.622388.
         // a_heave = 0.7588571·1·(1.15 − 6.5/28.01428)·6.622388 = 0.7588571·0.9179755·6.622388
@@ -949,12 +949,12 @@ mod tests {
         // a0 = (1.58 − 0.47·0.75)·(2.4/√120 + 34/120 − 600/120²)
         //    = 1.2275·(0.2190890 + 0.2833333 − 0.0416667) = 1.2275·0.4607557 = 0.5655776.
         // R = min(12/4 + 8/2, 12/2) = min(7, 6) = 6 m.
-        // T_θ = 2.3π·7.8/√(9.81·1.4) = 56.36017/3.705941 = 15.20806 s.
-        // θ = 9000·(1.4 − 0.035·15.20806)·0.8·1.0/((1.15·20 + 55)·π)
+        // T_φ = 2.3π·7.8/√(9.81·1.4) = 56.36017/3.705941 = 15.20806 s.
+        // φ = 9000·(1.4 − 0.035·15.20806)·0.8·1.0/((1.15·20 + 55)·π)
         //   = 9000·0.8677179·0.8/(78·π) = 6247.569/245.0442 = 25.49568°.
         // √(gL) = √1177.2 = 34.31035; 120^−0.84 = 0.01792618; (2.57/34.31035)^1.2 = 0.04460768.
-        // φ₁ = 920·0.01792618·1.04460768 = 17.22776°; φ = 0.8·17.22776 = 13.78221°.
-        // T_φ = √(2π·0.6·2·120/9.81) = √92.23024 = 9.603658 s.
+        // θ₁ = 920·0.01792618·1.04460768 = 17.22776°; θ = 0.8·17.22776 = 13.78221°.
+        // T_θ = √(2π·0.6·2·120/9.81) = √92.23024 = 9.603658 s.
         // v = 0.1·120 − 10 = 2 kn; c = 0.4 + 120/250 = 0.88;
         // s_h = 1 + 0.03·2·(3 − 120/50) = 1 + 0.06·0.6 = 1.036; s_p = 1 + 0.1·0.6 = 1.06.
         // f_p·a0·g = 0.8·0.5655776·9.81 = 4.438653.
@@ -985,12 +985,12 @@ mod tests {
         // a0 = (1.58 − 0.47·0.8)·(2.4/√200 + 34/200 − 600/200²)
         //    = 1.204·(0.1697056 + 0.17 − 0.015) = 1.204·0.3247056 = 0.3909456.
         // R = min(18/4 + 5/2, 18/2) = min(7, 9) = 7 m.
-        // T_θ = 2.3π·12.48/√(9.81·2.24) = 90.17628/4.687686 = 19.23684 s.
-        // θ = 9000·(1.4 − 0.035·19.23684)·1·1/((1.15·32 + 55)·π)
+        // T_φ = 2.3π·12.48/√(9.81·2.24) = 90.17628/4.687686 = 19.23684 s.
+        // φ = 9000·(1.4 − 0.035·19.23684)·1·1/((1.15·32 + 55)·π)
         //   = 9000·0.7267105/(91.8·π) = 6540.395/288.3982 = 22.67835°.
         // √(gL) = √1962 = 44.29447; 200^−0.84 = 0.01167172; (2.57/44.29447)^1.2 = 0.03283223.
-        // φ = 920·0.01167172·1.03283223 = 11.09053°.
-        // T_φ = √(2π·0.6·(1 + 0.5)·200/9.81) = √115.2878 = 10.73722 s.
+        // θ = 920·0.01167172·1.03283223 = 11.09053°.
+        // T_θ = √(2π·0.6·(1 + 0.5)·200/9.81) = √115.2878 = 10.73722 s.
         // v = 5 kn; c = 1; s_h = 1.
         // a_sway = 0.3·(2.25 − 20/44.29447)·1·0.3909456·9.81 = 0.3·1.798476·3.835176
         //        = 2.069242 m/s².
@@ -1015,7 +1015,7 @@ mod tests {
         // Ship C (motions above), BSR-1P: f = f_T = 0.5, so C_YS = 0.2 − 0.2·0.5 = 0.1,
         // C_YR = 1, C_YG = −1, C_ZH = 0.7 − 0.4·0.5 = 0.5, C_ZR = 1, the rest 0; f_β = 0.8.
         // Rule point (150, 12, 20), R = 7: z − R = 13, y = 12.
-        // sin θ = sin 22.67835° = 0.3855574, g·sin θ = 3.782318.
+        // sin φ = sin 22.67835° = 0.3855574, g·sin φ = 3.782318.
         // a_X = 0.
         // a_Y = 0.8·[−3.782318 + 0.1·2.069242 − 1·0.04222610·13]
         //     = 0.8·[−3.782318 + 0.2069242 − 0.5489393] = 0.8·(−4.124333) = −3.299466.
@@ -1050,7 +1050,7 @@ mod tests {
     fn field_parts_follow_the_derived_entries() {
         // OSA-1P of the test vector ship: f = 1, so C_XS = −0.45, C_XP = 0.5, C_XG = −0.8,
         // C_YS = −0.3, C_YR = 0.1, C_YG = −0.1, C_ZH = −0.2, C_ZR = 0.1, C_ZP = 1; f_β = 1.
-        // gravity  = (−0.8·g·sin φ, 0.1·g·sin θ, −g);
+        // gravity  = (−0.8·g·sin θ, 0.1·g·sin φ, −g);
         // inertial = (0.45·a_surge, 0.3·a_sway, 0.2·a_heave);
         // J_xz = −0.5·a_pitch, J_yz = 0.1·a_roll, J_zy = −0.1·a_roll, J_zx = a_pitch;
         // reference (0.45·170.4, 0, 11.55) = (76.68, 0, 11.55).

@@ -1,31 +1,31 @@
 //! Load-case source: the GL Noble Denton 0030/ND default motion criteria for marine
 //! transportations, carried into DNV-ST-N001 (`docs/rule-motions.md` §1).
 //!
-//! A vessel class gives single amplitudes of roll Θ and pitch Φ, full-cycle periods T_r, T_p
+//! A vessel class gives single amplitudes of roll Φ and pitch Θ, full-cycle periods T_r, T_p
 //! (10 s) and a heave fraction h₀ of g (0.2); a caller may override each. At the extreme of a
 //! harmonic motion the angular velocity is zero and the angular acceleration is restoring.
 //! Roll and pitch are each combined with heave, never with each other, giving 8 cases. With
-//! `ρ = r − c` from the rotation centre `c` (this module follows the spec's symbols: θ is roll,
-//! φ is pitch):
+//! `ρ = r − c` from the rotation centre `c` (letters as in `docs/model.md`: φ is roll, θ is
+//! pitch):
 //!
 //! ```text
-//! roll  θ = ±Θ:  θ̈ = −(2π/T_r)²·θ
-//!       f(r) = g·(0, −sin θ, −cos θ) − h·g·u − θ̈·(0, −ρ_z, ρ_y)
-//! pitch φ = ±Φ:  φ̈ = −(2π/T_p)²·φ
-//!       f(r) = g·(sin φ, 0, −cos φ) − h·g·u − φ̈·(ρ_z, 0, −ρ_x)
-//! h = ±h₀;  u = (0, sin θ, cos θ) resp. (−sin φ, 0, cos φ)   (heave along the earth vertical)
+//! roll  φ = ±Φ:  φ̈ = −(2π/T_r)²·φ
+//!       f(r) = g·(0, −sin φ, −cos φ) − h·g·u − φ̈·(0, −ρ_z, ρ_y)
+//! pitch θ = ±Θ:  θ̈ = −(2π/T_p)²·θ
+//!       f(r) = g·(sin θ, 0, −cos θ) − h·g·u − θ̈·(ρ_z, 0, −ρ_x)
+//! h = ±h₀;  u = (0, sin φ, cos φ) resp. (−sin θ, 0, cos θ)   (heave along the earth vertical)
 //!           u = (0, 0, 1)                                     (heave along the ship's z axis)
 //! ```
 //!
 //! Each case is the affine field `f(r) = gravity + inertial + J·(r − c)` with
 //!
 //! ```text
-//! gravity  = g·(0, −sin θ, −cos θ)  resp.  g·(sin φ, 0, −cos φ)   (gravity in ship axes)
+//! gravity  = g·(0, −sin φ, −cos φ)  resp.  g·(sin θ, 0, −cos θ)   (gravity in ship axes)
 //! inertial = −h·g·u
-//! roll:  J_yz = θ̈,  J_zy = −θ̈        pitch:  J_xz = −φ̈,  J_zx = φ̈      (all other entries 0)
+//! roll:  J_yz = φ̈,  J_zy = −φ̈        pitch:  J_xz = −θ̈,  J_zx = θ̈      (all other entries 0)
 //! ```
 //!
-//! i.e. `J = −[α]×` with `α = (θ̈, 0, 0)` resp. `(0, φ̈, 0)`, the rigid-body gradient of
+//! i.e. `J = −[α]×` with `α = (φ̈, 0, 0)` resp. `(0, θ̈, 0)`, the rigid-body gradient of
 //! `instant` at zero angular velocity. With heave along the earth vertical, `u = −gravity/g`,
 //! so at `c` the specific force is `(1 + h)` times gravity.
 
@@ -114,9 +114,9 @@ pub enum HeaveDirection {
 /// Motion criteria: single amplitudes (deg), full-cycle periods (s), heave as a fraction of g.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Criteria {
-    /// Roll single amplitude Θ, in degrees (0 ≤ Θ < 90).
+    /// Roll single amplitude Φ, in degrees (0 ≤ Φ < 90).
     pub roll_deg: f64,
-    /// Pitch single amplitude Φ, in degrees (0 ≤ Φ < 90).
+    /// Pitch single amplitude Θ, in degrees (0 ≤ Θ < 90).
     pub pitch_deg: f64,
     /// Roll full-cycle period T_r, in s.
     pub roll_period_s: f64,
@@ -446,9 +446,9 @@ mod tests {
 
     #[test]
     fn cases_come_in_order_with_signed_parameters() {
-        // Small cargo barge, roll cases: θ̈ = −(2π/10)²·θ = −0.3947842·θ;
-        // θ = +25° = 0.4363323 rad → θ̈ = −0.1722571 rad/s².
-        // Pitch−: φ = −15° = −0.2617994 rad → φ̈ = +0.3947842·0.2617994 = 0.1033543 rad/s².
+        // Small cargo barge, roll cases: φ̈ = −(2π/10)²·φ = −0.3947842·φ;
+        // φ = +25° = 0.4363323 rad → φ̈ = −0.1722571 rad/s².
+        // Pitch−: θ = −15° = −0.2617994 rad → θ̈ = +0.3947842·0.2617994 = 0.1033543 rad/s².
         let generated = barge_cases(ShipPoint::origin(), HeaveDirection::default());
         let names: Vec<_> = generated.iter().map(|case| case.name.as_str()).collect();
         assert_eq!(names, CASE_NAMES);
@@ -509,12 +509,12 @@ mod tests {
     #[test]
     fn away_from_the_center_the_angular_acceleration_adds_lever_arm_terms() {
         // ρ = (10, 5, 8) m from c = (20, −3, 2), small cargo barge, g = 9.81.
-        // roll+ heave+: θ = 25°, θ̈ = −0.3947842·0.4363323 = −0.1722571 rad/s², h = 0.2:
-        //   f_y = −1.2·9.81·0.4226183 + θ̈·ρ_z = −4.9750622 − 1.3780567 = −6.3531189
-        //   f_z = −1.2·9.81·0.9063078 − θ̈·ρ_y = −10.6690553 + 0.8612855 = −9.8077698
-        // pitch− heave−: φ = −15°, φ̈ = +0.3947842·0.2617994 = 0.1033543 rad/s², h = −0.2:
-        //   f_x = 0.8·9.81·(−0.2588190) − φ̈·ρ_z = −2.0312119 − 0.8268340 = −2.8580459
-        //   f_z = −0.8·9.81·0.9659258 + φ̈·ρ_x = −7.5805859 + 1.0335426 = −6.5470433
+        // roll+ heave+: φ = 25°, φ̈ = −0.3947842·0.4363323 = −0.1722571 rad/s², h = 0.2:
+        //   f_y = −1.2·9.81·0.4226183 + φ̈·ρ_z = −4.9750622 − 1.3780567 = −6.3531189
+        //   f_z = −1.2·9.81·0.9063078 − φ̈·ρ_y = −10.6690553 + 0.8612855 = −9.8077698
+        // pitch− heave−: θ = −15°, θ̈ = +0.3947842·0.2617994 = 0.1033543 rad/s², h = −0.2:
+        //   f_x = 0.8·9.81·(−0.2588190) − θ̈·ρ_z = −2.0312119 − 0.8268340 = −2.8580459
+        //   f_z = −0.8·9.81·0.9659258 + θ̈·ρ_x = −7.5805859 + 1.0335426 = −6.5470433
         let center = ShipPoint::new(20.0, -3.0, 2.0);
         let point = center + ShipVector::new(10.0, 5.0, 8.0);
         let generated = barge_cases(center, HeaveDirection::EarthVertical);
@@ -532,8 +532,8 @@ mod tests {
 
     #[test]
     fn the_split_keeps_gravity_apart_and_the_gradient_is_the_angular_acceleration() {
-        // gravity() is gravity in ship axes at the case's attitude (field.rs names roll φ and
-        // pitch θ); roll: J_yz = θ̈, J_zy = −θ̈; pitch: J_xz = −φ̈, J_zx = φ̈; all else 0.
+        // gravity() is gravity in ship axes at the case's attitude (roll φ, pitch θ, as in
+        // field.rs); roll: J_yz = φ̈, J_zy = −φ̈; pitch: J_xz = −θ̈, J_zx = θ̈; all else 0.
         let generated = barge_cases(ShipPoint::origin(), HeaveDirection::EarthVertical);
         let angle = |degrees| TiltAngle::from_degrees(degrees).unwrap();
         let level = TiltAngle::default();
@@ -569,7 +569,7 @@ mod tests {
 
     #[test]
     fn zero_amplitudes_reduce_every_case_to_gravity_everywhere() {
-        // Θ = Φ = 0 ⇒ θ̈ = φ̈ = 0, J = 0; h = 0 ⇒ no inertial part: f = (0, 0, −g) at every r.
+        // Φ = Θ = 0 ⇒ φ̈ = θ̈ = 0, J = 0; h = 0 ⇒ no inertial part: f = (0, 0, −g) at every r.
         let criteria = Criteria::new(0.0, 0.0, 10.0, 7.0, 0.0).unwrap();
         let points = [
             ShipPoint::origin(),
@@ -592,7 +592,7 @@ mod tests {
 
     #[test]
     fn heave_along_ship_z_differs_from_the_earth_vertical_by_the_heave_direction() {
-        // roll+ heave+, θ = 25°, h = 0.2, g = 9.81: only the inertial part −h·g·u changes.
+        // roll+ heave+, φ = 25°, h = 0.2, g = 9.81: only the inertial part −h·g·u changes.
         // earth vertical: −0.2·9.81·(0, sin 25°, cos 25°) = (0, −0.8291770, −1.7781759)
         // ship z:         −0.2·9.81·(0, 0, 1)               = (0, 0, −1.962)
         // difference ship z − earth = (0, 0.8291770, −0.1838241) at every point.
@@ -623,7 +623,7 @@ mod tests {
 
     #[test]
     fn negative_roll_mirrors_positive_roll_about_the_center_plane() {
-        // roll− at ρ = (x, −y, z) is roll+ at (x, y, z) with f_y reversed: sin, θ̈ and the
+        // roll− at ρ = (x, −y, z) is roll+ at (x, y, z) with f_y reversed: sin, φ̈ and the
         // lever arm ρ_y all change sign, cos does not.
         let center = ShipPoint::new(0.0, 1.0, 3.0);
         let generated = barge_cases(center, HeaveDirection::EarthVertical);
