@@ -1,5 +1,5 @@
 //! The rule method's external forces: IMO CSS Code Annex 13 (as replaced by MSC.1/Circ.1623,
-//! 2020), section 1 (`/work/shared/spec/css-annex13.md` §1.1–1.5, §4).
+//! 2020), section 1 (`docs/css-annex13.md` §2, its worked checks in §6.1).
 //!
 //! For one cargo item of mass `m` (t) whose centre of gravity is at `x/L` from the aft
 //! perpendicular:
@@ -26,7 +26,7 @@
 //! along their axis), not a signed vector in ship axes. `a_y` already contains the gravity
 //! component from roll; `a_z` is dynamic only (the weight `m·g` is added in the balances).
 //!
-//! Provenance, as the spec marks it: **[E]** reproduced by a worked example of the Code or of the
+//! Provenance, as `docs/css-annex13.md` §6 marks it: **[E]** reproduced by a worked example of the Code or of the
 //! TDC Code; **[T]** transcribed from the Code as commonly reproduced, not yet pinned by an
 //! example (check it against your copy of the Code).
 
@@ -464,7 +464,8 @@ mod tests {
         CssShip::new(length, breadth, speed, gm).unwrap()
     }
 
-    /// The spec's Table 3 (§1.2): lengths in m, speeds in kn, one row per speed.
+    /// Table 3 as printed (`docs/css-annex13.md` §2.2): lengths in m, speeds in kn, one row per
+    /// speed.
     const TABLE_3_LENGTHS: [f64; 11] = [
         50.0, 60.0, 70.0, 80.0, 90.0, 100.0, 120.0, 140.0, 160.0, 180.0, 200.0,
     ];

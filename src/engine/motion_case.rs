@@ -176,7 +176,8 @@ mod tests {
         }
     }
 
-    /// The MC1 factors.
+    /// The README's MC1 factors, with yaw (0.4) and roll (0.2) terms added so that every entry
+    /// of the gradient is exercised.
     fn mc1() -> CombinationFactors {
         CombinationFactors {
             longitudinal: LongitudinalFactors {

@@ -1,4 +1,4 @@
-//! Securing devices of the IMO CSS Code Annex 13 (`../shared/spec/css-annex13.md` §2, §3):
+//! Securing devices of the IMO CSS Code Annex 13 (`docs/css-annex13.md` §3, §4):
 //! their maximum securing load, their angles, the directions they resist and their lever arms
 //! about the tipping edges, and their efficiencies in the balances.
 //!
@@ -556,7 +556,8 @@ mod tests {
 
     #[test]
     fn table_1_fractions() {
-        // Spec §2: 50 %, 33 %, 50 %, 80 %, 30 %, 70 %, 50 % in the order of Table 1.
+        // docs/css-annex13.md §3.1: 50 %, 33 %, 50 %, 80 %, 30 %, 70 %, 50 % in the order of
+        // Table 1.
         let fractions = DeviceKind::ALL.map(DeviceKind::msl_fraction);
         assert_eq!(fractions, [0.50, 0.33, 0.50, 0.80, 0.30, 0.70, 0.50]);
         for (i, a) in DeviceKind::ALL.iter().enumerate() {
@@ -586,7 +587,7 @@ mod tests {
 
     #[test]
     fn table_6_at_the_worked_checks() {
-        // Spec §4, μ = 0.3:
+        // The worked checks of docs/css-annex13.md §6.1, μ = 0.3:
         // α = 40°: sin 40° = 0.6428, cos 40° = 0.7660 → 0.3·0.6428 + 0.7660 = 0.9589 ≈ 0.96.
         // α = 10°: sin 10° = 0.1736, cos 10° = 0.9848 → 0.3·0.1736 + 0.9848 = 1.0369 ≈ 1.04.
         assert_relative_eq!(

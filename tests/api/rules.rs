@@ -11,8 +11,9 @@ fn dnv_ship() -> Value {
 
 #[tokio::test]
 async fn dnv_test_vector_through_the_api() {
-    // Spec §2 test vector [C]: at (113.6, 0, 0) HSA-1 gives a = (0.1338, 0, 4.6747), so
-    // f = (−0.1338, 0, −14.4847) m/s² (f_x by hand −0.1338249; the spec prints 4 decimals).
+    // DNV test vector [C] (docs/rule-motions.md §4): at (113.6, 0, 0) HSA-1 gives
+    // a = (0.1338, 0, 4.6747), so f = (−0.1338, 0, −14.4847) m/s² (f_x by hand −0.1338249; the
+    // vector is printed to 4 decimals).
     let request = json!({
         "ship": dnv_ship(),
         "points": [{"id": "p", "position_m": {"x": 113.6, "y": 0.0, "z": 0.0}}],
@@ -30,7 +31,7 @@ async fn dnv_test_vector_through_the_api() {
 
 #[tokio::test]
 async fn noble_denton_test_vector_through_the_api() {
-    // Spec §1 test vector [S], small cargo barge, at the rotation centre, f/g:
+    // Noble Denton test vector [S] (docs/rule-motions.md §4), small cargo barge, at the rotation centre, f/g:
     // pitch+ heave+ (0.3106, 0, −1.1591); roll+ heave− (0, −0.3381, −0.7250).
     let request = json!({
         "ship": {},
@@ -101,7 +102,7 @@ async fn every_field_is_described_and_evaluates_to_the_results() {
     assert_eq!(described.len(), 4);
     let first = &described[0];
     assert_eq!(first["source"]["standard"], "DNV-RU-SHIP Pt.3 Ch.4");
-    // The test vector's a0 (spec §2): 0.431603.
+    // The DNV test vector's a0 (docs/rule-motions.md §4): 0.431603.
     close(&first["parameters"]["a0"], 0.431603, 0.431603e-4);
     // f(G) = f0 + J·(G − R) from the description equals the result's specific force at the CoG.
     let field = &first["field"];

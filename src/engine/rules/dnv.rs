@@ -66,7 +66,7 @@
 //! case, so `a_Y` changes sign and `a_Z(x, −y, z)` of S equals `a_Z(x, y, z)` of P:
 //! `f_S(x, −y, z) = (f_Px, −f_Py, f_Pz)(x, y, z)`.
 //!
-//! Provenance, as the spec marks it: **\[I\]** the formulas as implemented by several
+//! Provenance, as `docs/rule-motions.md` §4 marks it: **\[I\]** the formulas as implemented by several
 //! independent public programs that agree with each other (the rule text itself was not
 //! available); **\[C\]** the test vector, computed from those formulas. Check against your copy
 //! of the rules.
@@ -814,7 +814,7 @@ mod tests {
         baseline_z: 0.0,
     };
 
-    /// The spec's test vector ship: L 170.4, B 30.2, D 28.8, C_B 0.83, T_SC = T_LC = 8.7,
+    /// The test vector ship of `docs/rule-motions.md` §4: L 170.4, B 30.2, D 28.8, C_B 0.83, T_SC = T_LC = 8.7,
     /// k_r = 0.35·30.2 = 10.57, GM = 0.07·30.2 = 2.114, bilge keels.
     fn test_vector_ship() -> DnvShip {
         DnvShip::new(
@@ -858,8 +858,8 @@ mod tests {
     }
 
     #[test]
-    fn the_spec_test_vector_is_reproduced() {
-        // Values of the spec [C]; f_T = 8.7/8.7 = 1, f_p = 1.
+    fn the_dnv_test_vector_is_reproduced() {
+        // Values of the test vector [C] (docs/rule-motions.md §4); f_T = 8.7/8.7 = 1, f_p = 1.
         let m = motions(
             &test_vector_ship(),
             ServiceRestriction::R0,
@@ -886,9 +886,9 @@ mod tests {
     }
 
     #[test]
-    fn the_spec_test_vector_hsa1_point_is_reproduced() {
+    fn the_dnv_test_vector_hsa1_point_is_reproduced() {
         // HSA-1 at (113.6, 0, 0): a = (0.1338, 0, 4.6747), f = (−0.1338, 0, −14.4847) [C].
-        // The spec prints f_x to four digits only (−0.1338 is 2e-4 relative from the value), so
+        // The test vector prints f_x to four digits only (−0.1338 is 2e-4 relative from the value), so
         // f_x is checked to its printed half-unit and to the value derived here:
         // f = 1: C_XS = 0.2, C_XP = −1, C_XG = 0.4 + 0.1 = 0.5, C_ZH = 0.4, C_ZP = −1; f_β = 1.
         // a_X = −0.5·9.81·sin 12.72839° + 0.2·1.385955 + (−1)·0.08115587·(0 − 11.55)
