@@ -1,5 +1,5 @@
 //! The rule method's external forces: IMO CSS Code Annex 13 (as replaced by MSC.1/Circ.1623,
-//! 2020), section 1 (`/work/shared/spec/css-annex13.md` §1.1–1.5, §4).
+//! 2020), section 1 (`docs/css-annex13.md` §2, its worked checks in §6.1).
 //!
 //! For one cargo item of mass `m` (t) whose centre of gravity is at `x/L` from the aft
 //! perpendicular:
@@ -26,7 +26,7 @@
 //! along their axis), not a signed vector in ship axes. `a_y` already contains the gravity
 //! component from roll; `a_z` is dynamic only (the weight `m·g` is added in the balances).
 //!
-//! Provenance, as the spec marks it: **[E]** reproduced by a worked example of the Code or of the
+//! Provenance, as `docs/css-annex13.md` §6 marks it: **[E]** reproduced by a worked example of the Code or of the
 //! TDC Code; **[T]** transcribed from the Code as commonly reproduced, not yet pinned by an
 //! example (check it against your copy of the Code).
 
@@ -41,6 +41,11 @@ pub const MAX_LENGTH_PP_M: f64 = 300.0;
 pub const MAX_SPEED_KNOTS: f64 = 40.0;
 /// Smallest B/GM of Table 4, dimensionless; the Code's extension below it is not available.
 pub const MIN_B_OVER_GM: f64 = 7.0;
+/// Lowest position x/L accepted: 5 % of L abaft the aft perpendicular (a stern overhang).
+/// Below it the centre of gravity lies beyond the ship and no column of Table 2 applies.
+pub const MIN_POSITION_FRACTION: f64 = -0.05;
+/// Highest position x/L accepted: 5 % of L before the forward perpendicular (a bow overhang).
+pub const MAX_POSITION_FRACTION: f64 = 1.05;
 /// Wind pressure on the exposed area of cargo on deck, in kN/m² [E].
 pub const WIND_PRESSURE_KN_M2: f64 = 1.0;
 /// Sea-sloshing pressure on the exposed area of cargo on deck, in kN/m² [E].
@@ -95,6 +100,20 @@ pub enum CssShipField {
     Gm,
 }
 
+/// `value` (below `limit`) rounded to two decimals, or to as many more as it takes to read
+/// below `limit`: 20.97/3 = 6.989999… reads "6.99" (truncating read "6.98"), 6.999 reads
+/// "6.999", never "7.00".
+fn below_limit_shown(value: f64, limit: f64) -> String {
+    let mut decimals = 2;
+    loop {
+        let shown = format!("{value:.decimals$}");
+        if decimals >= 15 || shown.parse::<f64>().is_ok_and(|read| read < limit) {
+            return shown;
+        }
+        decimals += 1;
+    }
+}
+
 /// The ship particulars the Code needs, validated: 50 ≤ L_pp ≤ 300 m, 0 < v ≤ 40 kn, B > 0 m,
 /// GM > 0 m and B/GM ≥ 7 (Table 4's lower limit).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -138,13 +157,12 @@ impl CssShip {
         if let (Some(breadth), Some(gm)) = (breadth, gm) {
             let ratio = breadth / gm;
             if ratio < MIN_B_OVER_GM {
-                // Shown truncated, so that a B/GM of 6.999 never reads as "7.00".
-                let shown = (ratio * 100.0).floor() / 100.0;
+                let shown = below_limit_shown(ratio, MIN_B_OVER_GM);
                 errors.push((
                     CssShipField::Gm,
                     InvalidQuantity::new(format!(
                         "must give B/GM of at least {MIN_B_OVER_GM} (the lower limit of the \
-                         CSS Code's Table 4); B/GM is {shown:.2}"
+                         CSS Code's Table 4); B/GM is {shown}"
                     )),
                 ));
             }
@@ -244,6 +262,27 @@ pub struct CssAccelerations {
     pub sloshing: (f64, f64),
     /// The external forces (F_x, F_y, F_z), in kN, with F_z = m·a_z.
     pub external_forces: ShipVector,
+}
+
+/// The position x/L of a centre of gravity at `x_m` (m) on a ship whose aft perpendicular is at
+/// `aft_perpendicular_x_m` (m) and whose length between perpendiculars is `length_pp_m` (m).
+pub fn position_fraction(x_m: f64, aft_perpendicular_x_m: f64, length_pp_m: f64) -> f64 {
+    (x_m - aft_perpendicular_x_m) / length_pp_m
+}
+
+/// Accepts a position x/L on the ship: within [`MIN_POSITION_FRACTION`] …
+/// [`MAX_POSITION_FRACTION`]. Between Table 2's end columns (0.1, 0.9) and these bounds the end
+/// column is used and the result says `outside_table`; beyond them the cargo is not on the ship.
+pub fn on_the_ship(position_fraction: f64) -> Result<f64, InvalidQuantity> {
+    if (MIN_POSITION_FRACTION..=MAX_POSITION_FRACTION).contains(&position_fraction) {
+        Ok(position_fraction)
+    } else {
+        Err(InvalidQuantity::new(format!(
+            "puts the centre of gravity at x/L = {position_fraction:.3} from the aft \
+             perpendicular, beyond the ship: CSS Annex 13 needs {MIN_POSITION_FRACTION} ≤ x/L ≤ \
+             {MAX_POSITION_FRACTION} (x/L = (x − ship.aft_perpendicular_x_m) / ship.length_pp_m)"
+        )))
+    }
 }
 
 /// Computes section 1 for a cargo of `mass_t` (t) at `position_fraction` (x/L from the aft
@@ -425,7 +464,8 @@ mod tests {
         CssShip::new(length, breadth, speed, gm).unwrap()
     }
 
-    /// The spec's Table 3 (§1.2): lengths in m, speeds in kn, one row per speed.
+    /// Table 3 as printed (`docs/css-annex13.md` §2.2): lengths in m, speeds in kn, one row per
+    /// speed.
     const TABLE_3_LENGTHS: [f64; 11] = [
         50.0, 60.0, 70.0, 80.0, 90.0, 100.0, 120.0, 140.0, 160.0, 180.0, 200.0,
     ];
@@ -582,6 +622,24 @@ mod tests {
     }
 
     #[test]
+    fn positions_beyond_five_percent_of_the_length_off_either_end_are_not_on_the_ship() {
+        // L = 134 m, aft perpendicular at x = −2 m: x = 174.2 m gives (174.2 + 2)/134 = 1.3149…,
+        // x = −9 m gives (−9 + 2)/134 = −0.0522…, both beyond the ship; the bounds −0.05 and
+        // 1.05 themselves are on it, 1e-4 past them is not.
+        let at = |x| position_fraction(x, -2.0, 134.0);
+        assert_relative_eq!(at(174.2), 176.2 / 134.0, epsilon = 1e-15);
+        let message = on_the_ship(at(174.2)).unwrap_err();
+        assert!(message.message().contains("x/L = 1.315"), "{message:?}");
+        assert!(on_the_ship(at(-9.0)).is_err());
+        assert!(on_the_ship(1.0501).is_err());
+        assert!(on_the_ship(-0.0501).is_err());
+        assert!(on_the_ship(f64::NAN).is_err());
+        for inside in [-0.05, 1.05, 0.0, 0.95, 1.0] {
+            assert_eq!(on_the_ship(inside), Ok(inside));
+        }
+    }
+
+    #[test]
     fn the_outside_flag_reaches_the_result() {
         let result = css_accelerations(
             &ship(100.0, 26.0, 15.0, 2.0),
@@ -642,6 +700,22 @@ mod tests {
         let message = errors[0].1.message();
         assert!(message.contains("at least 7"), "{message}");
         assert!(message.contains("6.90"), "{message}");
+        // B = 20.97 m, GM = 3 m: B/GM = 6.99, held as 6.98999…; rounded to two decimals it
+        // reads 6.99 (truncated it read 6.98).
+        let errors = CssShip::new(100.0, 20.97, 15.0, 3.0).unwrap_err();
+        assert!(
+            errors[0].1.message().ends_with("B/GM is 6.99"),
+            "{:?}",
+            errors[0].1
+        );
+        // B = 20.997 m, GM = 3 m: B/GM = 6.999 rounds to 7.00 at two decimals, which would
+        // read as accepted; three decimals keep it below 7.
+        let errors = CssShip::new(100.0, 20.997, 15.0, 3.0).unwrap_err();
+        assert!(
+            errors[0].1.message().ends_with("B/GM is 6.999"),
+            "{:?}",
+            errors[0].1
+        );
         // B = 14 m, GM = 2 m: B/GM = 7 exactly is accepted.
         assert_eq!(ship(100.0, 14.0, 15.0, 2.0).b_over_gm(), 7.0);
     }
