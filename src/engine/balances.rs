@@ -3,7 +3,7 @@
 //! loads (`docs/model.md` §5–6).
 //!
 //! ```text
-//! sliding:  demand ≤ friction + Σ CS_i·f_i        (devices that pull against the slide)
+//! sliding:  demand ≤ friction + Σ CS_i·f_i        (devices that do not pull with the slide)
 //! tipping:  demand ≤ weight moment + k·Σ CS_i·c_i  (devices that hold that edge down)
 //! CSS balance of forces: CS = MSL/1.5, f = μ·sin α + cos α, k = 0.9
 //!   transverse:   F_y ≤ μ·m·g + Σ CS·f;   F_y·a ≤ b·m·g + 0.9·Σ CS·c
@@ -15,6 +15,7 @@
 //!   friction μ·N and restoring moments from the direct loads
 //! ```
 
+use super::ShipVector;
 use super::cargo::Cargo;
 use super::css_accelerations::CssAccelerations;
 use super::loads::CargoLoads;
@@ -182,27 +183,24 @@ impl Slide {
         matches!(self, Slide::Port | Slide::Starboard)
     }
 
-    /// +1 when `device` pulls against this slide, −1 when with it, 0 when it has no component
-    /// along this slide's axis.
-    fn opposition(self, device: &Device) -> f64 {
-        let against = match self {
-            Slide::Port => device
-                .pulls_transverse()
-                .map(|pull| pull == Transverse::Starboard),
-            Slide::Starboard => device
-                .pulls_transverse()
-                .map(|pull| pull == Transverse::Port),
-            Slide::Forward => device
-                .pulls_longitudinal()
-                .map(|pull| pull == Longitudinal::Aft),
-            Slide::Aft => device
-                .pulls_longitudinal()
-                .map(|pull| pull == Longitudinal::Forward),
-        };
-        match against {
-            Some(true) => 1.0,
-            Some(false) => -1.0,
-            None => 0.0,
+    /// The unit vector the cargo moves along, in ship axes.
+    fn direction(self) -> ShipVector {
+        match self {
+            Slide::Port => ShipVector::y(),
+            Slide::Starboard => -ShipVector::y(),
+            Slide::Forward => ShipVector::x(),
+            Slide::Aft => -ShipVector::x(),
+        }
+    }
+
+    /// Whether `device` is said to pull against this slide (the direction it pulls toward
+    /// along this slide's axis is the opposite one).
+    fn pulled_against_by(self, device: &Device) -> bool {
+        match self {
+            Slide::Port => device.pulls_transverse() == Some(Transverse::Starboard),
+            Slide::Starboard => device.pulls_transverse() == Some(Transverse::Port),
+            Slide::Forward => device.pulls_longitudinal() == Some(Longitudinal::Aft),
+            Slide::Aft => device.pulls_longitudinal() == Some(Longitudinal::Forward),
         }
     }
 }
@@ -215,33 +213,38 @@ enum Efficiency {
     /// that each device counts in one direction and a slight skew changes nothing.
     BalanceOfForces,
     /// Resolved along the slide's axis (Table 7 and the direct method):
-    /// `f = μ·sin α ± cos α·(cos β | sin β)`, + pulling against, − pulling with, counted while
-    /// positive; continuous in the device's direction.
+    /// `f = μ·sin α + cos α·(cos β | sin β)` for a device pulling against the slide, `μ·sin α`
+    /// for one without a component along the slide's axis, and nothing for a device whose
+    /// horizontal pull has a component along the slide direction (the Code counts only the
+    /// devices that pull against it: `docs/css-annex13.md` §4.4).
     Resolved,
 }
 
 impl Efficiency {
     /// The efficiency of `device` against `slide`, or `None` when it does not count.
     fn of(self, device: &Device, slide: Slide, mu: f64) -> Option<f64> {
-        let beta = device.horizontal_angle();
         match self {
             Efficiency::BalanceOfForces => {
+                let beta = device.horizontal_angle();
                 let along_axis = if slide.is_transverse() {
                     beta <= std::f64::consts::FRAC_PI_4
                 } else {
                     beta > std::f64::consts::FRAC_PI_4
                 };
-                (along_axis && slide.opposition(device) > 0.0)
+                (along_axis && slide.pulled_against_by(device))
                     .then(|| device.efficiency_balance(mu))
             }
             Efficiency::Resolved => {
-                let alpha = device.vertical_angle();
-                let share = if slide.is_transverse() {
-                    beta.cos()
-                } else {
-                    beta.sin()
-                };
-                let efficiency = mu * alpha.sin() + slide.opposition(device) * alpha.cos() * share;
+                let pull = device.unit_pull();
+                // u·e > 0: the horizontal pull has a component along the slide; the device
+                // goes slack as the cargo moves toward it and is credited nothing.
+                let with_slide = pull.dot(&slide.direction());
+                if with_slide > 0.0 {
+                    return None;
+                }
+                // μ·sin α + cos α·(cos β | sin β), or μ·sin α alone without a component along
+                // the slide's axis.
+                let efficiency = mu * -pull.z - with_slide;
                 (efficiency > 0.0).then_some(efficiency)
             }
         }
@@ -370,7 +373,7 @@ pub fn css_balances(
         (Check::RuleOfThumbStarboard, Slide::Starboard),
     ] {
         let counted = |device: &Device| {
-            (slide.opposition(device) > 0.0 && device.vertical_angle() <= RULE_OF_THUMB_STEEPEST)
+            (slide.pulled_against_by(device) && device.vertical_angle() <= RULE_OF_THUMB_STEEPEST)
                 .then_some(1.0)
         };
         let mut balance = sliding(check, weight, 0.0, devices, Device::msl, counted);
@@ -627,6 +630,103 @@ pub(crate) mod tests {
                 assert_relative_eq!(x.capacity(), y.capacity(), epsilon = 1e-9);
             }
         }
+    }
+
+    /// A 100 kN device given by its angles, without a lever.
+    fn steep(vertical_deg: f64, horizontal_deg: f64, way: Option<Longitudinal>) -> Device {
+        Device::new(
+            100.0,
+            DeviceGeometry::Angles(DeviceAngles {
+                vertical_deg,
+                horizontal_deg,
+                pulls_transverse: Some(Transverse::Port),
+                pulls_longitudinal: way,
+                tipping_lever_m: None,
+            }),
+            crate_on_deck().footprint(),
+        )
+        .unwrap()
+    }
+
+    /// The summed device contributions of `check`, in kN.
+    fn credited(balances: &[Balance], check: Check) -> f64 {
+        find(balances, check)
+            .devices
+            .iter()
+            .map(|device| device.contribution)
+            .sum()
+    }
+
+    #[test]
+    fn a_device_pulling_with_the_slide_is_credited_nothing() {
+        // Alternative method, μ = 0.3, CS = 100/1.35 = 74.0741 kN; sin 80° = 0.984808,
+        // cos 80° = 0.173648, so μ·sin α = 0.295442.
+        // A port lashing at α = 80°, β = 0: against the starboard slide
+        // f_y = 0.295442 + 0.173648 = 0.469091 ⇒ 74.0741·0.469091 = 34.7474 kN. With the port
+        // slide μ·sin α − cos α = 0.121794 > 0 would add 9.0218 kN: it goes slack, 0.
+        // Lengthwise it has no component (β = 0): f_x = μ·sin α = 0.295442 ⇒ 21.8846 kN each way.
+        let cargo = crate_on_deck();
+        let css = css_forces();
+        let alternative = options(CssMethod::Alternative);
+        let balances = css_balances(
+            &cargo,
+            &[steep(80.0, 0.0, None)],
+            &css,
+            &alternative,
+            Gravity::STANDARD,
+        );
+        assert!(find(&balances, Check::SlidePort).devices.is_empty());
+        assert_relative_eq!(
+            find(&balances, Check::SlidePort).capacity(),
+            58.86,
+            epsilon = 1e-9
+        );
+        assert_relative_eq!(
+            credited(&balances, Check::SlideStarboard),
+            34.7474,
+            epsilon = 1e-4
+        );
+        for check in [Check::SlideForward, Check::SlideAft] {
+            assert_relative_eq!(credited(&balances, check), 21.8846, epsilon = 1e-4);
+        }
+        // Diagonal, α = 80°, β = 45°, pulling port and aft: cos α·cos 45° = cos α·sin 45° =
+        // 0.122788; against a slide f = 0.295442 + 0.122788 = 0.418230 ⇒ 30.9800 kN (starboard
+        // and forward); with one (port, aft) 0.172654 ⇒ 12.7892 kN would be credited: 0.
+        let balances = css_balances(
+            &cargo,
+            &[steep(80.0, 45.0, Some(Longitudinal::Aft))],
+            &css,
+            &alternative,
+            Gravity::STANDARD,
+        );
+        for check in [Check::SlideStarboard, Check::SlideForward] {
+            assert_relative_eq!(credited(&balances, check), 30.9800, epsilon = 1e-4);
+        }
+        for check in [Check::SlidePort, Check::SlideAft] {
+            assert!(find(&balances, check).devices.is_empty(), "{check:?}");
+        }
+    }
+
+    #[test]
+    fn direct_checks_credit_nothing_from_a_device_pulling_with_the_slide() {
+        // Upright ship at rest: F = (0, 0, −196.2), N = 196.2 kN, μ·N = 58.86 kN on each axis.
+        // CS = 100/1.5 = 66.6667 kN. The port lashing at 80°: slide_starboard
+        // 66.6667·0.469091 = 31.2727 kN; slide_port 66.6667·0.121794 = 8.1196 kN would be
+        // credited while it goes slack: 0.
+        let cargo = crate_on_deck();
+        let field = RigidBodyState::default().field(ShipPoint::origin(), Gravity::STANDARD);
+        let loads = CargoLoads::new(&cargo, &field);
+        let balances = direct_balances(&cargo, &[steep(80.0, 0.0, None)], &loads, 1.5);
+        assert_relative_eq!(
+            find(&balances, Check::SlidePort).capacity(),
+            58.86,
+            epsilon = 1e-9
+        );
+        assert_relative_eq!(
+            credited(&balances, Check::SlideStarboard),
+            31.2727,
+            epsilon = 1e-4
+        );
     }
 
     #[test]

@@ -459,6 +459,37 @@ impl Device {
         self.levers[edge.index()]
     }
 
+    /// The unit vector of the device's pull on the cargo, in ship axes, dimensionless:
+    /// `(±cos α·sin β, ±cos α·cos β, −sin α)`, + toward forward and port. A horizontal
+    /// component is zero along an axis the device does not pull along, and where it is within
+    /// 1e-9 (rounding noise, such as cos 90°); so a device without a horizontal pull
+    /// (α = 90°, or no direction given) has `(0, 0, −sin α)`.
+    pub fn unit_pull(&self) -> ShipVector {
+        let (sin_alpha, cos_alpha) = self.vertical_angle.sin_cos();
+        let (sin_beta, cos_beta) = self.horizontal_angle.sin_cos();
+        let component = |sign: Option<f64>, share: f64| {
+            let value = sign.unwrap_or(0.0) * cos_alpha * share;
+            if value.abs() <= RELATIVE_TOLERANCE {
+                0.0
+            } else {
+                value
+            }
+        };
+        let forward = self.pulls_longitudinal.map(|way| match way {
+            Longitudinal::Forward => 1.0,
+            Longitudinal::Aft => -1.0,
+        });
+        let port = self.pulls_transverse.map(|side| match side {
+            Transverse::Port => 1.0,
+            Transverse::Starboard => -1.0,
+        });
+        ShipVector::new(
+            component(forward, sin_beta),
+            component(port, cos_beta),
+            -sin_alpha,
+        )
+    }
+
     /// Balance-of-forces efficiency (Table 6), dimensionless: `f = μ·sin α + cos α`, with
     /// `friction` the friction coefficient μ of the cargo's contact.
     pub fn efficiency_balance(&self, friction: f64) -> f64 {
