@@ -210,7 +210,10 @@ impl Slide {
 enum Efficiency {
     /// Table 6, `f = μ·sin α + cos α`, for the devices that pull against the slide and mainly
     /// along its axis (β ≤ 45° for a transverse slide, β > 45° for a longitudinal one), so
-    /// that each device counts in one direction and a slight skew changes nothing.
+    /// that each device counts in one direction and a slight skew changes nothing. A device
+    /// without a horizontal pull (α = 90°) has no such axis and holds by friction whichever
+    /// way the cargo slides: `f = μ·sin α`, Table 6's value at 90° (μ), in all four slides, as
+    /// Table 7 gives it in the alternative method.
     BalanceOfForces,
     /// Resolved along the slide's axis (Table 7 and the direct method):
     /// `f = μ·sin α + cos α·(cos β | sin β)` for a device pulling against the slide, `μ·sin α`
@@ -225,6 +228,11 @@ impl Efficiency {
     fn of(self, device: &Device, slide: Slide, mu: f64) -> Option<f64> {
         match self {
             Efficiency::BalanceOfForces => {
+                let pull = device.unit_pull();
+                if pull.x == 0.0 && pull.y == 0.0 {
+                    let friction = mu * -pull.z;
+                    return (friction > 0.0).then_some(friction);
+                }
                 let beta = device.horizontal_angle();
                 let along_axis = if slide.is_transverse() {
                     beta <= std::f64::consts::FRAC_PI_4
@@ -727,6 +735,45 @@ pub(crate) mod tests {
             31.2727,
             epsilon = 1e-4
         );
+    }
+
+    #[test]
+    fn a_vertical_device_adds_its_friction_to_every_slide_by_both_methods() {
+        // A 100 kN vertical device (α = 90°): Table 6 and Table 7 give f = μ·sin 90° + cos 90°
+        // = μ = 0.3 whatever β. Balance of forces: CS = 100/1.5 = 66.6667 kN ⇒ 20 kN;
+        // alternative method: CS = 100/1.35 = 74.0741 kN ⇒ 22.2222 kN; in each of the four
+        // slides (it pulls with none of them, and presses the cargo down against all).
+        // By points: (107.2, 0, 12) → (107.2, 0, 10); by angles, 90° said to pull port with
+        // β = 30°: the direction of a device without a horizontal pull changes nothing.
+        let cargo = crate_on_deck();
+        let css = css_forces();
+        let by_points = Device::new(
+            100.0,
+            DeviceGeometry::Points {
+                cargo_point: ShipPoint::new(107.2, 0.0, 12.0),
+                deck_point: ShipPoint::new(107.2, 0.0, 10.0),
+            },
+            cargo.footprint(),
+        )
+        .unwrap();
+        let by_angles = steep(90.0, 30.0, None);
+        for device in [by_points, by_angles] {
+            for (method, expected) in [
+                (CssMethod::BalanceOfForces, 20.0),
+                (CssMethod::Alternative, 22.2222),
+            ] {
+                let balances = css_balances(
+                    &cargo,
+                    std::slice::from_ref(&device),
+                    &css,
+                    &options(method),
+                    Gravity::STANDARD,
+                );
+                for (_, check) in Slide::ALL {
+                    assert_relative_eq!(credited(&balances, check), expected, epsilon = 1e-4);
+                }
+            }
+        }
     }
 
     #[test]

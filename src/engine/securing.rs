@@ -292,7 +292,7 @@ impl Device {
     /// rejected: the tables cover pulling down). A vertical device (`α = 90°`) is accepted.
     ///
     /// Angles form: `0 ≤ vertical_deg ≤ 90` (a level lashing, α = 0, is common on a drawing;
-    /// at α = 90° its efficiency is μ in the directions it is said to pull), `0 ≤ horizontal_deg ≤ 90`, and
+    /// at α = 90° it has no horizontal pull, whatever its directions), `0 ≤ horizontal_deg ≤ 90`, and
     /// `0 ≤ tipping_lever_m ≤ 1000` when given.
     pub fn new(
         msl_kn: f64,
@@ -794,6 +794,11 @@ mod tests {
             assert_relative_eq!(device.efficiency_balance(0.3), 0.91924, epsilon = 1e-5);
             assert_relative_eq!(device.efficiency_transverse(0.3), 0.77782, epsilon = 1e-5);
             assert_relative_eq!(device.efficiency_longitudinal(0.3), 0.63640, epsilon = 1e-5);
+            // u = (3, −4, −5)/√50 = (0.424264, −0.565685, −0.707107) = (0.6, −0.8, −1)/√2.
+            let u = device.unit_pull() * 2f64.sqrt();
+            assert_relative_eq!(u.x, 0.6, epsilon = 1e-12);
+            assert_relative_eq!(u.y, -0.8, epsilon = 1e-12);
+            assert_relative_eq!(u.z, -1.0, epsilon = 1e-12);
             assert_relative_eq!(
                 device.tipping_lever(TippingEdge::Port).unwrap(),
                 port_lever,
@@ -862,6 +867,7 @@ mod tests {
         assert_relative_eq!(device.efficiency_balance(0.3), 0.3, epsilon = 1e-12);
         assert_relative_eq!(device.efficiency_transverse(0.3), 0.3, epsilon = 1e-12);
         assert_relative_eq!(device.efficiency_longitudinal(0.3), 0.3, epsilon = 1e-12);
+        assert_eq!(device.unit_pull(), ShipVector::new(0.0, 0.0, -1.0));
         for edge in TippingEdge::ALL {
             assert_relative_eq!(device.tipping_lever(edge).unwrap(), 2.0, epsilon = 1e-12);
         }
