@@ -323,7 +323,8 @@ pub struct DeviceInput {
     /// Where the device is attached to the cargo, in m (with `deck_point_m`).
     #[serde(default)]
     pub cargo_point_m: Option<Coordinates>,
-    /// Where the device is attached to the deck, in m; the device pulls the cargo toward it.
+    /// Where the device is attached to the ship (on deck, or on a bulkhead for a level
+    /// lashing; not above the cargo point), in m; the device pulls the cargo toward it.
     #[serde(default)]
     pub deck_point_m: Option<Coordinates>,
     /// The device's angles as read off a drawing (instead of the two points).
@@ -356,7 +357,7 @@ pub enum DeviceKindInput {
 #[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct DeviceAnglesInput {
-    /// Vertical angle α to the deck plane, in degrees, pulling down.
+    /// Vertical angle α to the deck plane, in degrees (0–90): 0 level, positive pulling down.
     pub vertical_deg: f64,
     /// Horizontal angle β from the transverse direction, in degrees (0–90).
     pub horizontal_deg: f64,

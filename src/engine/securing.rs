@@ -6,7 +6,7 @@
 //! MSL = fraction(kind) · breaking strength                     (Table 1)
 //!
 //! points form, d = deck point − cargo point, u = d/|d|:
-//!   α = atan2(−d_z, √(d_x² + d_y²))      vertical angle to the deck plane, > 0 pulling down
+//!   α = atan2(−d_z, √(d_x² + d_y²))      vertical angle to the deck plane, 0 … 90°, > 0 pulling down
 //!   β = atan2(|d_x|, |d_y|)              horizontal angle from the transverse direction
 //!   pulls toward port if d_y > 0, starboard if d_y < 0; forward if d_x > 0, aft if d_x < 0
 //!   lever about an edge line through e with axis a:  c = s · ((r − e) × u) · a
@@ -140,7 +140,8 @@ pub enum DeviceGeometry {
     Points {
         /// Where the device is attached to the cargo.
         cargo_point: ShipPoint,
-        /// Where the device is attached to the deck (below the cargo point).
+        /// Where the device is attached to the ship: on deck, or on a bulkhead or a stanchion
+        /// (not above the cargo point).
         deck_point: ShipPoint,
     },
     /// Its angles, directions and lever as read off a drawing.
@@ -288,12 +289,13 @@ impl Device {
     ///
     /// Points form: the coordinates must be finite and within ±10 000 m, the points at least
     /// [`MIN_DEVICE_LENGTH_M`] apart ("the cargo point and the deck point coincide") and the
-    /// deck point below the cargo point, `α > 0` (a deck point level with or above it is
-    /// rejected: the tables cover pulling down). A vertical device (`α = 90°`) is accepted.
+    /// deck point not above the cargo point. Both forms take `0 ≤ α ≤ 90°`: a level device
+    /// (α = 0, a horizontal lashing to a bulkhead; a height difference within 1e-9 of the
+    /// length counts as level) and a vertical one (α = 90°, no horizontal pull) are accepted,
+    /// a device pulling up (α < 0) is rejected.
     ///
-    /// Angles form: `0 ≤ vertical_deg ≤ 90` (a level lashing, α = 0, is common on a drawing;
-    /// at α = 90° it has no horizontal pull, whatever its directions), `0 ≤ horizontal_deg ≤ 90`, and
-    /// `0 ≤ tipping_lever_m ≤ 1000` when given.
+    /// Angles form: `0 ≤ vertical_deg ≤ 90` (at α = 90° it has no horizontal pull, whatever
+    /// its directions), `0 ≤ horizontal_deg ≤ 90`, and `0 ≤ tipping_lever_m ≤ 1000` when given.
     pub fn new(
         msl_kn: f64,
         geometry: DeviceGeometry,
@@ -352,18 +354,9 @@ impl Device {
                 InvalidQuantity::new("the cargo point and the deck point coincide"),
             ));
         }
+        // Components within the tolerance are rounding noise: a vertical device has β = 0 and
+        // no direction, a level one α = 0, rather than whatever the noise says.
         let tolerance = RELATIVE_TOLERANCE * length;
-        if -pull.z <= tolerance {
-            return Err(DeviceError::new(
-                DeviceField::DeckPoint,
-                InvalidQuantity::new(
-                    "the deck point must be below the cargo point \
-                     (the tables cover devices pulling down, 0° < α ≤ 90°)",
-                ),
-            ));
-        }
-        // Horizontal components within the tolerance are rounding noise: a vertical device has
-        // β = 0 and no direction rather than whatever the noise says.
         let snap = |component: f64| {
             if component.abs() <= tolerance {
                 0.0
@@ -371,6 +364,16 @@ impl Device {
                 component
             }
         };
+        let down = snap(-pull.z);
+        if down < 0.0 {
+            return Err(DeviceError::new(
+                DeviceField::DeckPoint,
+                InvalidQuantity::new(
+                    "must not be above the cargo point \
+                     (the tables cover devices pulling level or down, 0° ≤ α ≤ 90°)",
+                ),
+            ));
+        }
         let (dx, dy) = (snap(pull.x), snap(pull.y));
         let pulls_transverse = match dy {
             dy if dy > 0.0 => Some(Transverse::Port),
@@ -390,7 +393,7 @@ impl Device {
         });
         Ok(Self {
             msl,
-            vertical_angle: (-pull.z).atan2(pull.x.hypot(pull.y)),
+            vertical_angle: down.atan2(dx.hypot(dy)),
             horizontal_angle: dx.abs().atan2(dy.abs()),
             pulls_transverse,
             pulls_longitudinal,
@@ -845,6 +848,46 @@ mod tests {
     }
 
     #[test]
+    fn a_level_device_is_accepted_in_both_forms() {
+        // A horizontal lashing to a bulkhead: cargo point (0, 2, 3), fixed point (0, 6, 3):
+        // d = (0, 4, 0), u = (0, 1, 0), α = atan2(0, 4) = 0, β = 0, pulls port.
+        // f = μ·0 + 1 = 1 = f_y, f_x = 0 + 1·sin 0 = 0 (Table 6 at α = 0: 1.00 whatever μ).
+        // Starboard edge (y = −2): r − e = (0, 4, 3); ((r − e) × u)_x = 4·0 − 3·1 = −3, sense −x
+        // → 3 m (the pull at 3 m above the deck holds the cargo against tipping to starboard);
+        // port edge (y = 2): r − e = (0, 0, 3) → −3·(+1) = −3 m, does not resist; forward and
+        // aft edges: ((r − e) × u)_y = (r − e)_z·u_x − (r − e)_x·u_z = 0, not counted.
+        let base = footprint(6.0, 4.0);
+        let by_points = Device::new(50.0, points([0.0, 2.0, 3.0], [0.0, 6.0, 3.0]), &base).unwrap();
+        let by_angles = Device::new(
+            50.0,
+            angles(0.0, 0.0, Some(Transverse::Port), None, Some(3.0)),
+            &base,
+        )
+        .unwrap();
+        for device in [&by_points, &by_angles] {
+            assert!(device.vertical_angle() == 0.0 && device.vertical_angle().is_sign_positive());
+            assert_eq!(device.horizontal_angle(), 0.0);
+            assert_eq!(device.pulls_transverse(), Some(Transverse::Port));
+            assert_eq!(device.pulls_longitudinal(), None);
+            assert_relative_eq!(device.efficiency_balance(0.3), 1.0, epsilon = 1e-12);
+            assert_relative_eq!(device.efficiency_transverse(0.3), 1.0, epsilon = 1e-12);
+            assert_relative_eq!(device.efficiency_longitudinal(0.3), 0.0, epsilon = 1e-12);
+            assert_eq!(device.unit_pull(), ShipVector::new(0.0, 1.0, 0.0));
+            assert_relative_eq!(
+                device.tipping_lever(TippingEdge::Starboard).unwrap(),
+                3.0,
+                epsilon = 1e-12
+            );
+            for edge in [TippingEdge::Port, TippingEdge::Forward, TippingEdge::Aft] {
+                assert_eq!(device.tipping_lever(edge), None, "{edge:?}");
+            }
+        }
+        // Height noise within 1e-9·|d| (4e-9 m here) is level, not a rejection.
+        let noisy = Device::new(50.0, points([0.0, 2.0, 3.0], [0.0, 6.0, 3.0 + 1e-9]), &base);
+        assert_eq!(noisy.unwrap().vertical_angle(), 0.0);
+    }
+
+    #[test]
     fn vertical_device_has_no_direction_and_only_adds_friction() {
         // Cargo point (0, 0, 3), deck point (0, 0, 0): d = (0, 0, −3), α = 90°, β = 0, no
         // horizontal pull. f = μ·1 + 0 = μ = 0.3 in every table.
@@ -885,9 +928,9 @@ mod tests {
             coincide.problem.message(),
             "the cargo point and the deck point coincide"
         );
-        let below = "the deck point must be below the cargo point \
-                     (the tables cover devices pulling down, 0° < α ≤ 90°)";
-        for deck in [[0.0, 6.0, 3.0], [0.0, 6.0, 4.0], [0.0, 2.0, 5.0]] {
+        let below = "must not be above the cargo point \
+                     (the tables cover devices pulling level or down, 0° ≤ α ≤ 90°)";
+        for deck in [[0.0, 6.0, 3.0 + 1e-6], [0.0, 6.0, 4.0], [0.0, 2.0, 5.0]] {
             let error = reject(10.0, points([0.0, 2.0, 3.0], deck));
             assert_eq!(error.field, DeviceField::DeckPoint);
             assert_eq!(error.problem.message(), below);

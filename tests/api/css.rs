@@ -83,6 +83,22 @@ async fn direct_results_carry_a_securing_block_and_the_summary_compares_methods(
 }
 
 #[tokio::test]
+async fn a_level_device_by_its_points_is_accepted_with_table_6_at_zero_degrees() {
+    // port-fwd from (108.5, 1, 10.5) to a bulkhead point level with it, (109.5, 3, 10.5):
+    // d = (1, 2, 0), α = 0, β = atan(1/2) = 26.57° ≤ 45°: by the balance of forces it holds
+    // the starboard slide with f = μ·sin 0 + cos 0 = 1 and CS = 100/1.5 = 66.667 kN.
+    let mut request = css_example();
+    request["cargo"][0]["securing"]["devices"][0]["deck_point_m"]["z"] = json!(10.5);
+    let answer = post_json("/v1/analyses", &request).await;
+    assert_eq!(answer.status, StatusCode::OK, "{}", answer.body);
+    let slide = &answer.body["results"][0]["css_annex13"]["checks"]["slide_starboard"];
+    let level = &slide["breakdown"]["devices"][0];
+    assert_eq!(level["id"], "port-fwd");
+    close(&level["efficiency"], 1.0, 1e-12);
+    close(&level["contribution"], 66.6667, 1e-4);
+}
+
+#[tokio::test]
 async fn css_cases_need_their_particulars_with_pointers() {
     let mut request = css_example();
     let ship = request["ship"].as_object_mut().unwrap();
