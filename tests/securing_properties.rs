@@ -118,7 +118,8 @@ fn arb_device_by_angles() -> impl Strategy<Value = DeviceAngles> {
                         Longitudinal::Aft
                     }
                 }),
-                tipping_lever_m: lever,
+                // A lever is about the side edge opposite the transverse pull.
+                tipping_lever_m: lever.filter(|_| transverse.is_some()),
             },
         )
 }

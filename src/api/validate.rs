@@ -410,10 +410,15 @@ fn device_template(
     // Without angles the error is already recorded.
     let angles = device.angles.as_ref()?;
     let footprint = valid.cargo.first()?.footprint();
-    let checked = securing_device(errors, pointer, device, footprint)?;
+    // The template is mirrored to both sides, so its own side does not matter: it is checked
+    // as pulling to one of them (its lever is about the edge opposite each copy's side).
+    let mut sided = device.clone();
+    if let Some(angles) = &mut sided.angles {
+        angles.pulls_toward.transverse = Some(TransverseSideInput::Port);
+    }
+    let checked = securing_device(errors, pointer, &sided, footprint)?;
     Some(DeviceTemplate {
         msl: checked.msl(),
-        // The template is mirrored to both sides, so its own side does not matter.
         angles: DeviceAngles {
             pulls_transverse: None,
             ..device_angles(angles)

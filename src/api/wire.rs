@@ -363,7 +363,9 @@ pub struct DeviceAnglesInput {
     pub horizontal_deg: f64,
     /// Which way it pulls the cargo.
     pub pulls_toward: PullsTowardInput,
-    /// Lever arm about the tipping edge it holds, in m; null: not counted against tipping.
+    /// Lever arm about the side edge opposite `pulls_toward.transverse` (the edge it holds
+    /// down), in m; null: not counted against tipping. Needs `pulls_toward.transverse` (422
+    /// here without it), except on `added_device`, which is mirrored to both sides.
     #[serde(default)]
     pub tipping_lever_m: Option<f64>,
 }

@@ -44,6 +44,10 @@ pub const MAX_SECURING_LOAD_KN: f64 = 1.0e5;
 /// Shortest accepted device given by its points, in m (the engine's smallest dimension, 1 mm).
 pub const MIN_DEVICE_LENGTH_M: f64 = 1.0e-3;
 
+/// Why a lever without a transverse pull is rejected: it would name no edge.
+const LEVER_NEEDS_A_SIDE: &str = "needs a transverse pull (pulls_toward.transverse): it is the \
+                                  lever about the side edge opposite that pull";
+
 /// Relative tolerance, against the device length `|d|` (or the distance from the cargo point to
 /// the edge for a lever), below which a component of the points form counts as zero.
 const RELATIVE_TOLERANCE: f64 = 1.0e-9;
@@ -127,8 +131,9 @@ pub struct DeviceAngles {
     pub pulls_transverse: Option<Transverse>,
     /// The direction the device pulls the cargo toward, if it has a longitudinal component.
     pub pulls_longitudinal: Option<Longitudinal>,
-    /// Lever arm about the tipping edges the device resists, in m (≥ 0, ≤ 1000); `None` when
-    /// the device is not counted against tipping.
+    /// Lever arm about the side edge opposite `pulls_transverse` (the edge the device holds
+    /// down), in m (≥ 0, ≤ 1000); `None` when the device is not counted against tipping.
+    /// Rejected without a `pulls_transverse`: it would name no edge.
     pub tipping_lever_m: Option<f64>,
 }
 
@@ -295,7 +300,8 @@ impl Device {
     /// a device pulling up (α < 0) is rejected.
     ///
     /// Angles form: `0 ≤ vertical_deg ≤ 90` (at α = 90° it has no horizontal pull, whatever
-    /// its directions), `0 ≤ horizontal_deg ≤ 90`, and `0 ≤ tipping_lever_m ≤ 1000` when given.
+    /// its directions), `0 ≤ horizontal_deg ≤ 90`, and `0 ≤ tipping_lever_m ≤ 1000` when given,
+    /// with a transverse pull (the lever is about the side edge opposite it).
     pub fn new(
         msl_kn: f64,
         geometry: DeviceGeometry,
@@ -411,6 +417,12 @@ impl Device {
             .map(|lever| non_negative(lever, MAX_DIMENSION_M))
             .transpose()
             .map_err(|p| DeviceError::new(DeviceField::TippingLever, p))?;
+        if lever.is_some() && angles.pulls_transverse.is_none() {
+            return Err(DeviceError::new(
+                DeviceField::TippingLever,
+                InvalidQuantity::new(LEVER_NEEDS_A_SIDE),
+            ));
+        }
         // A pull toward one side holds the cargo against tipping over the opposite edge. The
         // drawing's lever is about a side edge (the Code checks transverse tipping only), so it
         // is not reused for the forward and aft edges.
@@ -954,12 +966,19 @@ mod tests {
         }
         let lever = reject(10.0, angles(30.0, 0.0, None, None, Some(-1.0)));
         assert_eq!(lever.field, DeviceField::TippingLever);
+        // A lever names the side edge opposite the transverse pull: without one, no edge.
+        for longitudinal in [None, Some(Longitudinal::Forward)] {
+            let sideless = reject(10.0, angles(30.0, 0.0, None, longitudinal, Some(1.0)));
+            assert_eq!(sideless.field, DeviceField::TippingLever);
+            assert_eq!(sideless.problem.message(), LEVER_NEEDS_A_SIDE);
+        }
         let far = reject(10.0, points([f64::NAN, 2.0, 3.0], [0.0, 6.0, 0.0]));
         assert_eq!(far.field, DeviceField::CargoPoint);
         assert_eq!(far.problem.message(), "x must be a finite number");
         assert_eq!(far.to_string(), "cargo point x must be a finite number");
         // The angle limits themselves are accepted.
-        assert!(Device::new(10.0, angles(0.0, 0.0, None, None, Some(0.0)), &base).is_ok());
+        let side = Some(Transverse::Port);
+        assert!(Device::new(10.0, angles(0.0, 0.0, side, None, Some(0.0)), &base).is_ok());
         assert!(Device::new(10.0, angles(90.0, 90.0, None, None, None), &base).is_ok());
     }
 }

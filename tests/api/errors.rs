@@ -668,6 +668,25 @@ fn analysis_cases() -> Vec<Case> {
                 "/cargo/8/geometry/height_m",
             ],
         ),
+        // Securing devices.
+        case(
+            "a tipping lever without a transverse pull",
+            set(
+                example("css-annex13.json"),
+                "/cargo/0/securing/devices/2/angles/pulls_toward/transverse",
+                Value::Null,
+            ),
+            &["/cargo/0/securing/devices/2/angles/tipping_lever_m"],
+        ),
+        case(
+            "a deck point 1 mm above the cargo point",
+            set(
+                example("css-annex13.json"),
+                "/cargo/0/securing/devices/0/deck_point_m/z",
+                json!(10.501),
+            ),
+            &["/cargo/0/securing/devices/0/deck_point_m"],
+        ),
         // Work caps.
         case(
             "400 cargo × 251 instants = 100 400 evaluations (cap 100 000)",
