@@ -1370,8 +1370,10 @@ pub struct LimitsRequest {
     pub cargo: Vec<CargoInput>,
     /// The assessment (a css_annex13 load case without `type`).
     pub assessment: CssCaseInput,
-    /// A device to add in identical copies, given by `angles`: mirrored to both sides and,
-    /// when it pulls lengthwise, to both ways (its `pulls_toward.transverse` is ignored).
+    /// A device to add in identical copies, given by `angles`: each count adds one copy
+    /// pulling toward port and one toward starboard (its `pulls_toward.transverse` is
+    /// ignored); with a lengthwise pull, the copies on each side alternate between its
+    /// `pulls_toward.longitudinal` and the opposite way, starting with its own.
     #[serde(default)]
     pub added_device: Option<DeviceInput>,
     /// Options.
@@ -1393,9 +1395,10 @@ pub struct CargoLimitsOutput {
     pub fails_in_calm_water: bool,
     /// The check that fails first beyond the limit (or in calm water); null when it passes in any sea.
     pub governing_check: Option<String>,
-    /// The smallest number of `added_device` per side that makes every balance pass at the
-    /// assessment's wave height; null without `added_device` or when `max_devices_per_side`
-    /// do not suffice.
+    /// The smallest number of `added_device` copies per side (n pulling toward port and n
+    /// toward starboard, 2n added in all; with a lengthwise pull ⌈n/2⌉ of each side's pull
+    /// its way and ⌊n/2⌋ the other) that makes every balance pass at the assessment's wave
+    /// height; null without `added_device` or when `max_devices_per_side` do not suffice.
     pub devices_per_side: Option<u32>,
 }
 

@@ -93,49 +93,56 @@ pub fn wave_height_limit(
     })
 }
 
-/// An identical device added to each side: its MSL (kN) and its angles. It is mirrored to
-/// both transverse sides and, when it pulls lengthwise, to both longitudinal ways, so one
-/// "per side" means 2 devices, or 4 (one at each corner) for a template with a lengthwise pull.
+/// An identical device added to each side: its MSL (kN) and its angles. `n` per side means
+/// `n` copies pulling toward port and `n` toward starboard, `2n` in all. A template with a
+/// lengthwise pull alternates its way on each side, starting with its own: the first copy on
+/// a side pulls the template's way, the second the other way, and so on, so `n` per side is
+/// ⌈n/2⌉ the template's way and ⌊n/2⌋ the other, and each copy added holds one more slide.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DeviceTemplate {
     /// MSL, in kN.
     pub msl: f64,
-    /// Its angles; `pulls_transverse` is replaced by each side's.
+    /// Its angles; `pulls_transverse` is replaced by each side's and `pulls_longitudinal`,
+    /// when given, alternates as described on the type.
     pub angles: DeviceAngles,
 }
 
 impl DeviceTemplate {
-    /// `count` devices per side, mirrored as described on the type.
+    /// `count` devices per side (`2·count` in all), mirrored as described on the type.
     fn mirrored(&self, count: u32, footprint: &Footprint) -> Result<Vec<Device>, DeviceError> {
-        let ways: &[Option<Longitudinal>] = match self.angles.pulls_longitudinal {
-            Some(_) => &[Some(Longitudinal::Forward), Some(Longitudinal::Aft)],
-            None => &[None],
+        let opposite = |way: Longitudinal| match way {
+            Longitudinal::Forward => Longitudinal::Aft,
+            Longitudinal::Aft => Longitudinal::Forward,
         };
         let mut devices = Vec::new();
-        for _ in 0..count {
+        for index in 0..count {
+            let way = self
+                .angles
+                .pulls_longitudinal
+                .map(|way| if index % 2 == 0 { way } else { opposite(way) });
             for side in [Transverse::Port, Transverse::Starboard] {
-                for way in ways {
-                    let angles = DeviceAngles {
-                        pulls_transverse: Some(side),
-                        pulls_longitudinal: *way,
-                        ..self.angles
-                    };
-                    devices.push(Device::new(
-                        self.msl,
-                        DeviceGeometry::Angles(angles),
-                        footprint,
-                    )?);
-                }
+                let angles = DeviceAngles {
+                    pulls_transverse: Some(side),
+                    pulls_longitudinal: way,
+                    ..self.angles
+                };
+                devices.push(Device::new(
+                    self.msl,
+                    DeviceGeometry::Angles(angles),
+                    footprint,
+                )?);
             }
         }
         Ok(devices)
     }
 }
 
-/// The smallest number of `template` devices per side, added to `devices`, for which every
-/// CSS balance passes at the case's wave height; `None` when `most` per side do not suffice
-/// (or the cargo has no stowage level). Adding a device never lowers a capacity and leaves
-/// the demands as they are, so passing is monotone in the count: a binary search finds it.
+/// The smallest number of `template` devices per side (pulling toward each side, mirrored as
+/// [`DeviceTemplate`] says), added to `devices`, for which every CSS balance passes at the
+/// case's wave height; `None` when `most` per side do not suffice (or the cargo has no stowage
+/// level). The devices of `n + 1` per side are those of `n` and two more; a device never lowers
+/// a capacity and leaves the demands as they are, so passing is monotone in the count: a
+/// binary search finds it.
 pub fn devices_per_side(
     cargo: &Cargo,
     devices: &[Device],
@@ -262,14 +269,45 @@ mod tests {
     }
 
     #[test]
-    fn devices_per_side_counts_corner_lashings() {
-        // A 50 kN template at α = 30°, β = 45°, pulling lengthwise, mirrored to the 4 corners,
-        // by the alternative method: CS = 50/1.35 = 37.037 kN; against a slide
-        // f = 0.3·sin 30° + cos 30°·cos 45° = 0.762372 (the same lengthwise, sin 45° = cos 45°);
-        // pulling with it, 0.15 − 0.612372 < 0: not counted. Per side count n, 2n devices hold
-        // each slide: 2n·37.037·0.762372 = 56.472·n kN.
-        // transverse 58.86 + 56.472·n ≥ 121.3 ⇒ n ≥ 1.11; longitudinal 21.924 + 56.472·n ≥
-        // 54.98 ⇒ n ≥ 0.59; rule of thumb 2n·50 ≥ 196.2 ⇒ n ≥ 1.96: two per side.
+    fn a_lengthwise_template_alternates_its_way_on_each_side() {
+        // 3 per side of a template pulling forward: on each side forward, aft, forward, so
+        // 2 forward and 1 aft per side, 6 devices in all.
+        let template = DeviceTemplate {
+            msl: 50.0,
+            angles: DeviceAngles {
+                vertical_deg: 30.0,
+                horizontal_deg: 45.0,
+                pulls_transverse: None,
+                pulls_longitudinal: Some(Longitudinal::Forward),
+                tipping_lever_m: None,
+            },
+        };
+        let devices = template.mirrored(3, crate_on_deck().footprint()).unwrap();
+        let count = |side, way| {
+            devices
+                .iter()
+                .filter(|d| d.pulls_transverse() == Some(side))
+                .filter(|d| d.pulls_longitudinal() == Some(way))
+                .count()
+        };
+        assert_eq!(devices.len(), 6);
+        for side in [Transverse::Port, Transverse::Starboard] {
+            assert_eq!(count(side, Longitudinal::Forward), 2);
+            assert_eq!(count(side, Longitudinal::Aft), 1);
+        }
+    }
+
+    #[test]
+    fn devices_per_side_counts_each_device_pulling_toward_a_side() {
+        // A 50 kN template at α = 30°, β = 45°, pulling lengthwise, by the alternative method:
+        // CS = 50/1.35 = 37.037 kN; against a slide f = 0.3·sin 30° + cos 30°·cos 45° =
+        // 0.762372 (the same lengthwise, sin 45° = cos 45°) ⇒ 28.236 kN per device; pulling
+        // with the slide it counts nothing. n per side: n pull toward each side, ⌈n/2⌉ of them
+        // forward and ⌊n/2⌋ aft on each side.
+        // Rule of thumb: 50·n ≥ 196.2 kN ⇒ n ≥ 3.92: 4 per side (3 give 150 < 196.2).
+        // At n = 4: transverse 58.86 + 4·28.236 = 171.80 ≥ 121.3 kN; lengthwise 2 per side pull
+        // each way, 4 in all: 21.924 + 4·28.236 = 134.87 ≥ 54.98 kN; tipping needs no device
+        // (b·W = 196.2 ≥ F_y·a = 121.3 kN·m). So 4 per side, 8 devices.
         let cargo = crate_on_deck();
         let template = DeviceTemplate {
             msl: 50.0,
@@ -290,6 +328,10 @@ mod tests {
         };
         let count =
             devices_per_side(&cargo, &[], &template, &alternative, Gravity::STANDARD, 50).unwrap();
-        assert_eq!(count, Some(2));
+        assert_eq!(count, Some(4));
+        // No more than `most` are tried.
+        let few =
+            devices_per_side(&cargo, &[], &template, &alternative, Gravity::STANDARD, 3).unwrap();
+        assert_eq!(few, None);
     }
 }
