@@ -665,6 +665,19 @@ pub(crate) mod tests {
             .sum()
     }
 
+    /// The port lashing of [`steep`] adds nothing to `slide_port` (its capacity is the crate's
+    /// friction, 0.3·196.2 = 58.86 kN) and `starboard_credit` (kN) to `slide_starboard`.
+    fn assert_slack_and_held(balances: &[Balance], starboard_credit: f64) {
+        let port = find(balances, Check::SlidePort);
+        assert!(port.devices.is_empty(), "{:?}", port.devices);
+        assert_relative_eq!(port.capacity(), 58.86, epsilon = 1e-9);
+        assert_relative_eq!(
+            credited(balances, Check::SlideStarboard),
+            starboard_credit,
+            epsilon = 1e-4
+        );
+    }
+
     #[test]
     fn a_device_pulling_with_the_slide_is_credited_nothing() {
         // Alternative method, μ = 0.3, CS = 100/1.35 = 74.0741 kN; sin 80° = 0.984808,
@@ -683,17 +696,7 @@ pub(crate) mod tests {
             &alternative,
             Gravity::STANDARD,
         );
-        assert!(find(&balances, Check::SlidePort).devices.is_empty());
-        assert_relative_eq!(
-            find(&balances, Check::SlidePort).capacity(),
-            58.86,
-            epsilon = 1e-9
-        );
-        assert_relative_eq!(
-            credited(&balances, Check::SlideStarboard),
-            34.7474,
-            epsilon = 1e-4
-        );
+        assert_slack_and_held(&balances, 34.7474);
         for check in [Check::SlideForward, Check::SlideAft] {
             assert_relative_eq!(credited(&balances, check), 21.8846, epsilon = 1e-4);
         }
@@ -725,16 +728,7 @@ pub(crate) mod tests {
         let field = RigidBodyState::default().field(ShipPoint::origin(), Gravity::STANDARD);
         let loads = CargoLoads::new(&cargo, &field);
         let balances = direct_balances(&cargo, &[steep(80.0, 0.0, None)], &loads, 1.5);
-        assert_relative_eq!(
-            find(&balances, Check::SlidePort).capacity(),
-            58.86,
-            epsilon = 1e-9
-        );
-        assert_relative_eq!(
-            credited(&balances, Check::SlideStarboard),
-            31.2727,
-            epsilon = 1e-4
-        );
+        assert_slack_and_held(&balances, 31.2727);
     }
 
     #[test]

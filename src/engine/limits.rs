@@ -268,21 +268,27 @@ mod tests {
         );
     }
 
-    #[test]
-    fn a_lengthwise_template_alternates_its_way_on_each_side() {
-        // 3 per side of a template pulling forward: on each side forward, aft, forward, so
-        // 2 forward and 1 aft per side, 6 devices in all.
-        let template = DeviceTemplate {
+    /// A 50 kN template at α = 30°, β = 45°, pulling forward, with a 1.5 m lever.
+    fn corner_template() -> DeviceTemplate {
+        DeviceTemplate {
             msl: 50.0,
             angles: DeviceAngles {
                 vertical_deg: 30.0,
                 horizontal_deg: 45.0,
                 pulls_transverse: None,
                 pulls_longitudinal: Some(Longitudinal::Forward),
-                tipping_lever_m: None,
+                tipping_lever_m: Some(1.5),
             },
-        };
-        let devices = template.mirrored(3, crate_on_deck().footprint()).unwrap();
+        }
+    }
+
+    #[test]
+    fn a_lengthwise_template_alternates_its_way_on_each_side() {
+        // 3 per side of a template pulling forward: on each side forward, aft, forward, so
+        // 2 forward and 1 aft per side, 6 devices in all.
+        let devices = corner_template()
+            .mirrored(3, crate_on_deck().footprint())
+            .unwrap();
         let count = |side, way| {
             devices
                 .iter()
@@ -309,16 +315,7 @@ mod tests {
         // each way, 4 in all: 21.924 + 4·28.236 = 134.87 ≥ 54.98 kN; tipping needs no device
         // (b·W = 196.2 ≥ F_y·a = 121.3 kN·m). So 4 per side, 8 devices.
         let cargo = crate_on_deck();
-        let template = DeviceTemplate {
-            msl: 50.0,
-            angles: DeviceAngles {
-                vertical_deg: 30.0,
-                horizontal_deg: 45.0,
-                pulls_transverse: None,
-                pulls_longitudinal: Some(Longitudinal::Forward),
-                tipping_lever_m: Some(1.5),
-            },
-        };
+        let template = corner_template();
         let alternative = CssCase {
             options: CssOptions {
                 method: CssMethod::Alternative,
