@@ -323,7 +323,8 @@ pub struct DeviceInput {
     /// Where the device is attached to the cargo, in m (with `deck_point_m`).
     #[serde(default)]
     pub cargo_point_m: Option<Coordinates>,
-    /// Where the device is attached to the deck, in m; the device pulls the cargo toward it.
+    /// Where the device is attached to the ship (on deck, or on a bulkhead for a level
+    /// lashing; not above the cargo point), in m; the device pulls the cargo toward it.
     #[serde(default)]
     pub deck_point_m: Option<Coordinates>,
     /// The device's angles as read off a drawing (instead of the two points).
@@ -356,13 +357,15 @@ pub enum DeviceKindInput {
 #[serde(remote = "Self")]
 #[serde(deny_unknown_fields)]
 pub struct DeviceAnglesInput {
-    /// Vertical angle α to the deck plane, in degrees, pulling down.
+    /// Vertical angle α to the deck plane, in degrees (0–90): 0 level, positive pulling down.
     pub vertical_deg: f64,
     /// Horizontal angle β from the transverse direction, in degrees (0–90).
     pub horizontal_deg: f64,
     /// Which way it pulls the cargo.
     pub pulls_toward: PullsTowardInput,
-    /// Lever arm about the tipping edge it holds, in m; null: not counted against tipping.
+    /// Lever arm about the side edge opposite `pulls_toward.transverse` (the edge it holds
+    /// down), in m; null: not counted against tipping. Needs `pulls_toward.transverse` (422
+    /// here without it), except on `added_device`, which is mirrored to both sides.
     #[serde(default)]
     pub tipping_lever_m: Option<f64>,
 }
@@ -1392,8 +1395,10 @@ pub struct LimitsRequest {
     pub cargo: Vec<CargoInput>,
     /// The assessment (a css_annex13 load case without `type`).
     pub assessment: CssCaseInput,
-    /// A device to add in identical copies, given by `angles`: mirrored to both sides and,
-    /// when it pulls lengthwise, to both ways (its `pulls_toward.transverse` is ignored).
+    /// A device to add in identical copies, given by `angles`: each count adds one copy
+    /// pulling toward port and one toward starboard (its `pulls_toward.transverse` is
+    /// ignored); with a lengthwise pull, the copies on each side alternate between its
+    /// `pulls_toward.longitudinal` and the opposite way, starting with its own.
     #[serde(default)]
     pub added_device: Option<DeviceInput>,
     /// Options.
@@ -1415,9 +1420,10 @@ pub struct CargoLimitsOutput {
     pub fails_in_calm_water: bool,
     /// The check that fails first beyond the limit (or in calm water); null when it passes in any sea.
     pub governing_check: Option<String>,
-    /// The smallest number of `added_device` per side that makes every balance pass at the
-    /// assessment's wave height; null without `added_device` or when `max_devices_per_side`
-    /// do not suffice.
+    /// The smallest number of `added_device` copies per side (n pulling toward port and n
+    /// toward starboard, 2n added in all; with a lengthwise pull ⌈n/2⌉ of each side's pull
+    /// its way and ⌊n/2⌋ the other) that makes every balance pass at the assessment's wave
+    /// height; null without `added_device` or when `max_devices_per_side` do not suffice.
     pub devices_per_side: Option<u32>,
 }
 
