@@ -71,19 +71,62 @@ pub enum ContactPressure {
         /// Where p > 0: the footprint, or its part on one side of the line p = 0.
         contact: ConvexPolygon,
     },
-    /// A line load along an edge at signed perpendicular distance `offset` (m) from the
-    /// centre, `q = q0 + q1·s` (kN/m, kN/m²) for `s` from `along[0]` to `along[1]`, the
-    /// coordinate along the edge; a point load is a line of zero length.
-    Line {
-        /// Whether the edge runs along u (a port or starboard edge) rather than along v.
-        along_u: bool,
-        /// Signed perpendicular distance of the edge from the footprint centre, in m.
-        offset: f64,
-        /// The loaded stretch of the edge, in m along it.
-        along: [f64; 2],
-        /// `(q0, q1)`; for a point load, `q0` is the force in kN.
-        load: [f64; 2],
-    },
+    /// A line or point load along an edge: the limit on the footprint's boundary.
+    Line(LineLoad),
+}
+
+/// A line load along an edge at signed perpendicular distance `offset` (m) from the centre,
+/// `q = q0 + q1·s` (kN/m, kN/m²) for `s` from `along[0]` to `along[1]`, the coordinate along
+/// the edge; a point load is a line of zero length.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineLoad {
+    /// Whether the edge runs along u (a port or starboard edge) rather than along v.
+    along_u: bool,
+    /// Signed perpendicular distance of the edge from the footprint centre, in m.
+    offset: f64,
+    /// The loaded stretch of the edge, in m along it.
+    along: [f64; 2],
+    /// `(q0, q1)`; for a point load, `q0` is the force in kN.
+    load: [f64; 2],
+}
+
+impl LineLoad {
+    /// `[∫q, ∫q·u, ∫q·v]`, in kN and kN·m.
+    fn resultant(&self) -> Vector3<f64> {
+        let [q0, q1] = self.load;
+        let [s0, s1] = self.along;
+        let (force, moment) = if s0 == s1 {
+            (q0, q0 * s0)
+        } else {
+            let span = |f: fn(f64) -> f64| f(s1) - f(s0);
+            (
+                q0 * span(|s| s) + q1 * span(|s| s * s / 2.0),
+                q0 * span(|s| s * s / 2.0) + q1 * span(|s| s.powi(3) / 3.0),
+            )
+        };
+        if self.along_u {
+            Vector3::new(force, moment, force * self.offset)
+        } else {
+            Vector3::new(force, force * self.offset, moment)
+        }
+    }
+
+    /// `∫ q·ρ ds`, in kN·m.
+    fn distance_moment(&self) -> f64 {
+        let [q0, q1] = self.load;
+        let [s0, s1] = self.along;
+        let h = self.offset.abs();
+        if s0 == s1 {
+            return q0 * s0.hypot(h);
+        }
+        // ∫ ρ ds = (s·ρ + h²·asinh(s/h))/2,  ∫ s·ρ ds = ρ³/3,  ρ = √(s² + h²).
+        let antiderivative = |s: f64| {
+            let rho = s.hypot(h);
+            let asinh = if h > 0.0 { (s / h).asinh() } else { 0.0 };
+            q0 * (s * rho + h * h * asinh) / 2.0 + q1 * rho.powi(3) / 3.0
+        };
+        antiderivative(s1) - antiderivative(s0)
+    }
 }
 
 impl ContactPressure {
@@ -129,12 +172,12 @@ impl ContactPressure {
         let at_x_edge = e.x.abs() >= half.x * (1.0 - BOUNDARY_FRACTION);
         let at_y_edge = e.y.abs() >= half.y * (1.0 - BOUNDARY_FRACTION);
         if at_x_edge && at_y_edge {
-            return Self::Line {
+            return Self::Line(LineLoad {
                 along_u: true,
                 offset: e.y.signum() * half.y,
                 along: [e.x.signum() * half.x; 2],
                 load: [normal_force, 0.0],
-            };
+            });
         }
         // Along the edge the centre of pressure lies on: its position and half length, and
         // the edge's distance from the centre.
@@ -146,7 +189,7 @@ impl ContactPressure {
         let along_u = at_y_edge;
         let edge = 2.0 * half_edge;
         if position.abs() <= edge / 6.0 {
-            Self::Line {
+            Self::Line(LineLoad {
                 along_u,
                 offset,
                 along: [-half_edge, half_edge],
@@ -154,14 +197,14 @@ impl ContactPressure {
                     normal_force / edge,
                     12.0 * normal_force * position / edge.powi(3),
                 ],
-            }
+            })
         } else {
             // A triangle from the near end over w = 3·(half − |e|): peak 2N/w.
             let end = position.signum() * half_edge;
             let width = 3.0 * (half_edge - position.abs());
             let slope = 2.0 * normal_force / (width * width) * position.signum();
             let start = end - position.signum() * width;
-            Self::Line {
+            Self::Line(LineLoad {
                 along_u,
                 offset,
                 along: if start < end {
@@ -170,7 +213,7 @@ impl ContactPressure {
                     [end, start]
                 },
                 load: [-slope * start, slope],
-            }
+            })
         }
     }
 
@@ -188,29 +231,7 @@ impl ContactPressure {
                     local.z * frame.scale + local.x * frame.origin.y,
                 )
             }
-            Self::Line {
-                along_u,
-                offset,
-                along,
-                load,
-            } => {
-                let [q0, q1] = *load;
-                let [s0, s1] = *along;
-                let (force, moment) = if s0 == s1 {
-                    (q0, q0 * s0)
-                } else {
-                    let span = |f: fn(f64) -> f64| f(s1) - f(s0);
-                    (
-                        q0 * span(|s| s) + q1 * span(|s| s * s / 2.0),
-                        q0 * span(|s| s * s / 2.0) + q1 * span(|s| s.powi(3) / 3.0),
-                    )
-                };
-                if *along_u {
-                    Vector3::new(force, moment, force * offset)
-                } else {
-                    Vector3::new(force, force * offset, moment)
-                }
-            }
+            Self::Line(line) => line.resultant(),
         }
     }
 
@@ -226,26 +247,7 @@ impl ContactPressure {
                     contact.distance_moment(plane)
                 }
             }
-            Self::Line {
-                offset,
-                along,
-                load,
-                ..
-            } => {
-                let [q0, q1] = *load;
-                let [s0, s1] = *along;
-                let h = offset.abs();
-                if s0 == s1 {
-                    return q0 * s0.hypot(h);
-                }
-                // ∫ ρ ds = (s·ρ + h²·asinh(s/h))/2,  ∫ s·ρ ds = ρ³/3,  ρ = √(s² + h²).
-                let antiderivative = |s: f64| {
-                    let rho = s.hypot(h);
-                    let asinh = if h > 0.0 { (s / h).asinh() } else { 0.0 };
-                    q0 * (s * rho + h * h * asinh) / 2.0 + q1 * rho.powi(3) / 3.0
-                };
-                antiderivative(s1) - antiderivative(s0)
-            }
+            Self::Line(line) => line.distance_moment(),
         }
     }
 }
