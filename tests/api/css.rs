@@ -274,3 +274,28 @@ async fn out_of_table_particulars_and_bad_devices_are_422_at_their_fields() {
         .collect();
     assert_all_rejected("/v1/analyses", &cases).await;
 }
+
+#[tokio::test]
+async fn a_cargo_on_two_skids_is_held_by_its_full_breadth_in_the_css_tipping_check() {
+    // The CSS Annex 13 tipping balance weighs the weight's lever from the footprint edge:
+    // two 5 t skids 10 × 0.5 × 0.5 m at y = ±2 under a 190 t box 10 × 4.5 × 4 m stand on
+    // a 10 × 4.5 m footprint, so the lever is 2.25 m and the capacity with no devices is
+    // 200·9.81·2.25 = 4414.5 kN·m about either side edge (the first skid alone gave
+    // −1962·1.75 = −3433.5 kN·m to starboard).
+    let mut body = css_box(67.0);
+    let part = |mass: f64, y: f64, z: f64, breadth: f64, height: f64| {
+        json!({"mass_t": mass, "center_m": {"x": 67.0, "y": y, "z": z},
+               "length_m": 10.0, "breadth_m": breadth, "height_m": height})
+    };
+    body["cargo"][0]["geometry"] = json!({"type": "composite", "parts": [
+        part(5.0, 2.0, 10.25, 0.5, 0.5),
+        part(5.0, -2.0, 10.25, 0.5, 0.5),
+        part(190.0, 0.0, 12.5, 4.5, 4.0),
+    ]});
+    let answer = post_json("/v1/analyses", &body).await;
+    assert_eq!(answer.status, StatusCode::OK, "{}", answer.body);
+    let checks = &answer.body["results"][0]["css_annex13"]["checks"];
+    for edge in ["tip_port", "tip_starboard"] {
+        close(&checks[edge]["capacity"], 4414.5, 1e-9);
+    }
+}
