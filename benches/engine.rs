@@ -86,6 +86,16 @@ fn benchmarks(criterion: &mut Criterion) {
     let continuum = vec![cargo(
         MassDistribution::continuum(vec![paper_box()]).unwrap(),
     )];
+    // The paper's cargo on two skids along its sides: the skids leave the footprint's middle
+    // open, so every field takes the contact pressure.
+    let on_skids = vec![cargo(
+        MassDistribution::continuum(vec![
+            block(5.0, [128.0, -9.0, 33.75], [86.0, 1.0, 0.5]),
+            block(5.0, [128.0, -30.0, 33.75], [86.0, 1.0, 0.5]),
+            block(290.0, [128.0, -19.5, 36.0], [86.0, 22.5, 4.0]),
+        ])
+        .unwrap(),
+    )];
     // 50 × 40 × 5 = 10 000 mass points.
     let grid = GridCounts::new(50, 40, 5).unwrap();
     let gridded = vec![cargo(
@@ -101,6 +111,11 @@ fn benchmarks(criterion: &mut Criterion) {
         (
             "1 cargo of 10 000 mass points x 12 fields, aggregates only",
             &gridded,
+            false,
+        ),
+        (
+            "1 cargo on two skids x 12 fields (contact pressure), aggregates only",
+            &on_skids,
             false,
         ),
         (
