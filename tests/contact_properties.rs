@@ -12,6 +12,7 @@ mod support;
 
 use proptest::prelude::*;
 use seafast::engine::cargo::Cargo;
+use seafast::engine::contact_pressure::ContactPressure;
 use seafast::engine::distribution::{MassDistribution, MassPoint, UniformBox};
 use seafast::engine::field::SpecificForceField;
 use seafast::engine::footprint::Footprint;
@@ -231,5 +232,37 @@ proptest! {
             loads.twist_friction_capacity <= bound * (1.0 + 1e-9) + 1e-9,
             "{} > μ·N·d_max = {} ({:?})", loads.twist_friction_capacity, bound, loads.twist_friction_basis
         );
+    }
+
+    #[test]
+    fn contact_pressure_near_edges_and_corners_balances_and_stays_bounded(
+        length_exponent in -2.0..2.0f64,
+        breadth_exponent in -2.0..2.0f64,
+        delta_exponent in -9.0..-0.5f64,
+        along in -1.0..1.0f64,
+        corner in prop::bool::ANY,
+        signs in (prop::bool::ANY, prop::bool::ANY),
+    ) {
+        // A centre of pressure a fraction δ (10⁻⁹ … 0.3) of the half extents inside an edge,
+        // or inside both at a corner, on footprints from 0.01 to 100 m a side: the pressure
+        // must carry N at e (to the 10⁻⁶ of the half extents within which e is taken on the
+        // boundary), and ∫p·r stay within 0 … N·d_max.
+        let (length, breadth) = (10f64.powf(length_exponent), 10f64.powf(breadth_exponent));
+        let inside = 1.0 - 10f64.powf(delta_exponent);
+        let sign = |positive: bool| if positive { 1.0 } else { -1.0 };
+        let e = (
+            sign(signs.0) * length / 2.0 * inside,
+            sign(signs.1) * breadth / 2.0 * if corner { inside } else { along.abs() },
+        );
+        let pressure = ContactPressure::balancing(length, breadth, 1.0, e).unwrap();
+        let resultant = pressure.resultant();
+        let scale = length.max(breadth);
+        prop_assert!((resultant.x - 1.0).abs() <= 1e-8, "{:?}", resultant);
+        let snap = |half: f64| 1e-6 * half + 1e-8 * scale;
+        prop_assert!((resultant.y - e.0).abs() <= snap(length / 2.0), "{:?} vs {:?}", resultant, e);
+        prop_assert!((resultant.z - e.1).abs() <= snap(breadth / 2.0), "{:?} vs {:?}", resultant, e);
+        let d_max = (length / 2.0).hypot(breadth / 2.0);
+        let moment = pressure.distance_moment();
+        prop_assert!(moment >= 0.0 && moment <= d_max * (1.0 + 1e-9), "{} vs N·d_max {}", moment, d_max);
     }
 }

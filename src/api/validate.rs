@@ -42,9 +42,10 @@ const MAX_DEVICES_PER_CARGO: usize = 200;
 /// Longest accepted id, in characters.
 const MAX_ID_CHARS: usize = 256;
 
-/// How many mass points a continuum box part counts for in the work budget: integrating a
-/// part that the lift-off plane crosses costs about as much as summing this many points
-/// (measured: 19 µs against 7.8 ns per point, `cargo bench --bench engine -- lift-off`).
+/// How many mass points a continuum box part counts for in the work budget. Set when a part
+/// that the lift-off plane crossed was integrated by quadtree (19 µs, 2 500 points at 7.8 ns);
+/// the contact pressure now costs a few µs per cargo × case, so the budget is a conservative
+/// bound (`docs/decisions.md`, "Caps").
 pub const CONTINUUM_PART_WORK: u64 = 2_500;
 
 /// How many mass points one securing device counts for in each result: its share of the
@@ -61,8 +62,8 @@ pub struct Limits {
     /// Most cargo items × load cases (or points × load cases) of one request.
     pub max_evaluations: u64,
     /// Most work units of one request: Σ over cargo items of (mass points, or
-    /// [`CONTINUUM_PART_WORK`] per continuum box part) × load-case extremes. It bounds the
-    /// worst case, where mass lifts off in every case and each point is summed.
+    /// [`CONTINUUM_PART_WORK`] per continuum box part) × load-case extremes: a conservative
+    /// bound on the work of the calculation (`docs/decisions.md`, "Caps").
     pub max_work_units: u64,
 }
 

@@ -246,8 +246,8 @@ pub struct CargoInput {
     pub friction_coefficient: f64,
     /// Its mass distribution.
     pub geometry: GeometryInput,
-    /// The rectangle it stands on; default the bottom face of its (lowest) box; required for
-    /// points.
+    /// The rectangle it stands on; default the rectangle spanning the bottoms of every box at
+    /// the lowest level (within 1 mm); required for points.
     #[serde(default)]
     pub footprint: Option<FootprintInput>,
     /// Split each box into a grid of mass points; absent: exact continuum integration.

@@ -37,16 +37,22 @@ use nalgebra::{Matrix3, Vector2, Vector3};
 /// from it by this fraction.
 const BOUNDARY_FRACTION: f64 = 1e-6;
 
+/// The force and moment unbalance, relative to N, at which the partial-contact solution
+/// stops.
+const UNBALANCE_TOLERANCE: f64 = 1e-12;
+
 /// Most Newton steps of the partial-contact solution. From the full-contact start the contact
 /// shrinks by a factor of about 2.4 a step, so a centre of pressure within 2e-6 of a corner
-/// takes about 50 (tested); elsewhere fewer than 20.
+/// takes about 50 (tested); most take fewer than 20, and none of 80 000 random ones took more
+/// than 60.
 const MAX_STEPS: usize = 100;
 
-/// Below this ratio of a contact polygon's size to its distance from the footprint centre, the
-/// closed form of `∫ p·r` loses its digits to cancellation (a contact shrunk into a corner)
-/// and quadrature takes over: `r` is smooth there, and a 6 × 6 Gauss rule leaves an error of
-/// about this ratio to the twelfth power.
-const SMALL_CONTACT_RATIO: f64 = 0.05;
+/// Above this ratio of a contact polygon's reach from the footprint centre to its width across
+/// the line p = 0, the fan's closed form of `∫ p·r` loses digits to cancellation (about the
+/// square of the ratio times the rounding, so 1e-12 here): a sliver along an edge or a speck in
+/// a corner, under a steep pressure. Such a contact is integrated in strips parallel to that
+/// line instead.
+const THIN_CONTACT_RATIO: f64 = 100.0;
 
 /// Gauss–Legendre nodes and weights on [0, 1], six points.
 const GAUSS_NODES: [(f64, f64); 6] = [
@@ -224,12 +230,8 @@ impl ContactPressure {
             Self::Area { plane, contact } => {
                 // In a frame on the contact, then back: see [`Frame`].
                 let frame = Frame::around(contact);
-                let local = frame.area_moments(contact) * frame.plane_to_local(plane);
-                Vector3::new(
-                    local.x,
-                    local.y * frame.scale + local.x * frame.origin.x,
-                    local.z * frame.scale + local.x * frame.origin.y,
-                )
+                frame
+                    .balance_to_global(&(frame.area_moments(contact) * frame.plane_to_local(plane)))
             }
             Self::Line(line) => line.resultant(),
         }
@@ -239,14 +241,7 @@ impl ContactPressure {
     /// kN·m; μ times it is the twist friction capacity.
     pub fn distance_moment(&self) -> f64 {
         match self {
-            Self::Area { plane, contact } => {
-                let frame = Frame::around(contact);
-                if frame.scale < SMALL_CONTACT_RATIO * frame.origin.norm() {
-                    frame.distance_moment_by_quadrature(contact, plane)
-                } else {
-                    contact.distance_moment(plane)
-                }
-            }
+            Self::Area { plane, contact } => contact.distance_moment(plane),
             Self::Line(line) => line.distance_moment(),
         }
     }
@@ -262,27 +257,36 @@ fn partial_contact(
     let mut plane = start;
     let mut contact = rectangle.clipped(&plane);
     for _ in 0..MAX_STEPS {
-        // Moments about a far origin lose their digits when the contact shrinks toward a
-        // corner, so each step works in a frame centred on and scaled to the contact.
+        // Moments about a far origin lose their digits when the contact shrinks toward an edge
+        // or a corner, so each step works in a frame fitted to the contact.
         let frame = Frame::around(&contact);
-        let potential = |plane: &Vector3<f64>| {
+        let local_balance = frame.balance_to_local(balance);
+        let evaluate = |plane: &Vector3<f64>| {
             let local = frame.plane_to_local(plane);
             let moments = frame.area_moments(&rectangle.clipped(plane));
-            0.5 * local.dot(&(moments * local)) - local.dot(&frame.balance_to_local(balance))
+            let potential = 0.5 * local.dot(&(moments * local)) - local.dot(&local_balance);
+            (potential, (moments * local - local_balance).norm())
         };
-        let moments = frame.area_moments(&contact);
-        let Some(target) = moments
+        let (value, unbalance) = evaluate(&plane);
+        if unbalance <= UNBALANCE_TOLERANCE * balance.x {
+            break;
+        }
+        let Some(target) = frame
+            .area_moments(&contact)
             .cholesky()
-            .map(|factor| frame.plane_to_global(&factor.solve(&frame.balance_to_local(balance))))
+            .map(|factor| frame.plane_to_global(&factor.solve(&local_balance)))
         else {
             break;
         };
-        let value = potential(&plane);
+        // The full step when it lowers the unbalance or Φ: near the solution Φ changes by the
+        // square of the unbalance, below its rounding, and would stall the search. Otherwise
+        // halve it until Φ decreases.
         let step = target - plane;
         let mut fraction = 1.0;
         let next = loop {
             let candidate = plane + step * fraction;
-            if potential(&candidate) <= value {
+            let (candidate_value, candidate_unbalance) = evaluate(&candidate);
+            if candidate_value <= value || (fraction == 1.0 && candidate_unbalance < unbalance) {
                 break Some(candidate);
             }
             fraction /= 2.0;
@@ -293,92 +297,82 @@ fn partial_contact(
         let Some(next) = next else {
             break;
         };
-        let converged = (next - plane).norm() <= 1e-13 * next.norm();
         plane = next;
         contact = rectangle.clipped(&plane);
-        if converged {
-            break;
-        }
     }
     (plane, contact)
 }
 
-/// Plan coordinates shifted to `origin` and divided by `scale`, in which a small contact
-/// polygon's area moments are well conditioned.
+/// Plan coordinates shifted to `origin` and divided, axis by axis, by `scale`: the centre and
+/// half extents of a contact polygon's bounding box, in which its area moments are well
+/// conditioned even when it is a sliver along an edge or a speck in a corner.
 struct Frame {
     origin: PlanPoint,
-    scale: f64,
+    scale: PlanPoint,
 }
 
 impl Frame {
     fn around(polygon: &ConvexPolygon) -> Self {
         let vertices = polygon.vertices();
-        let origin = vertices.iter().sum::<PlanPoint>() / vertices.len().max(1) as f64;
-        let scale = vertices
+        let low = vertices
             .iter()
-            .map(|vertex| (vertex - origin).norm())
-            .fold(0.0, f64::max);
+            .fold(PlanPoint::repeat(f64::INFINITY), |low, vertex| {
+                low.inf(vertex)
+            });
+        let high = vertices
+            .iter()
+            .fold(PlanPoint::repeat(f64::NEG_INFINITY), |high, vertex| {
+                high.sup(vertex)
+            });
+        let half = (high - low) / 2.0;
         Self {
-            origin,
-            scale: if scale > 0.0 { scale } else { 1.0 },
+            origin: (low + high) / 2.0,
+            scale: half.map(|extent| if extent > 0.0 { extent } else { 1.0 }),
         }
     }
 
-    /// `∫ (1, u′, v′)ᵀ(1, u′, v′) dA` with `(u′, v′) = (r − origin)/scale`, in m².
+    fn to_local(&self, point: &PlanPoint) -> PlanPoint {
+        (point - self.origin).component_div(&self.scale)
+    }
+
+    /// `∫ (1, u′, v′)ᵀ(1, u′, v′) dA` in the frame's coordinates, in m².
     fn area_moments(&self, polygon: &ConvexPolygon) -> Matrix3<f64> {
         let mut local = polygon.clone();
         for vertex in &mut local.vertices[..local.count] {
-            *vertex = (*vertex - self.origin) / self.scale;
+            *vertex = self.to_local(vertex);
         }
-        local.area_moments() * (self.scale * self.scale)
+        local.area_moments() * (self.scale.x * self.scale.y)
     }
 
     /// The coefficients `(a′, b′, c′)` of `a + b·u + c·v` written as `a′ + b′·u′ + c′·v′`.
     fn plane_to_local(&self, plane: &Vector3<f64>) -> Vector3<f64> {
         Vector3::new(
             plane.x + plane.y * self.origin.x + plane.z * self.origin.y,
-            plane.y * self.scale,
-            plane.z * self.scale,
+            plane.y * self.scale.x,
+            plane.z * self.scale.y,
         )
     }
 
     fn plane_to_global(&self, local: &Vector3<f64>) -> Vector3<f64> {
-        let (b, c) = (local.y / self.scale, local.z / self.scale);
+        let (b, c) = (local.y / self.scale.x, local.z / self.scale.y);
         Vector3::new(local.x - b * self.origin.x - c * self.origin.y, b, c)
-    }
-
-    /// `∫ p·r dA` over a polygon far from the footprint centre: Gauss–Legendre over each
-    /// triangle from the polygon's centre, collapsed onto it (Duffy), in local coordinates.
-    fn distance_moment_by_quadrature(&self, polygon: &ConvexPolygon, plane: &Vector3<f64>) -> f64 {
-        let local_plane = self.plane_to_local(plane);
-        let local: Vec<PlanPoint> = polygon
-            .vertices()
-            .iter()
-            .map(|vertex| (vertex - self.origin) / self.scale)
-            .collect();
-        let mut sum = 0.0;
-        for (a, b) in local.iter().zip(local.iter().cycle().skip(1)) {
-            // x(ξ, η) = ξ·((1 − η)·a + η·b) from the local origin; dA′ = ξ·(a × b) dξ dη.
-            let jacobian = a.x * b.y - a.y * b.x;
-            for (xi, weight_xi) in GAUSS_NODES {
-                for (eta, weight_eta) in GAUSS_NODES {
-                    let point = (a * (1.0 - eta) + b * eta) * xi;
-                    let pressure =
-                        local_plane.x + local_plane.y * point.x + local_plane.z * point.y;
-                    let distance = (self.origin + point * self.scale).norm();
-                    sum += weight_xi * weight_eta * xi * jacobian * pressure * distance;
-                }
-            }
-        }
-        sum * self.scale * self.scale
     }
 
     /// `N·(1, e_u′, e_v′)` from `N·(1, e_u, e_v)`.
     fn balance_to_local(&self, balance: &Vector3<f64>) -> Vector3<f64> {
         Vector3::new(
             balance.x,
-            (balance.y - balance.x * self.origin.x) / self.scale,
-            (balance.z - balance.x * self.origin.y) / self.scale,
+            (balance.y - balance.x * self.origin.x) / self.scale.x,
+            (balance.z - balance.x * self.origin.y) / self.scale.y,
+        )
+    }
+
+    /// `N·(1, e_u, e_v)` from `N·(1, e_u′, e_v′)`.
+    fn balance_to_global(&self, local: &Vector3<f64>) -> Vector3<f64> {
+        Vector3::new(
+            local.x,
+            local.y * self.scale.x + local.x * self.origin.x,
+            local.z * self.scale.y + local.x * self.origin.y,
         )
     }
 }
@@ -464,8 +458,100 @@ impl ConvexPolygon {
         Matrix3::new(area, u, v, u, uu, uv, v, uv, vv)
     }
 
-    /// `∫ (a + b·u + c·v)·r dA` over the polygon, by the closed form of the module docs.
+    /// `∫ (a + b·u + c·v)·r dA` over the polygon: by the fan's closed form, or in strips where
+    /// the polygon is thin across the line p = 0 ([`THIN_CONTACT_RATIO`]).
     fn distance_moment(&self, plane: &Vector3<f64>) -> f64 {
+        let gradient = PlanPoint::new(plane.y, plane.z);
+        let steepness = gradient.norm();
+        if steepness > 0.0 {
+            // Each vertex's height s above the line p = 0 (p = steepness·s), from a frame on
+            // the polygon so that a sliver keeps its digits.
+            let frame = Frame::around(self);
+            let local = frame.plane_to_local(plane);
+            let heights = self.vertices().iter().map(|vertex| {
+                let at = frame.to_local(vertex);
+                (local.x + local.y * at.x + local.z * at.y) / steepness
+            });
+            let width = heights.fold(0.0, f64::max);
+            let reach = self
+                .vertices()
+                .iter()
+                .map(|vertex| vertex.norm())
+                .fold(0.0, f64::max);
+            if reach > THIN_CONTACT_RATIO * width {
+                return self.distance_moment_in_strips(plane, &frame);
+            }
+        }
+        self.distance_moment_by_fan(plane)
+    }
+
+    /// `∫ (a + b·u + c·v)·r dA` in strips parallel to the line p = 0: with `s` the height
+    /// above it, `p = |∇p|·s`; across each strip `∫ r dτ = [τ·ρ + σ²·asinh(τ/σ)]/2` exactly
+    /// (`σ` the strip's distance from the footprint centre, `ρ = √(τ² + σ²)`), and over `s` a
+    /// 6-point Gauss rule between consecutive vertex heights, where the chord's ends move
+    /// linearly. Every term is positive: nothing cancels.
+    fn distance_moment_in_strips(&self, plane: &Vector3<f64>, frame: &Frame) -> f64 {
+        let gradient = PlanPoint::new(plane.y, plane.z);
+        let steepness = gradient.norm();
+        let normal = gradient / steepness;
+        let tangent = PlanPoint::new(-normal.y, normal.x);
+        let local = frame.plane_to_local(plane);
+        let mut corners = [(0.0, 0.0, 0.0); 5];
+        for (corner, vertex) in corners.iter_mut().zip(self.vertices()) {
+            let at = frame.to_local(vertex);
+            let height = ((local.x + local.y * at.x + local.z * at.y) / steepness).max(0.0);
+            *corner = (height, normal.dot(vertex), tangent.dot(vertex));
+        }
+        let corners = &corners[..self.count];
+        // The footprint centre's height: s − n̂·r is the same at every vertex.
+        let center_height = corners
+            .iter()
+            .map(|(height, across, _)| height - across)
+            .sum::<f64>()
+            / corners.len() as f64;
+        let mut levels: Vec<f64> = corners.iter().map(|corner| corner.0).collect();
+        if center_height > 0.0 {
+            levels.push(center_height);
+        }
+        levels.sort_by(f64::total_cmp);
+        levels.dedup();
+        let chord = |height: f64| {
+            let mut ends = (f64::INFINITY, f64::NEG_INFINITY);
+            for (a, b) in corners.iter().zip(corners.iter().cycle().skip(1)) {
+                if (a.0 - height) * (b.0 - height) <= 0.0 && a.0 != b.0 {
+                    let along = a.2 + (b.2 - a.2) * (height - a.0) / (b.0 - a.0);
+                    ends = (ends.0.min(along), ends.1.max(along));
+                }
+            }
+            ends
+        };
+        let mut sum = 0.0;
+        for band in levels.windows(2) {
+            let (low, span) = (band[0], band[1] - band[0]);
+            for (node, weight) in GAUSS_NODES {
+                let height = low + node * span;
+                let (start, end) = chord(height);
+                if start > end {
+                    continue;
+                }
+                let sigma = (height - center_height).abs();
+                let across = |tau: f64| {
+                    let rho = tau.hypot(sigma);
+                    let asinh = if sigma > 0.0 {
+                        (tau / sigma).asinh()
+                    } else {
+                        0.0
+                    };
+                    (tau * rho + sigma * sigma * asinh) / 2.0
+                };
+                sum += weight * span * steepness * height * (across(end) - across(start));
+            }
+        }
+        sum
+    }
+
+    /// `∫ (a + b·u + c·v)·r dA` over the polygon, by the fan's closed form of the module docs.
+    fn distance_moment_by_fan(&self, plane: &Vector3<f64>) -> f64 {
         let gradient = PlanPoint::new(plane.y, plane.z);
         self.edges()
             .map(|(a, b)| {
@@ -643,41 +729,98 @@ mod tests {
     }
 
     #[test]
-    fn quadrature_and_closed_form_agree_where_the_switch_is_made() {
-        // A 0.6 m square pad at (10, 10)…(10.6, 10.6), ratio of size to distance ≈ 0.03, under
-        // p = 5 + 2u − v: both ways against a 400 × 400 midpoint sum of p·r over the pad.
-        let square = |low: f64, high: f64| ConvexPolygon {
+    fn strips_and_fan_agree_where_the_switch_is_made() {
+        // p = 5·(u − 9.9) on the 0.1 m wide strip u = 9.9 … 10, v = −10 … 10 (its reach,
+        // 14.1 m, is 141 widths): both ways against a 200 × 4000 midpoint sum of p·r.
+        let strip = ConvexPolygon {
             vertices: [
-                PlanPoint::new(low, low),
-                PlanPoint::new(high, low),
-                PlanPoint::new(high, high),
-                PlanPoint::new(low, high),
+                PlanPoint::new(9.9, -10.0),
+                PlanPoint::new(10.0, -10.0),
+                PlanPoint::new(10.0, 10.0),
+                PlanPoint::new(9.9, 10.0),
                 PlanPoint::zeros(),
             ],
             count: 4,
         };
-        let pad = square(10.0, 10.6);
-        let plane = Vector3::new(5.0, 2.0, -1.0);
-        let n = 400;
-        let step = 0.6 / n as f64;
+        let plane = Vector3::new(-49.5, 5.0, 0.0);
+        let (nu, nv) = (200, 4000);
+        let (du, dv) = (0.1 / nu as f64, 20.0 / nv as f64);
         let mut reference = 0.0;
-        for i in 0..n {
-            for j in 0..n {
-                let (u, v) = (
-                    10.0 + (i as f64 + 0.5) * step,
-                    10.0 + (j as f64 + 0.5) * step,
-                );
-                reference += (5.0 + 2.0 * u - v) * u.hypot(v) * step * step;
+        for i in 0..nu {
+            for j in 0..nv {
+                let (u, v) = (9.9 + (i as f64 + 0.5) * du, -10.0 + (j as f64 + 0.5) * dv);
+                reference += 5.0 * (u - 9.9) * u.hypot(v) * du * dv;
             }
         }
-        let frame = Frame::around(&pad);
-        assert!(frame.scale < SMALL_CONTACT_RATIO * frame.origin.norm());
+        let frame = Frame::around(&strip);
         assert_relative_eq!(
-            frame.distance_moment_by_quadrature(&pad, &plane),
+            strip.distance_moment_in_strips(&plane, &frame),
             reference,
             max_relative = 1e-6
         );
-        assert_relative_eq!(pad.distance_moment(&plane), reference, max_relative = 1e-6);
+        assert_relative_eq!(
+            strip.distance_moment_by_fan(&plane),
+            reference,
+            max_relative = 1e-6
+        );
+    }
+
+    /// `∫ p·r` of a uniaxial footing on `length × breadth` with its centre of pressure at
+    /// `(e, 0)`, `e` beyond the kern: p(u) = 2N/(w·B)·(u − u0)/w on u0 … length/2, w = 3·(length/2
+    /// − e), u0 = length/2 − w. Across: ∫ √(u² + v²) dv = [v·ρ + u²·asinh(v/u)]/2 exactly; along:
+    /// 64-point Gauss–Legendre (composite over 16 panels of 4) on u0 … length/2.
+    fn uniaxial_footing(length: f64, breadth: f64, normal_force: f64, e: f64) -> f64 {
+        const NODES: [(f64, f64); 4] = [
+            (0.069_431_844_202_973_7, 0.173_927_422_568_726_9),
+            (0.330_009_478_207_571_9, 0.326_072_577_431_273_1),
+            (0.669_990_521_792_428_1, 0.326_072_577_431_273_1),
+            (0.930_568_155_797_026_3, 0.173_927_422_568_726_9),
+        ];
+        let width = 3.0 * (length / 2.0 - e);
+        let start = length / 2.0 - width;
+        let half_breadth = breadth / 2.0;
+        let mut sum = 0.0;
+        for panel in 0..16 {
+            let low = start + width * panel as f64 / 16.0;
+            for (node, weight) in NODES {
+                let u = low + width / 16.0 * node;
+                let pressure = 2.0 * normal_force / (width * breadth) * (u - start) / width;
+                let rho = half_breadth.hypot(u);
+                let across = half_breadth * rho + u * u * (half_breadth / u.abs()).asinh();
+                sum += weight * width / 16.0 * pressure * across;
+            }
+        }
+        sum
+    }
+
+    #[test]
+    fn slivers_along_an_edge_keep_their_digits() {
+        // Centres of pressure at half-length × (1 − δ) on footprints of aspect ratio up to
+        // 10 000, for δ from 10⁻¹ down to just above the snap to a line load: within 1e-8 of the
+        // footing's exact integral, and never above N·d_max.
+        for (length, breadth) in [
+            (4.0, 20.0),
+            (0.5, 10.0),
+            (0.3, 20.0),
+            (0.2, 12.0),
+            (0.01, 100.0),
+        ] {
+            let d_max = (length / 2.0_f64).hypot(breadth / 2.0);
+            for delta in [1e-1, 1e-2, 5e-5, 7e-6, 1.05e-6] {
+                let e = length / 2.0 * (1.0 - delta);
+                let pressure = ContactPressure::balancing(length, breadth, 1.0, (e, 0.0)).unwrap();
+                let moment = pressure.distance_moment();
+                assert_relative_eq!(
+                    moment,
+                    uniaxial_footing(length, breadth, 1.0, e),
+                    max_relative = 1e-8
+                );
+                assert!(
+                    moment <= d_max,
+                    "{length} × {breadth}, δ = {delta}: {moment} > {d_max}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -14,15 +14,19 @@ use super::quantities::Dimension;
 /// still count as one, in m: the 1 mm a drawing's rounding leaves.
 pub const CONTACT_TOLERANCE_M: f64 = 0.001;
 
-/// The parts whose bottoms lie within [`CONTACT_TOLERANCE_M`] of the lowest bottom.
-fn lowest_parts(parts: &[UniformBox]) -> impl Iterator<Item = &UniformBox> {
-    let lowest = parts
-        .iter()
-        .map(UniformBox::bottom_z)
-        .fold(f64::INFINITY, f64::min);
+/// The height of the lowest bottom of `parts`, in m (+∞ without parts).
+fn lowest_bottom(parts: &[UniformBox]) -> f64 {
     parts
         .iter()
-        .filter(move |part| part.bottom_z() - lowest <= CONTACT_TOLERANCE_M)
+        .map(UniformBox::bottom_z)
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The parts whose bottoms lie within [`CONTACT_TOLERANCE_M`] above `level`.
+fn parts_at(parts: &[UniformBox], level: f64) -> impl Iterator<Item = &UniformBox> {
+    parts
+        .iter()
+        .filter(move |part| part.bottom_z() - level <= CONTACT_TOLERANCE_M)
 }
 
 /// The contact rectangle of a cargo item: centre `(x_c, y_c)`, contact plane height `z_b`,
@@ -57,12 +61,10 @@ impl Footprint {
     /// The default footprint of box parts: the bounding rectangle of the bottoms of every part
     /// at the lowest level, in the plane of the lowest bottom; `None` without parts.
     pub fn under(parts: &[UniformBox]) -> Option<Self> {
-        let bounds = lowest_parts(parts)
+        let contact_z = lowest_bottom(parts);
+        let bounds = parts_at(parts, contact_z)
             .map(PlanRectangle::of)
             .reduce(PlanRectangle::bounding)?;
-        let contact_z = lowest_parts(parts)
-            .map(UniformBox::bottom_z)
-            .fold(f64::INFINITY, f64::min);
         let (x, y) = bounds.center();
         Some(Self {
             center: ShipPoint::new(x, y, contact_z),
@@ -73,20 +75,22 @@ impl Footprint {
 
     /// Whether this footprint is the whole bottom face of `parts`: it lies in the plane of
     /// their lowest bottom, every part stands within it in plan, and the bottoms of the parts
-    /// at the lowest level cover it, each within [`CONTACT_TOLERANCE_M`]. Only then does the
+    /// at the lowest level cover it, each within [`CONTACT_TOLERANCE_M`] (gaps between those
+    /// bottoms up to that wide close). Only then does the
     /// deck press on every bit of the plan under the cargo, as the mass-point sum of the twist
     /// friction assumes (`docs/model.md` §5).
     pub fn is_whole_bottom_face_of(&self, parts: &[UniformBox]) -> bool {
-        let Some(lowest) = lowest_parts(parts).next() else {
+        let level = lowest_bottom(parts);
+        if parts.is_empty() {
             return false;
-        };
+        }
         let own = self.plan().grown_by(CONTACT_TOLERANCE_M);
-        let in_plane = (lowest.bottom_z() - self.contact_z()).abs() <= CONTACT_TOLERANCE_M;
+        let in_plane = (level - self.contact_z()).abs() <= CONTACT_TOLERANCE_M;
         let within = parts
             .iter()
             .all(|part| own.contains(&PlanRectangle::of(part)));
-        let bottoms: Vec<PlanRectangle> = lowest_parts(parts)
-            .map(|part| PlanRectangle::of(part).grown_by(CONTACT_TOLERANCE_M))
+        let bottoms: Vec<PlanRectangle> = parts_at(parts, level)
+            .map(|part| PlanRectangle::of(part).grown_by(CONTACT_TOLERANCE_M / 2.0))
             .collect();
         in_plane && within && covers(&bottoms, &self.plan())
     }
@@ -173,10 +177,15 @@ mod tests {
             block(100.0, [0.0, 0.0, 3.0], [6.0, 2.5, 3.0]),
             block(20.0, [0.0, 0.0, 0.25], [8.0, 3.0, 0.5]),
         ]));
-        // Two 5 × 4.5 m halves of a base, 0.5 mm apart: a gap within 1 mm closes.
+        // Two 5 × 4.5 m halves of a base, 0.5 mm apart: a gap within 1 mm closes; 3 mm apart
+        // it does not.
         assert!(whole(&[
             block(10.0, [-2.50025, 0.0, 0.25], [5.0, 4.5, 0.5]),
             block(10.0, [2.50025, 0.0, 0.25], [5.0, 4.5, 0.5]),
+        ]));
+        assert!(!whole(&[
+            block(10.0, [-2.5015, 0.0, 0.25], [5.0, 4.5, 0.5]),
+            block(10.0, [2.5015, 0.0, 0.25], [5.0, 4.5, 0.5]),
         ]));
         // Two skids leave the middle 3.5 m of the 4.5 m breadth open.
         assert!(!whole(&[

@@ -219,20 +219,23 @@ impl TwistFriction {
                 .map(|point| DistanceMoments::of_point(point.mass(), point.position() - center))
                 .fold(DistanceMoments::default(), DistanceMoments::add)
         };
-        let moments: Option<Vec<DistanceMoments>> = footprint
-            .is_whole_bottom_face_of(distribution.parts())
-            .then(|| match distribution.kind() {
-                DistributionKind::Continuum(parts) => parts
+        let moments: Option<Vec<DistanceMoments>> = match distribution.kind() {
+            // Explicit points have no bottom face.
+            DistributionKind::Points(_) => None,
+            _ if !footprint.is_whole_bottom_face_of(distribution.parts()) => None,
+            DistributionKind::Continuum(parts) => Some(
+                parts
                     .iter()
                     .map(|part| DistanceMoments::of_continuum_box(part, center))
                     .collect(),
-                DistributionKind::Grid(parts, grid) => parts
+            ),
+            DistributionKind::Grid(parts, grid) => Some(
+                parts
                     .iter()
                     .map(|part| sum_over(&mut part.cell_centres(*grid)))
                     .collect(),
-                // Explicit points have no bottom face.
-                DistributionKind::Points(_) => Vec::new(),
-            });
+            ),
+        };
         let mass_points = moments.map(|moments| {
             moments
                 .into_iter()
