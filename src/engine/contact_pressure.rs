@@ -162,7 +162,7 @@ impl ContactPressure {
             12.0 * normal_force * clamped.x / (area * length * length),
             12.0 * normal_force * clamped.y / (area * breadth * breadth),
         );
-        if clamped.x.abs() / length + clamped.y.abs() / breadth <= 1.0 / 6.0 {
+        if within_kern(length, breadth, (clamped.x, clamped.y)) {
             return Some(Self::Area {
                 plane: full,
                 contact: rectangle,
@@ -243,6 +243,49 @@ impl ContactPressure {
         match self {
             Self::Area { plane, contact } => contact.distance_moment(plane),
             Self::Line(line) => line.distance_moment(),
+        }
+    }
+}
+
+/// Whether a centre of pressure `e` (m from the centre) lies in the kern of a `length × breadth`
+/// rectangle, `|e_u|/L + |e_v|/B ≤ 1/6`, where the whole rectangle stays in contact.
+fn within_kern(length: f64, breadth: f64, e: (f64, f64)) -> bool {
+    e.0.abs() / length + e.1.abs() / breadth <= 1.0 / 6.0
+}
+
+/// A footprint rectangle ready to carry normal forces: its extents and its mean distance `r̄`
+/// from its centre, computed once, so that full contact costs one product.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactRectangle {
+    length: f64,
+    breadth: f64,
+    mean_distance: f64,
+}
+
+impl ContactRectangle {
+    /// A `length × breadth` rectangle (m).
+    pub fn new(length: f64, breadth: f64) -> Self {
+        let rectangle = ConvexPolygon::rectangle(PlanPoint::new(length / 2.0, breadth / 2.0));
+        let area_distance = rectangle.distance_moment_by_fan(&Vector3::new(1.0, 0.0, 0.0));
+        Self {
+            length,
+            breadth,
+            mean_distance: area_distance / (length * breadth),
+        }
+    }
+
+    /// `∫ p·r dA` (kN·m) of the no-tension pressure that carries `normal_force` (kN) at
+    /// `center_of_pressure` (m from the centre): `N·r̄` inside the kern (the linear terms
+    /// integrate to zero against the even `r`), else [`ContactPressure::balancing`]; 0 without
+    /// a normal force.
+    pub fn distance_moment(&self, normal_force: f64, center_of_pressure: (f64, f64)) -> f64 {
+        if normal_force <= 0.0 {
+            0.0
+        } else if within_kern(self.length, self.breadth, center_of_pressure) {
+            normal_force * self.mean_distance
+        } else {
+            ContactPressure::balancing(self.length, self.breadth, normal_force, center_of_pressure)
+                .map_or(0.0, |pressure| pressure.distance_moment())
         }
     }
 }
@@ -821,6 +864,24 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_prepared_rectangle_gives_the_same_moments() {
+        // In the kern N·r̄ (r̄ of 4 × 20 by the model's closed form), beyond it the full
+        // solution, and nothing without N.
+        let prepared = ContactRectangle::new(4.0, 20.0);
+        assert_relative_eq!(
+            prepared.distance_moment(1000.0, (0.3, 1.0)),
+            1000.0 * mean_distance(4.0, 20.0),
+            max_relative = 1e-12
+        );
+        let beyond = ContactPressure::balancing(4.0, 20.0, 1000.0, (1.5, 5.0)).unwrap();
+        assert_eq!(
+            prepared.distance_moment(1000.0, (1.5, 5.0)),
+            beyond.distance_moment()
+        );
+        assert_eq!(prepared.distance_moment(0.0, (0.0, 0.0)), 0.0);
     }
 
     #[test]

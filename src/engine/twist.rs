@@ -35,7 +35,7 @@
 //!
 //! Either way `M_f ≤ μ·N·d_max`, `d_max` the largest distance from `c` to a footprint point.
 
-use super::contact_pressure::ContactPressure;
+use super::contact_pressure::ContactRectangle;
 use super::distribution::{DistributionKind, MassDistribution, MassPoint, SupportBox, UniformBox};
 use super::field::SpecificForceField;
 use super::footprint::Footprint;
@@ -205,7 +205,8 @@ pub enum TwistFrictionBasis {
 /// What a cargo item needs, computed once, to give its twist friction capacity in any field.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TwistFriction {
-    footprint: Footprint,
+    footprint_center: ShipPoint,
+    contact: ContactRectangle,
     /// The distance moments of each portion, when the footprint is the whole bottom face.
     mass_points: Option<Vec<Portion>>,
 }
@@ -244,7 +245,8 @@ impl TwistFriction {
                 .collect()
         });
         Self {
-            footprint: footprint.clone(),
+            footprint_center: center,
+            contact: ContactRectangle::new(footprint.length(), footprint.breadth()),
             mass_points,
         }
     }
@@ -259,7 +261,7 @@ impl TwistFriction {
         normal_force: f64,
         center_of_pressure: (f64, f64),
     ) -> (f64, TwistFrictionBasis) {
-        let center = self.footprint.center();
+        let center = self.footprint_center;
         let vertical = VerticalField::new(field, center);
         if let Some(portions) = &self.mass_points {
             let pressed = portions
@@ -273,14 +275,11 @@ impl TwistFriction {
                 return (sum, TwistFrictionBasis::MassPoints);
             }
         }
-        let moment = ContactPressure::balancing(
-            self.footprint.length(),
-            self.footprint.breadth(),
-            normal_force,
-            center_of_pressure,
+        (
+            self.contact
+                .distance_moment(normal_force, center_of_pressure),
+            TwistFrictionBasis::ContactPressure,
         )
-        .map_or(0.0, |pressure| pressure.distance_moment());
-        (moment, TwistFrictionBasis::ContactPressure)
     }
 }
 
