@@ -3,11 +3,11 @@
 use axum::extract::State;
 use rayon::prelude::*;
 
-use crate::engine::analysis::{self, Analysis, CargoResult, CssResult, LabelledField};
-use crate::engine::balances::{Balance, Check};
-use crate::engine::loads::MassPointLoad;
-use crate::engine::trends::{Direction, Trend, TrendKind, TrendUnit as EngineUnit};
-use crate::engine::twist::TwistFrictionBasis;
+use seafast_engine::analysis::{self, Analysis, CargoResult, CssResult, LabelledField};
+use seafast_engine::balances::{Balance, Check};
+use seafast_engine::loads::MassPointLoad;
+use seafast_engine::trends::{Direction, Trend, TrendKind, TrendUnit as EngineUnit};
+use seafast_engine::twist::TwistFrictionBasis;
 
 use super::AppState;
 use super::body::{AnswerEncoding, JsonBody, JsonResponse};

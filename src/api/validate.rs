@@ -3,29 +3,31 @@
 
 use std::collections::HashMap;
 
-use crate::engine::analysis::{CssCase, LabelledField, LoadCase, LoadCaseSource, RuleCase, expand};
-use crate::engine::balances::{CssMethod, CssOptions};
-use crate::engine::cargo::{Cargo, Securing, Stowage};
-use crate::engine::css_accelerations::{
+use seafast_engine::analysis::{
+    CssCase, LabelledField, LoadCase, LoadCaseSource, RuleCase, expand,
+};
+use seafast_engine::balances::{CssMethod, CssOptions};
+use seafast_engine::cargo::{Cargo, Securing, Stowage};
+use seafast_engine::css_accelerations::{
     self, CssShip, CssShipField, ExposedAreas, Rounding, StowageLevel,
 };
-use crate::engine::distribution::{MassDistribution, MassPoint, UniformBox};
-use crate::engine::footprint::Footprint;
-use crate::engine::instant::RigidBodyState;
-use crate::engine::limits::DeviceTemplate;
-use crate::engine::motion_case::{
+use seafast_engine::distribution::{MassDistribution, MassPoint, UniformBox};
+use seafast_engine::footprint::Footprint;
+use seafast_engine::instant::RigidBodyState;
+use seafast_engine::limits::DeviceTemplate;
+use seafast_engine::motion_case::{
     CombinationFactors, LongitudinalFactors, MotionStatistics, TransverseFactors, VerticalFactors,
 };
-use crate::engine::quantities::{
+use seafast_engine::quantities::{
     self, AngularAcceleration, AngularVelocity, CombinationFactor, Coordinate, Dimension,
     FrictionCoefficient, Gravity, GridCounts, InvalidQuantity, LinearAcceleration, Mass, TiltAngle,
 };
-use crate::engine::rules::dnv::{self, DnvShip, DnvShipField};
-use crate::engine::rules::{RuleFrame, noble_denton};
-use crate::engine::securing::{
+use seafast_engine::rules::dnv::{self, DnvShip, DnvShipField};
+use seafast_engine::rules::{RuleFrame, noble_denton};
+use seafast_engine::securing::{
     Device, DeviceAngles, DeviceField, DeviceGeometry, DeviceKind, Longitudinal, Transverse,
 };
-use crate::engine::{ShipPoint, ShipVector};
+use seafast_engine::{ShipPoint, ShipVector};
 
 use super::error::{ApiError, Errors, Pointer};
 use super::wire::{

@@ -1152,8 +1152,8 @@ impl<T> Default for SecuringChecksOutput<T> {
 }
 
 /// The JSON name of a securing check.
-pub fn check_name(check: crate::engine::balances::Check) -> &'static str {
-    use crate::engine::balances::Check;
+pub fn check_name(check: seafast_engine::balances::Check) -> &'static str {
+    use seafast_engine::balances::Check;
     match check {
         Check::SlidePort => "slide_port",
         Check::SlideStarboard => "slide_starboard",
@@ -1170,8 +1170,8 @@ pub fn check_name(check: crate::engine::balances::Check) -> &'static str {
 
 impl<T> SecuringChecksOutput<T> {
     /// The slot of one check.
-    pub fn slot(&mut self, check: crate::engine::balances::Check) -> &mut Option<T> {
-        use crate::engine::balances::Check;
+    pub fn slot(&mut self, check: seafast_engine::balances::Check) -> &mut Option<T> {
+        use seafast_engine::balances::Check;
         match check {
             Check::SlidePort => &mut self.slide_port,
             Check::SlideStarboard => &mut self.slide_starboard,
@@ -1512,8 +1512,8 @@ pub struct HealthLimits {
 // From engine values
 // ----------------------------------------------------------------------------------------------
 
-impl From<crate::engine::ShipVector> for Coordinates {
-    fn from(vector: crate::engine::ShipVector) -> Self {
+impl From<seafast_engine::ShipVector> for Coordinates {
+    fn from(vector: seafast_engine::ShipVector) -> Self {
         Self {
             x: vector.x,
             y: vector.y,
@@ -1522,16 +1522,16 @@ impl From<crate::engine::ShipVector> for Coordinates {
     }
 }
 
-impl From<crate::engine::ShipPoint> for Coordinates {
-    fn from(point: crate::engine::ShipPoint) -> Self {
+impl From<seafast_engine::ShipPoint> for Coordinates {
+    fn from(point: seafast_engine::ShipPoint) -> Self {
         point.coords.into()
     }
 }
 
 impl<T> TrendTable<T> {
     /// A table with one entry per trend kind.
-    pub fn from_fn(mut entry: impl FnMut(crate::engine::trends::TrendKind) -> T) -> Self {
-        use crate::engine::trends::TrendKind;
+    pub fn from_fn(mut entry: impl FnMut(seafast_engine::trends::TrendKind) -> T) -> Self {
+        use seafast_engine::trends::TrendKind;
         Self {
             slide_longitudinal: entry(TrendKind::SlideLongitudinal),
             slide_transverse: entry(TrendKind::SlideTransverse),

@@ -72,11 +72,9 @@
 //! of the rules.
 
 use super::{GeneratedCase, Provenance, RuleFrame};
-use crate::engine::field::SpecificForceField;
-use crate::engine::quantities::{
-    Gravity, InvalidQuantity, MAX_DIMENSION_M, MIN_DIMENSION_M, positive,
-};
-use crate::engine::{ShipMatrix, ShipVector};
+use crate::field::SpecificForceField;
+use crate::quantities::{Gravity, InvalidQuantity, MAX_DIMENSION_M, MIN_DIMENSION_M, positive};
+use crate::{ShipMatrix, ShipVector};
 use std::f64::consts::PI;
 
 /// Where every DNV load case comes from.
@@ -799,7 +797,7 @@ pub fn case(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::ShipPoint;
+    use crate::ShipPoint;
     use approx::assert_relative_eq;
     use proptest::prelude::*;
 

@@ -477,9 +477,9 @@ pub fn securing_summary(direct: &[CargoResult], css: &[CssResult]) -> Vec<CheckS
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::distribution::MassDistribution;
-    use crate::engine::distribution::tests::block;
-    use crate::engine::quantities::{FrictionCoefficient, TiltAngle};
+    use crate::distribution::MassDistribution;
+    use crate::fixtures::block;
+    use crate::quantities::{FrictionCoefficient, TiltAngle};
 
     fn heel(id: &str, degrees: f64) -> LoadCase {
         LoadCase {

@@ -16,6 +16,8 @@ pub mod contact_pressure;
 pub mod css_accelerations;
 pub mod distribution;
 pub mod field;
+#[cfg(any(test, feature = "fixtures"))]
+pub mod fixtures;
 pub mod footprint;
 pub mod instant;
 pub mod limits;

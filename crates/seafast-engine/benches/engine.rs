@@ -2,20 +2,17 @@
 //!
 //! `cargo bench --bench engine`; the closing figures are recorded in `docs/performance.md`.
 
-#[path = "../tests/support/mod.rs"]
-mod support;
-
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use seafast::engine::analysis::{LabelledField, LoadCase, LoadCaseSource, analyse, expand};
-use seafast::engine::cargo::Cargo;
-use seafast::engine::distribution::{MassDistribution, UniformBox};
-use seafast::engine::instant::RigidBodyState;
-use seafast::engine::motion_case::{
+use seafast_engine::analysis::{LabelledField, LoadCase, LoadCaseSource, analyse, expand};
+use seafast_engine::cargo::Cargo;
+use seafast_engine::distribution::{MassDistribution, UniformBox};
+use seafast_engine::fixtures::{block, paper_statistics};
+use seafast_engine::instant::RigidBodyState;
+use seafast_engine::motion_case::{
     CombinationFactors, LongitudinalFactors, TransverseFactors, VerticalFactors,
 };
-use seafast::engine::quantities::{CombinationFactor, FrictionCoefficient, Gravity, GridCounts};
-use seafast::engine::{ShipPoint, ShipVector};
-use support::{block, paper_statistics};
+use seafast_engine::quantities::{CombinationFactor, FrictionCoefficient, Gravity, GridCounts};
+use seafast_engine::{ShipPoint, ShipVector};
 
 fn paper_box() -> UniformBox {
     block(300.0, [128.0, -19.5, 35.5], [86.0, 22.5, 4.0])

@@ -177,9 +177,9 @@ pub fn devices_per_side(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::balances::{self, CssMethod, CssOptions};
-    use crate::engine::cargo::Stowage;
-    use crate::engine::css_accelerations::{CssShip, ExposedAreas, Rounding, StowageLevel};
+    use crate::balances::{self, CssMethod, CssOptions};
+    use crate::cargo::Stowage;
+    use crate::css_accelerations::{CssShip, ExposedAreas, Rounding, StowageLevel};
 
     /// The 20 t crate of the balances tests (4 × 2 × 2 m, deck low, x/L = 0.8, μ = 0.3) on the
     /// TDC Code ship (134 m, 14.5 kn, B/GM 13.3).

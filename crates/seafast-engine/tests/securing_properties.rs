@@ -1,26 +1,24 @@
 //! Property tests of securing: a device never lowers a capacity, and a symmetric arrangement
 //! on a centred cargo gives equal port and starboard results, by both methods.
 
-mod support;
-
 use proptest::prelude::*;
-use seafast::engine::ShipPoint;
-use seafast::engine::analysis::CssCase;
-use seafast::engine::balances::{
+use seafast_engine::ShipPoint;
+use seafast_engine::analysis::CssCase;
+use seafast_engine::balances::{
     Balance, Check, CssMethod, CssOptions, css_balances, direct_balances,
 };
-use seafast::engine::cargo::Cargo;
-use seafast::engine::cargo::Stowage;
-use seafast::engine::css_accelerations::{
+use seafast_engine::cargo::Cargo;
+use seafast_engine::cargo::Stowage;
+use seafast_engine::css_accelerations::{
     CssShip, ExposedAreas, Rounding, StowageLevel, css_accelerations,
 };
-use seafast::engine::distribution::MassDistribution;
-use seafast::engine::instant::RigidBodyState;
-use seafast::engine::limits::{WAVE_HEIGHT_TOLERANCE_M, WaveHeightLimit, wave_height_limit};
-use seafast::engine::loads::CargoLoads;
-use seafast::engine::quantities::{FrictionCoefficient, Gravity, TiltAngle};
-use seafast::engine::securing::{Device, DeviceAngles, DeviceGeometry, Longitudinal, Transverse};
-use support::block;
+use seafast_engine::distribution::MassDistribution;
+use seafast_engine::fixtures::block;
+use seafast_engine::instant::RigidBodyState;
+use seafast_engine::limits::{WAVE_HEIGHT_TOLERANCE_M, WaveHeightLimit, wave_height_limit};
+use seafast_engine::loads::CargoLoads;
+use seafast_engine::quantities::{FrictionCoefficient, Gravity, TiltAngle};
+use seafast_engine::securing::{Device, DeviceAngles, DeviceGeometry, Longitudinal, Transverse};
 
 /// A 30 t box of 6 × 3 × 2.5 m centred on the centre line, on deck at z_b = 0.
 fn centred_cargo(mu: f64) -> Cargo {

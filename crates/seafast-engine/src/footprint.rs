@@ -147,7 +147,7 @@ impl Footprint {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::distribution::tests::block;
+    use crate::fixtures::block;
 
     #[test]
     fn bottom_face_of_the_paper_cargo() {

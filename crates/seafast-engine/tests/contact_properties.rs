@@ -8,20 +8,18 @@
 //!   the twist axis to a footprint point: friction acts only on the footprint, where the
 //!   contact force totals N (`docs/model.md` §5).
 
-mod support;
-
 use proptest::prelude::*;
-use seafast::engine::cargo::Cargo;
-use seafast::engine::contact_pressure::ContactPressure;
-use seafast::engine::distribution::{MassDistribution, MassPoint, UniformBox};
-use seafast::engine::field::SpecificForceField;
-use seafast::engine::footprint::Footprint;
-use seafast::engine::instant::RigidBodyState;
-use seafast::engine::loads::CargoLoads;
-use seafast::engine::quantities::{Dimension, FrictionCoefficient, Gravity, GridCounts, Mass};
-use seafast::engine::trends::{TrendKind, Trends};
-use seafast::engine::{ShipMatrix, ShipPoint, ShipVector};
-use support::block;
+use seafast_engine::cargo::Cargo;
+use seafast_engine::contact_pressure::ContactPressure;
+use seafast_engine::distribution::{MassDistribution, MassPoint, UniformBox};
+use seafast_engine::field::SpecificForceField;
+use seafast_engine::fixtures::block;
+use seafast_engine::footprint::Footprint;
+use seafast_engine::instant::RigidBodyState;
+use seafast_engine::loads::CargoLoads;
+use seafast_engine::quantities::{Dimension, FrictionCoefficient, Gravity, GridCounts, Mass};
+use seafast_engine::trends::{TrendKind, Trends};
+use seafast_engine::{ShipMatrix, ShipPoint, ShipVector};
 
 /// A cargo item of a random kind, with its friction coefficient.
 #[derive(Debug, Clone)]

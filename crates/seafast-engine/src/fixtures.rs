@@ -1,14 +1,10 @@
-//! Fixtures shared by the property tests and the benchmarks.
+//! Fixtures shared by the engine's unit tests, its property tests and benchmarks, and the
+//! service's tests (feature `fixtures`).
 
-// Each test crate that includes this module uses only some of the fixtures.
-#![allow(dead_code)]
-
-use seafast::engine::ShipPoint;
-use seafast::engine::distribution::UniformBox;
-use seafast::engine::motion_case::MotionStatistics;
-use seafast::engine::quantities::{
-    AngularAcceleration, Dimension, LinearAcceleration, Mass, TiltAngle,
-};
+use crate::ShipPoint;
+use crate::distribution::UniformBox;
+use crate::motion_case::MotionStatistics;
+use crate::quantities::{AngularAcceleration, Dimension, LinearAcceleration, Mass, TiltAngle};
 
 /// A uniform box of `mass` t centred on `center` with `extents` (length, breadth, height) in m.
 pub fn block(mass: f64, center: [f64; 3], extents: [f64; 3]) -> UniformBox {

@@ -549,7 +549,7 @@ fn right_angle(degrees: f64) -> Result<f64, InvalidQuantity> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::quantities::Dimension;
+    use crate::quantities::Dimension;
     use approx::assert_relative_eq;
 
     /// A footprint `length` × `breadth` centred on (0, 0) with its contact plane at z = 0.

@@ -443,15 +443,15 @@ pub fn direct_balances(
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::engine::ShipPoint;
-    use crate::engine::css_accelerations::{
+    use crate::ShipPoint;
+    use crate::css_accelerations::{
         CssShip, ExposedAreas, Rounding, StowageLevel, css_accelerations,
     };
-    use crate::engine::distribution::MassDistribution;
-    use crate::engine::distribution::tests::block;
-    use crate::engine::instant::RigidBodyState;
-    use crate::engine::quantities::{FrictionCoefficient, TiltAngle};
-    use crate::engine::securing::{DeviceAngles, DeviceGeometry};
+    use crate::distribution::MassDistribution;
+    use crate::fixtures::block;
+    use crate::instant::RigidBodyState;
+    use crate::quantities::{FrictionCoefficient, TiltAngle};
+    use crate::securing::{DeviceAngles, DeviceGeometry};
     use approx::assert_relative_eq;
 
     /// A 20 t crate of 4 × 2 × 2 m on deck low, CoG 1 m above the deck (z_b = 10) at

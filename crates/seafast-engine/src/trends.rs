@@ -221,13 +221,13 @@ impl Trends {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::cargo::Cargo;
-    use crate::engine::distribution::tests::block;
-    use crate::engine::distribution::{MassDistribution, UniformBox};
-    use crate::engine::instant::RigidBodyState;
-    use crate::engine::quantities::{FrictionCoefficient, GridCounts, TiltAngle};
-    use crate::engine::twist::TwistFrictionBasis;
-    use crate::engine::{ShipPoint, ShipVector};
+    use crate::cargo::Cargo;
+    use crate::distribution::{MassDistribution, UniformBox};
+    use crate::fixtures::block;
+    use crate::instant::RigidBodyState;
+    use crate::quantities::{FrictionCoefficient, GridCounts, TiltAngle};
+    use crate::twist::TwistFrictionBasis;
+    use crate::{ShipPoint, ShipVector};
     use approx::assert_relative_eq;
 
     fn cargo_of(part: UniformBox, mu: f64) -> Cargo {
@@ -362,8 +362,8 @@ mod tests {
             angular_acceleration: ShipVector::new(0.0, 0.0, 0.5),
             ..RigidBodyState::default()
         };
-        let dimension = |value| crate::engine::quantities::Dimension::new(value).unwrap();
-        let pedestal = crate::engine::footprint::Footprint::new(
+        let dimension = |value| crate::quantities::Dimension::new(value).unwrap();
+        let pedestal = crate::footprint::Footprint::new(
             ShipPoint::new(0.0, 0.0, -0.2),
             dimension(0.2),
             dimension(0.2),

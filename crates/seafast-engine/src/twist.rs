@@ -286,9 +286,9 @@ impl TwistFriction {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::distribution::tests::block;
-    use crate::engine::quantities::GridCounts;
-    use crate::engine::{ShipMatrix, ShipVector};
+    use crate::fixtures::block;
+    use crate::quantities::GridCounts;
+    use crate::{ShipMatrix, ShipVector};
     use approx::assert_relative_eq;
 
     /// Model §5: mean distance from its centre of an a × b rectangle,
@@ -425,7 +425,7 @@ mod tests {
             max_relative = 1e-12
         );
         // A footprint smaller than the bottom face never uses the mass points, even at rest.
-        let dimension = |value| crate::engine::quantities::Dimension::new(value).unwrap();
+        let dimension = |value| crate::quantities::Dimension::new(value).unwrap();
         let pad = Footprint::new(
             ShipPoint::new(0.0, 0.0, 0.0),
             dimension(2.0),

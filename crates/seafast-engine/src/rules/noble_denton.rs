@@ -32,9 +32,9 @@
 use std::f64::consts::PI;
 
 use super::{GeneratedCase, Provenance};
-use crate::engine::field::SpecificForceField;
-use crate::engine::quantities::{Gravity, InvalidQuantity, non_negative, positive};
-use crate::engine::{ShipMatrix, ShipPoint, ShipVector};
+use crate::field::SpecificForceField;
+use crate::quantities::{Gravity, InvalidQuantity, non_negative, positive};
+use crate::{ShipMatrix, ShipPoint, ShipVector};
 
 /// Amplitudes must be less than this, in degrees.
 pub const MAX_AMPLITUDE_DEG: f64 = 90.0;
@@ -335,8 +335,8 @@ fn case(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::field::gravity_in_ship_axes;
-    use crate::engine::quantities::TiltAngle;
+    use crate::field::gravity_in_ship_axes;
+    use crate::quantities::TiltAngle;
     use approx::assert_relative_eq;
 
     /// The small cargo barge's 8 cases about `c`, heave along the earth vertical, g = 9.81.

@@ -352,21 +352,10 @@ fn non_empty<T>(items: &[T]) -> Result<(), InvalidQuantity> {
 }
 
 #[cfg(test)]
-pub(crate) mod tests {
+mod tests {
     use super::*;
+    use crate::fixtures::block;
     use approx::assert_relative_eq;
-
-    /// A uniform box from plain numbers, for tests.
-    pub(crate) fn block(mass: f64, center: [f64; 3], extents: [f64; 3]) -> UniformBox {
-        let dimension = |value| Dimension::new(value).unwrap();
-        UniformBox::new(
-            Mass::new(mass).unwrap(),
-            ShipPoint::from(center),
-            dimension(extents[0]),
-            dimension(extents[1]),
-            dimension(extents[2]),
-        )
-    }
 
     #[test]
     fn continuum_box_has_the_textbook_second_moments() {

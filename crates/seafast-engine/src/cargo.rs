@@ -121,12 +121,12 @@ impl Cargo {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::engine::ShipPoint;
-    use crate::engine::distribution::MassPoint;
-    use crate::engine::distribution::tests::block;
-    use crate::engine::instant::RigidBodyState;
-    use crate::engine::loads::CargoLoads;
-    use crate::engine::quantities::{Gravity, Mass};
+    use crate::ShipPoint;
+    use crate::distribution::MassPoint;
+    use crate::fixtures::block;
+    use crate::instant::RigidBodyState;
+    use crate::loads::CargoLoads;
+    use crate::quantities::{Gravity, Mass};
     use approx::assert_relative_eq;
 
     #[test]

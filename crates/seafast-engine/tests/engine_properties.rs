@@ -2,24 +2,22 @@
 //! against explicit point sums, the tipping and sliding thresholds of model §7, and the
 //! convergence of mass-point grids to the continuum.
 
-mod support;
-
 use proptest::prelude::*;
-use seafast::engine::cargo::Cargo;
-use seafast::engine::distribution::MassDistribution;
-use seafast::engine::field::SpecificForceField;
-use seafast::engine::instant::RigidBodyState;
-use seafast::engine::loads::{CargoLoads, mass_point_loads};
-use seafast::engine::motion_case::{
+use seafast_engine::cargo::Cargo;
+use seafast_engine::distribution::MassDistribution;
+use seafast_engine::field::SpecificForceField;
+use seafast_engine::fixtures::{block, paper_statistics};
+use seafast_engine::instant::RigidBodyState;
+use seafast_engine::loads::{CargoLoads, mass_point_loads};
+use seafast_engine::motion_case::{
     CombinationFactors, Extreme, LongitudinalFactors, TransverseFactors, VerticalFactors,
 };
-use seafast::engine::quantities::{
+use seafast_engine::quantities::{
     CombinationFactor, FrictionCoefficient, Gravity, GridCounts, TiltAngle,
 };
-use seafast::engine::trends::{TrendKind, Trends};
-use seafast::engine::twist::TwistFrictionBasis;
-use seafast::engine::{ShipMatrix, ShipPoint, ShipVector};
-use support::{block, paper_statistics};
+use seafast_engine::trends::{TrendKind, Trends};
+use seafast_engine::twist::TwistFrictionBasis;
+use seafast_engine::{ShipMatrix, ShipPoint, ShipVector};
 
 fn cargo(distribution: MassDistribution, mu: f64) -> Cargo {
     Cargo::new(distribution, None, FrictionCoefficient::new(mu).unwrap()).unwrap()
@@ -181,7 +179,7 @@ proptest! {
         let moment: ShipVector = points.iter().map(|point| (point.position - loads.center_of_gravity).cross(&point.force)).sum();
         let twist: f64 = points.iter().map(|point| point.force.y * (point.position.x - c.x) - point.force.x * (point.position.y - c.y)).sum();
         // Model §6, per edge [port, starboard, forward, aft]: (overturning, restoring).
-        let edge_sums = |point: &seafast::engine::loads::MassPointLoad| {
+        let edge_sums = |point: &seafast_engine::loads::MassPointLoad| {
             let (r, f) = (point.position, point.force);
             [
                 (f.y * (r.z - c.z), f.z * (r.y - footprint.port_edge_y())),
