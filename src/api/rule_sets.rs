@@ -3,7 +3,7 @@
 
 use axum::Json;
 
-use seafast_engine::rules::{Provenance, dnv, noble_denton};
+use seafast_engine::sources::rules::{Provenance, dnv, noble_denton};
 
 use super::wire::{RuleParameterOutput, RuleSetOutput, RuleSetsResponse};
 

@@ -13,20 +13,20 @@ use seafast_engine::css_accelerations::{
 };
 use seafast_engine::distribution::{MassDistribution, MassPoint, UniformBox};
 use seafast_engine::footprint::Footprint;
-use seafast_engine::instant::RigidBodyState;
 use seafast_engine::limits::DeviceTemplate;
-use seafast_engine::motion_case::{
-    CombinationFactors, LongitudinalFactors, MotionStatistics, TransverseFactors, VerticalFactors,
-};
 use seafast_engine::quantities::{
     self, AngularAcceleration, AngularVelocity, CombinationFactor, Coordinate, Dimension,
     FrictionCoefficient, Gravity, GridCounts, InvalidQuantity, LinearAcceleration, Mass, TiltAngle,
 };
-use seafast_engine::rules::dnv::{self, DnvShip, DnvShipField};
-use seafast_engine::rules::{RuleFrame, noble_denton};
 use seafast_engine::securing::{
     Device, DeviceAngles, DeviceField, DeviceGeometry, DeviceKind, Longitudinal, Transverse,
 };
+use seafast_engine::sources::instant::RigidBodyState;
+use seafast_engine::sources::motion_case::{
+    CombinationFactors, LongitudinalFactors, MotionStatistics, TransverseFactors, VerticalFactors,
+};
+use seafast_engine::sources::rules::dnv::{self, DnvShip, DnvShipField};
+use seafast_engine::sources::rules::{RuleFrame, noble_denton};
 use seafast_engine::{ShipPoint, ShipVector};
 
 use super::error::{ApiError, Errors, Pointer};

@@ -7,11 +7,11 @@ use seafast_engine::analysis::{LabelledField, LoadCase, LoadCaseSource, analyse,
 use seafast_engine::cargo::Cargo;
 use seafast_engine::distribution::{MassDistribution, UniformBox};
 use seafast_engine::fixtures::{block, paper_statistics};
-use seafast_engine::instant::RigidBodyState;
-use seafast_engine::motion_case::{
+use seafast_engine::quantities::{CombinationFactor, FrictionCoefficient, Gravity, GridCounts};
+use seafast_engine::sources::instant::RigidBodyState;
+use seafast_engine::sources::motion_case::{
     CombinationFactors, LongitudinalFactors, TransverseFactors, VerticalFactors,
 };
-use seafast_engine::quantities::{CombinationFactor, FrictionCoefficient, Gravity, GridCounts};
 use seafast_engine::{ShipPoint, ShipVector};
 
 fn paper_box() -> UniformBox {

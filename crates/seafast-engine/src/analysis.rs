@@ -1,20 +1,20 @@
 //! The analysis of a request: every cargo item in every load case, and the governing case
 //! of each trend per cargo item.
 
-use super::ShipPoint;
-use super::balances::{Balance, Check, CssOptions, css_balances, direct_balances};
-use super::cargo::Cargo;
-use super::css_accelerations::{
+use crate::ShipPoint;
+use crate::balances::{Balance, Check, CssOptions, css_balances, direct_balances};
+use crate::cargo::Cargo;
+use crate::css_accelerations::{
     CssAccelerations, CssShip, Rounding, css_accelerations, position_fraction,
 };
-use super::field::SpecificForceField;
-use super::instant::RigidBodyState;
-use super::loads::{CargoLoads, MassPointLoad, mass_point_loads};
-use super::motion_case::{CombinationFactors, Extreme, MotionStatistics};
-use super::quantities::Gravity;
-use super::rules::{GeneratedCase, Provenance, RuleFrame, dnv, noble_denton};
-use super::securing::Device;
-use super::trends::{Trend, TrendKind, Trends};
+use crate::field::SpecificForceField;
+use crate::loads::{CargoLoads, MassPointLoad, mass_point_loads};
+use crate::quantities::Gravity;
+use crate::securing::Device;
+use crate::sources::instant::RigidBodyState;
+use crate::sources::motion_case::{CombinationFactors, Extreme, MotionStatistics};
+use crate::sources::rules::{GeneratedCase, Provenance, RuleFrame, dnv, noble_denton};
+use crate::trends::{Trend, TrendKind, Trends};
 
 /// A CSS Annex 13 assessment: the ship's particulars and the assessment's options.
 #[derive(Debug, Clone, PartialEq)]

@@ -15,13 +15,13 @@
 //!   friction μ·N and restoring moments from the direct loads
 //! ```
 
-use super::ShipVector;
-use super::cargo::Cargo;
-use super::css_accelerations::CssAccelerations;
-use super::loads::CargoLoads;
-use super::quantities::Gravity;
-use super::securing::{Device, Longitudinal, TippingEdge, Transverse};
-use super::trends::Trend;
+use crate::ShipVector;
+use crate::cargo::Cargo;
+use crate::css_accelerations::CssAccelerations;
+use crate::loads::CargoLoads;
+use crate::quantities::Gravity;
+use crate::securing::{Device, Longitudinal, TippingEdge, Transverse};
+use crate::trends::Trend;
 
 /// The checks of a securing arrangement, in report order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -449,9 +449,9 @@ pub(crate) mod tests {
     };
     use crate::distribution::MassDistribution;
     use crate::fixtures::block;
-    use crate::instant::RigidBodyState;
     use crate::quantities::{FrictionCoefficient, TiltAngle};
     use crate::securing::{DeviceAngles, DeviceGeometry};
+    use crate::sources::instant::RigidBodyState;
     use approx::assert_relative_eq;
 
     /// A 20 t crate of 4 × 2 × 2 m on deck low, CoG 1 m above the deck (z_b = 10) at

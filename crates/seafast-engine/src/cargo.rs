@@ -1,12 +1,12 @@
 //! A cargo item as the engine sees it: its mass distribution, its footprint and the friction
 //! of its contact, with the per-cargo precomputations every load case reuses.
 
-use super::css_accelerations::{ExposedAreas, StowageLevel};
-use super::distribution::{MassDistribution, MassMoments};
-use super::footprint::Footprint;
-use super::quantities::{FrictionCoefficient, InvalidQuantity};
-use super::securing::Device;
-use super::twist::TwistFriction;
+use crate::css_accelerations::{ExposedAreas, StowageLevel};
+use crate::distribution::{MassDistribution, MassMoments};
+use crate::footprint::Footprint;
+use crate::quantities::{FrictionCoefficient, InvalidQuantity};
+use crate::securing::Device;
+use crate::twist::TwistFriction;
 
 /// Where a cargo item is stowed, for the CSS Annex 13 assessment.
 #[derive(Debug, Clone, PartialEq)]
@@ -124,9 +124,9 @@ mod tests {
     use crate::ShipPoint;
     use crate::distribution::MassPoint;
     use crate::fixtures::block;
-    use crate::instant::RigidBodyState;
     use crate::loads::CargoLoads;
     use crate::quantities::{Gravity, Mass};
+    use crate::sources::instant::RigidBodyState;
     use approx::assert_relative_eq;
 
     #[test]

@@ -30,8 +30,8 @@
 //! TDC Code; **[T]** transcribed from the Code as commonly reproduced, not yet pinned by an
 //! example (check it against your copy of the Code).
 
-use super::ShipVector;
-use super::quantities::{InvalidQuantity, MAX_DIMENSION_M, MIN_DIMENSION_M, positive};
+use crate::ShipVector;
+use crate::quantities::{InvalidQuantity, MAX_DIMENSION_M, MIN_DIMENSION_M, positive};
 
 /// Smallest length between perpendiculars the Code's formula is used for, in m.
 pub const MIN_LENGTH_PP_M: f64 = 50.0;

@@ -13,8 +13,8 @@
 //! (n equal cells of width L/n have their centres at (k + ½)·L/n − L/2, and
 //! Σ_k ((k + ½)/n − ½)² = n·(1 − 1/n²)/12.)
 
-use super::quantities::{Dimension, GridCounts, InvalidQuantity, Mass};
-use super::{ShipMatrix, ShipPoint, ShipVector};
+use crate::quantities::{Dimension, GridCounts, InvalidQuantity, Mass};
+use crate::{ShipMatrix, ShipPoint, ShipVector};
 
 /// A uniform box with edges parallel to the ship axes.
 #[derive(Debug, Clone, PartialEq)]

@@ -10,8 +10,8 @@
 //!
 //! The gravity part is kept apart so that callers can report it (`/v1/accelerations`).
 
-use super::quantities::{Gravity, TiltAngle};
-use super::{ShipMatrix, ShipPoint, ShipVector};
+use crate::quantities::{Gravity, TiltAngle};
+use crate::{ShipMatrix, ShipPoint, ShipVector};
 
 /// An affine specific-force field `f(r) = gravity + inertial_at_reference + J·(r − R)`, in m/s².
 #[derive(Debug, Clone, PartialEq)]

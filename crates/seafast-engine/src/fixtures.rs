@@ -3,8 +3,8 @@
 
 use crate::ShipPoint;
 use crate::distribution::UniformBox;
-use crate::motion_case::MotionStatistics;
 use crate::quantities::{AngularAcceleration, Dimension, LinearAcceleration, Mass, TiltAngle};
+use crate::sources::motion_case::MotionStatistics;
 
 /// A uniform box of `mass` t centred on `center` with `extents` (length, breadth, height) in m.
 pub fn block(mass: f64, center: [f64; 3], extents: [f64; 3]) -> UniformBox {

@@ -5,10 +5,10 @@
 //! part at the lowest level: two skids under a box stand on the rectangle that spans both, not
 //! on one skid.
 
-use super::ShipPoint;
-use super::distribution::UniformBox;
-use super::plan_coverage::{PlanRectangle, covers};
-use super::quantities::Dimension;
+use crate::ShipPoint;
+use crate::distribution::UniformBox;
+use crate::plan_coverage::{PlanRectangle, covers};
+use crate::quantities::Dimension;
 
 /// How far apart two bottoms (or a bottom and the contact plane, or two plan edges) may be and
 /// still count as one, in m: the 1 mm a drawing's rounding leaves.

@@ -19,14 +19,12 @@ pub mod field;
 #[cfg(any(test, feature = "fixtures"))]
 pub mod fixtures;
 pub mod footprint;
-pub mod instant;
 pub mod limits;
 pub mod loads;
-pub mod motion_case;
 pub mod plan_coverage;
 pub mod quantities;
-pub mod rules;
 pub mod securing;
+pub mod sources;
 pub mod trends;
 pub mod twist;
 

@@ -7,13 +7,13 @@
 //! "every balance passes" holds for all Hs below a limit. The limit is found by bisection on
 //! the assessment itself, with the case's rounding, to [`WAVE_HEIGHT_TOLERANCE_M`].
 
-use super::analysis::{CssCase, assess_one};
-use super::balances::Check;
-use super::cargo::Cargo;
-use super::css_accelerations::WEATHER_FACTOR_WAVE_HEIGHT_M;
-use super::footprint::Footprint;
-use super::quantities::Gravity;
-use super::securing::{
+use crate::analysis::{CssCase, assess_one};
+use crate::balances::Check;
+use crate::cargo::Cargo;
+use crate::css_accelerations::WEATHER_FACTOR_WAVE_HEIGHT_M;
+use crate::footprint::Footprint;
+use crate::quantities::Gravity;
+use crate::securing::{
     Device, DeviceAngles, DeviceError, DeviceGeometry, Longitudinal, Transverse,
 };
 

@@ -11,12 +11,12 @@
 //!
 //! so one cargo × load case costs the same whatever its number of mass points. Only the twist
 //! friction capacity, which clips lifted mass, needs more when some mass lifts (see
-//! [`super::twist`]).
+//! [`crate::twist`]).
 
-use super::cargo::Cargo;
-use super::field::SpecificForceField;
-use super::twist::TwistFrictionBasis;
-use super::{ShipMatrix, ShipPoint, ShipVector};
+use crate::cargo::Cargo;
+use crate::field::SpecificForceField;
+use crate::twist::TwistFrictionBasis;
+use crate::{ShipMatrix, ShipPoint, ShipVector};
 
 /// Axis indices of ship axes.
 const X: usize = 0;
@@ -192,8 +192,8 @@ mod tests {
     use super::*;
     use crate::distribution::MassDistribution;
     use crate::fixtures::block;
-    use crate::instant::RigidBodyState;
     use crate::quantities::{FrictionCoefficient, Gravity, GridCounts, TiltAngle};
+    use crate::sources::instant::RigidBodyState;
     use crate::twist::TwistFrictionBasis;
     use approx::assert_relative_eq;
 

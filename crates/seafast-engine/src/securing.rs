@@ -31,11 +31,11 @@
 
 use std::fmt;
 
-use super::footprint::Footprint;
-use super::quantities::{
+use crate::footprint::Footprint;
+use crate::quantities::{
     InvalidQuantity, MAX_COORDINATE_M, MAX_DIMENSION_M, bounded, non_negative, positive,
 };
-use super::{ShipPoint, ShipVector};
+use crate::{ShipPoint, ShipVector};
 
 /// Smallest accepted maximum securing load or breaking strength, in kN (1 N).
 pub const MIN_SECURING_LOAD_KN: f64 = 1.0e-3;

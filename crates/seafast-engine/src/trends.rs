@@ -11,8 +11,8 @@
 //!
 //! `utilization = demand / capacity` (none when capacity ≤ 0), `occurs = demand > capacity`.
 
-use super::loads::{CargoLoads, EdgeMoments};
-use super::quantities::Gravity;
+use crate::loads::{CargoLoads, EdgeMoments};
+use crate::quantities::Gravity;
 
 /// Which way a cargo item would move.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -224,8 +224,8 @@ mod tests {
     use crate::cargo::Cargo;
     use crate::distribution::{MassDistribution, UniformBox};
     use crate::fixtures::block;
-    use crate::instant::RigidBodyState;
     use crate::quantities::{FrictionCoefficient, GridCounts, TiltAngle};
+    use crate::sources::instant::RigidBodyState;
     use crate::twist::TwistFrictionBasis;
     use crate::{ShipPoint, ShipVector};
     use approx::assert_relative_eq;

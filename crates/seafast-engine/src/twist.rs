@@ -30,16 +30,16 @@
 //! - **Contact pressure** otherwise (a footprint smaller than or different from the plan, an
 //!   explicit points geometry, a composite on skids or legs, any mass lifting): `N` spread over
 //!   the footprint as the linear no-tension pressure that balances it and its moments
-//!   ([`super::contact_pressure`]), `M_f = μ·∫ p·r dA`. With no normal force there is no
+//!   ([`crate::contact_pressure`]), `M_f = μ·∫ p·r dA`. With no normal force there is no
 //!   friction.
 //!
 //! Either way `M_f ≤ μ·N·d_max`, `d_max` the largest distance from `c` to a footprint point.
 
-use super::contact_pressure::ContactRectangle;
-use super::distribution::{DistributionKind, MassDistribution, MassPoint, SupportBox, UniformBox};
-use super::field::SpecificForceField;
-use super::footprint::Footprint;
-use super::{ShipPoint, ShipVector};
+use crate::contact_pressure::ContactRectangle;
+use crate::distribution::{DistributionKind, MassDistribution, MassPoint, SupportBox, UniformBox};
+use crate::field::SpecificForceField;
+use crate::footprint::Footprint;
+use crate::{ShipPoint, ShipVector};
 
 /// `∫0^X ∫0^Y √(x² + y²) dy dx` for X, Y ≥ 0, in m³.
 fn corner_distance_integral(x: f64, y: f64) -> f64 {

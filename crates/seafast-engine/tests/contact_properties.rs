@@ -15,9 +15,9 @@ use seafast_engine::distribution::{MassDistribution, MassPoint, UniformBox};
 use seafast_engine::field::SpecificForceField;
 use seafast_engine::fixtures::block;
 use seafast_engine::footprint::Footprint;
-use seafast_engine::instant::RigidBodyState;
 use seafast_engine::loads::CargoLoads;
 use seafast_engine::quantities::{Dimension, FrictionCoefficient, Gravity, GridCounts, Mass};
+use seafast_engine::sources::instant::RigidBodyState;
 use seafast_engine::trends::{TrendKind, Trends};
 use seafast_engine::{ShipMatrix, ShipPoint, ShipVector};
 

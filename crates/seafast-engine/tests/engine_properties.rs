@@ -7,13 +7,13 @@ use seafast_engine::cargo::Cargo;
 use seafast_engine::distribution::MassDistribution;
 use seafast_engine::field::SpecificForceField;
 use seafast_engine::fixtures::{block, paper_statistics};
-use seafast_engine::instant::RigidBodyState;
 use seafast_engine::loads::{CargoLoads, mass_point_loads};
-use seafast_engine::motion_case::{
-    CombinationFactors, Extreme, LongitudinalFactors, TransverseFactors, VerticalFactors,
-};
 use seafast_engine::quantities::{
     CombinationFactor, FrictionCoefficient, Gravity, GridCounts, TiltAngle,
+};
+use seafast_engine::sources::instant::RigidBodyState;
+use seafast_engine::sources::motion_case::{
+    CombinationFactors, Extreme, LongitudinalFactors, TransverseFactors, VerticalFactors,
 };
 use seafast_engine::trends::{TrendKind, Trends};
 use seafast_engine::twist::TwistFrictionBasis;

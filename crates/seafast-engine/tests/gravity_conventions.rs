@@ -4,14 +4,15 @@
 //! sin 20° = 0.3420201, cos 20° = 0.9396926, sin 10° = 0.1736482, cos 10° = 0.9848078.
 
 use approx::assert_relative_eq;
-use seafast_engine::motion_case::{
+use seafast_engine::quantities::{CombinationFactor, Gravity, TiltAngle};
+use seafast_engine::sources::instant::RigidBodyState;
+use seafast_engine::sources::motion_case::{
     CombinationFactors, Extreme, LongitudinalFactors, MotionStatistics, TransverseFactors,
 };
-use seafast_engine::quantities::{CombinationFactor, Gravity, TiltAngle};
-use seafast_engine::rules::RuleFrame;
-use seafast_engine::rules::dnv::{self, DnvShip, LoadCase, Motions};
-use seafast_engine::rules::noble_denton::{self, Criteria, HeaveDirection};
-use seafast_engine::{ShipPoint, ShipVector, instant::RigidBodyState};
+use seafast_engine::sources::rules::RuleFrame;
+use seafast_engine::sources::rules::dnv::{self, DnvShip, LoadCase, Motions};
+use seafast_engine::sources::rules::noble_denton::{self, Criteria, HeaveDirection};
+use seafast_engine::{ShipPoint, ShipVector};
 
 const G: Gravity = Gravity::STANDARD;
 

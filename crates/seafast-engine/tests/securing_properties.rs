@@ -14,11 +14,11 @@ use seafast_engine::css_accelerations::{
 };
 use seafast_engine::distribution::MassDistribution;
 use seafast_engine::fixtures::block;
-use seafast_engine::instant::RigidBodyState;
 use seafast_engine::limits::{WAVE_HEIGHT_TOLERANCE_M, WaveHeightLimit, wave_height_limit};
 use seafast_engine::loads::CargoLoads;
 use seafast_engine::quantities::{FrictionCoefficient, Gravity, TiltAngle};
 use seafast_engine::securing::{Device, DeviceAngles, DeviceGeometry, Longitudinal, Transverse};
+use seafast_engine::sources::instant::RigidBodyState;
 
 /// A 30 t box of 6 × 3 × 2.5 m centred on the centre line, on deck at z_b = 0.
 fn centred_cargo(mu: f64) -> Cargo {

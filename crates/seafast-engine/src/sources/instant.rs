@@ -5,9 +5,9 @@
 //! f(r) = g_ship(φ, θ) − a(r)   ⇒   f0 = g_ship − a_R,   J = −[α]× − ([ω]×)²
 //! ```
 
-use super::field::{SpecificForceField, gravity_in_ship_axes};
-use super::quantities::{Gravity, TiltAngle};
-use super::{ShipPoint, ShipVector};
+use crate::field::{SpecificForceField, gravity_in_ship_axes};
+use crate::quantities::{Gravity, TiltAngle};
+use crate::{ShipPoint, ShipVector};
 
 /// The ship's attitude and motion at one instant.
 #[derive(Debug, Clone, PartialEq, Default)]

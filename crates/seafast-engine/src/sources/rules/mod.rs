@@ -6,8 +6,8 @@
 pub mod dnv;
 pub mod noble_denton;
 
-use super::ShipPoint;
-use super::field::SpecificForceField;
+use crate::ShipPoint;
+use crate::field::SpecificForceField;
 
 /// Where a standard's numbers come from, for every case it generates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -11,11 +11,11 @@
 //! Extreme 2 reverses every dynamic term and both angles θe, φe. Each component has its own
 //! factor, so this is built as its own affine field, not as a rigid-body state.
 
-use super::field::SpecificForceField;
-use super::quantities::{
+use crate::field::SpecificForceField;
+use crate::quantities::{
     AngularAcceleration, CombinationFactor, Gravity, LinearAcceleration, TiltAngle,
 };
-use super::{ShipMatrix, ShipPoint, ShipVector};
+use crate::{ShipMatrix, ShipPoint, ShipVector};
 
 /// Single amplitudes of the ship's long-term motion statistics that a motion case combines.
 #[derive(Debug, Clone, PartialEq, Default)]
