@@ -7,12 +7,12 @@ use seafast_engine::analysis::{
     CssCase, LabelledField, LoadCase, LoadCaseSource, RuleCase, expand,
 };
 use seafast_engine::balances::{CssMethod, CssOptions};
+use seafast_engine::cargo::distribution::{MassDistribution, MassPoint, UniformBox};
+use seafast_engine::cargo::footprint::Footprint;
 use seafast_engine::cargo::{Cargo, Securing, Stowage};
 use seafast_engine::css_accelerations::{
     self, CssShip, CssShipField, ExposedAreas, Rounding, StowageLevel,
 };
-use seafast_engine::distribution::{MassDistribution, MassPoint, UniformBox};
-use seafast_engine::footprint::Footprint;
 use seafast_engine::limits::DeviceTemplate;
 use seafast_engine::quantities::{
     self, AngularAcceleration, AngularVelocity, CombinationFactor, Coordinate, Dimension,

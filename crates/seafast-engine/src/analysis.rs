@@ -477,7 +477,7 @@ pub fn securing_summary(direct: &[CargoResult], css: &[CssResult]) -> Vec<CheckS
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::distribution::MassDistribution;
+    use crate::cargo::distribution::MassDistribution;
     use crate::fixtures::block;
     use crate::quantities::{FrictionCoefficient, TiltAngle};
 

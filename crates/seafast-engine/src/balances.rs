@@ -444,10 +444,10 @@ pub fn direct_balances(
 pub(crate) mod tests {
     use super::*;
     use crate::ShipPoint;
+    use crate::cargo::distribution::MassDistribution;
     use crate::css_accelerations::{
         CssShip, ExposedAreas, Rounding, StowageLevel, css_accelerations,
     };
-    use crate::distribution::MassDistribution;
     use crate::fixtures::block;
     use crate::quantities::{FrictionCoefficient, TiltAngle};
     use crate::securing::{DeviceAngles, DeviceGeometry};

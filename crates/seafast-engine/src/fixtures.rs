@@ -2,7 +2,7 @@
 //! service's tests (feature `fixtures`).
 
 use crate::ShipPoint;
-use crate::distribution::UniformBox;
+use crate::cargo::distribution::UniformBox;
 use crate::quantities::{AngularAcceleration, Dimension, LinearAcceleration, Mass, TiltAngle};
 use crate::sources::motion_case::MotionStatistics;
 

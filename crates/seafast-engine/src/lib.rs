@@ -14,14 +14,11 @@ pub mod balances;
 pub mod cargo;
 pub mod contact_pressure;
 pub mod css_accelerations;
-pub mod distribution;
 pub mod field;
 #[cfg(any(test, feature = "fixtures"))]
 pub mod fixtures;
-pub mod footprint;
 pub mod limits;
 pub mod loads;
-pub mod plan_coverage;
 pub mod quantities;
 pub mod securing;
 pub mod sources;

@@ -10,8 +10,8 @@
 use crate::analysis::{CssCase, assess_one};
 use crate::balances::Check;
 use crate::cargo::Cargo;
+use crate::cargo::footprint::Footprint;
 use crate::css_accelerations::WEATHER_FACTOR_WAVE_HEIGHT_M;
-use crate::footprint::Footprint;
 use crate::quantities::Gravity;
 use crate::securing::{
     Device, DeviceAngles, DeviceError, DeviceGeometry, Longitudinal, Transverse,

@@ -190,7 +190,7 @@ pub fn mass_point_loads(cargo: &Cargo, field: &SpecificForceField) -> Option<Vec
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::distribution::MassDistribution;
+    use crate::cargo::distribution::MassDistribution;
     use crate::fixtures::block;
     use crate::quantities::{FrictionCoefficient, Gravity, GridCounts, TiltAngle};
     use crate::sources::instant::RigidBodyState;
@@ -198,7 +198,7 @@ mod tests {
     use approx::assert_relative_eq;
 
     fn paper_cargo(
-        distribution: fn(Vec<crate::distribution::UniformBox>) -> MassDistribution,
+        distribution: fn(Vec<crate::cargo::distribution::UniformBox>) -> MassDistribution,
     ) -> Cargo {
         Cargo::new(
             distribution(vec![block(300.0, [128.0, -19.5, 35.5], [86.0, 22.5, 4.0])]),
@@ -208,11 +208,11 @@ mod tests {
         .unwrap()
     }
 
-    fn continuum(parts: Vec<crate::distribution::UniformBox>) -> MassDistribution {
+    fn continuum(parts: Vec<crate::cargo::distribution::UniformBox>) -> MassDistribution {
         MassDistribution::continuum(parts).unwrap()
     }
 
-    fn gridded(parts: Vec<crate::distribution::UniformBox>) -> MassDistribution {
+    fn gridded(parts: Vec<crate::cargo::distribution::UniformBox>) -> MassDistribution {
         MassDistribution::grid(parts, GridCounts::new(20, 6, 2).unwrap()).unwrap()
     }
 

@@ -31,7 +31,7 @@
 
 use std::fmt;
 
-use crate::footprint::Footprint;
+use crate::cargo::footprint::Footprint;
 use crate::quantities::{
     InvalidQuantity, MAX_COORDINATE_M, MAX_DIMENSION_M, bounded, non_negative, positive,
 };

@@ -222,7 +222,7 @@ impl Trends {
 mod tests {
     use super::*;
     use crate::cargo::Cargo;
-    use crate::distribution::{MassDistribution, UniformBox};
+    use crate::cargo::distribution::{MassDistribution, UniformBox};
     use crate::fixtures::block;
     use crate::quantities::{FrictionCoefficient, GridCounts, TiltAngle};
     use crate::sources::instant::RigidBodyState;
@@ -363,7 +363,7 @@ mod tests {
             ..RigidBodyState::default()
         };
         let dimension = |value| crate::quantities::Dimension::new(value).unwrap();
-        let pedestal = crate::footprint::Footprint::new(
+        let pedestal = crate::cargo::footprint::Footprint::new(
             ShipPoint::new(0.0, 0.0, -0.2),
             dimension(0.2),
             dimension(0.2),

@@ -35,10 +35,12 @@
 //!
 //! Either way `M_f ≤ μ·N·d_max`, `d_max` the largest distance from `c` to a footprint point.
 
+use crate::cargo::distribution::{
+    DistributionKind, MassDistribution, MassPoint, SupportBox, UniformBox,
+};
+use crate::cargo::footprint::Footprint;
 use crate::contact_pressure::ContactRectangle;
-use crate::distribution::{DistributionKind, MassDistribution, MassPoint, SupportBox, UniformBox};
 use crate::field::SpecificForceField;
-use crate::footprint::Footprint;
 use crate::{ShipPoint, ShipVector};
 
 /// `∫0^X ∫0^Y √(x² + y²) dy dx` for X, Y ≥ 0, in m³.

@@ -10,11 +10,11 @@
 
 use proptest::prelude::*;
 use seafast_engine::cargo::Cargo;
+use seafast_engine::cargo::distribution::{MassDistribution, MassPoint, UniformBox};
+use seafast_engine::cargo::footprint::Footprint;
 use seafast_engine::contact_pressure::ContactPressure;
-use seafast_engine::distribution::{MassDistribution, MassPoint, UniformBox};
 use seafast_engine::field::SpecificForceField;
 use seafast_engine::fixtures::block;
-use seafast_engine::footprint::Footprint;
 use seafast_engine::loads::CargoLoads;
 use seafast_engine::quantities::{Dimension, FrictionCoefficient, Gravity, GridCounts, Mass};
 use seafast_engine::sources::instant::RigidBodyState;

@@ -4,7 +4,7 @@
 
 use proptest::prelude::*;
 use seafast_engine::cargo::Cargo;
-use seafast_engine::distribution::MassDistribution;
+use seafast_engine::cargo::distribution::MassDistribution;
 use seafast_engine::field::SpecificForceField;
 use seafast_engine::fixtures::{block, paper_statistics};
 use seafast_engine::loads::{CargoLoads, mass_point_loads};

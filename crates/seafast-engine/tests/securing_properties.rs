@@ -9,10 +9,10 @@ use seafast_engine::balances::{
 };
 use seafast_engine::cargo::Cargo;
 use seafast_engine::cargo::Stowage;
+use seafast_engine::cargo::distribution::MassDistribution;
 use seafast_engine::css_accelerations::{
     CssShip, ExposedAreas, Rounding, StowageLevel, css_accelerations,
 };
-use seafast_engine::distribution::MassDistribution;
 use seafast_engine::fixtures::block;
 use seafast_engine::limits::{WAVE_HEIGHT_TOLERANCE_M, WaveHeightLimit, wave_height_limit};
 use seafast_engine::loads::CargoLoads;

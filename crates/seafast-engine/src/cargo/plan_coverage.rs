@@ -5,7 +5,7 @@
 //! rectangles' y edges: O(n log n) for n rectangles, so a composite of many parts costs no more
 //! than reading it.
 
-use crate::distribution::UniformBox;
+use crate::cargo::distribution::UniformBox;
 
 /// An axis-aligned rectangle in plan: `x` from `x[0]` to `x[1]`, `y` from `y[0]` to `y[1]`, in m.
 #[derive(Debug, Clone, Copy, PartialEq)]

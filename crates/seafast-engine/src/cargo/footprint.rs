@@ -6,8 +6,8 @@
 //! on one skid.
 
 use crate::ShipPoint;
-use crate::distribution::UniformBox;
-use crate::plan_coverage::{PlanRectangle, covers};
+use crate::cargo::distribution::UniformBox;
+use crate::cargo::plan_coverage::{PlanRectangle, covers};
 use crate::quantities::Dimension;
 
 /// How far apart two bottoms (or a bottom and the contact plane, or two plan edges) may be and

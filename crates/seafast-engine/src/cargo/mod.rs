@@ -1,9 +1,18 @@
 //! A cargo item as the engine sees it: its mass distribution, its footprint and the friction
-//! of its contact, with the per-cargo precomputations every load case reuses.
+//! of its contact, with the per-cargo precomputations every load case reuses
+//! (`docs/model.md` §4).
+//!
+//! - [`distribution`]: its mass, as uniform boxes (continuum or grid) or explicit points;
+//! - [`footprint`]: the rectangle it stands on and its tipping edges;
+//! - [`plan_coverage`]: whether the bottoms of its lowest parts fill that rectangle.
 
+pub mod distribution;
+pub mod footprint;
+pub mod plan_coverage;
+
+use crate::cargo::distribution::{MassDistribution, MassMoments};
+use crate::cargo::footprint::Footprint;
 use crate::css_accelerations::{ExposedAreas, StowageLevel};
-use crate::distribution::{MassDistribution, MassMoments};
-use crate::footprint::Footprint;
 use crate::quantities::{FrictionCoefficient, InvalidQuantity};
 use crate::securing::Device;
 use crate::twist::TwistFriction;
@@ -122,7 +131,7 @@ impl Cargo {
 mod tests {
     use super::*;
     use crate::ShipPoint;
-    use crate::distribution::MassPoint;
+    use crate::cargo::distribution::MassPoint;
     use crate::fixtures::block;
     use crate::loads::CargoLoads;
     use crate::quantities::{Gravity, Mass};
