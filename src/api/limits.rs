@@ -3,7 +3,7 @@
 
 use axum::extract::State;
 
-use seafast_engine::analysis::LoadCaseSource;
+use seafast_engine::direct::analysis::LoadCaseSource;
 use seafast_engine::limits::{WaveHeightLimit, devices_per_side, wave_height_limit};
 
 use super::AppState;

@@ -3,15 +3,15 @@
 
 use std::collections::HashMap;
 
-use seafast_engine::analysis::{
-    CssCase, LabelledField, LoadCase, LoadCaseSource, RuleCase, expand,
-};
 use seafast_engine::balances::{CssMethod, CssOptions};
 use seafast_engine::cargo::distribution::{MassDistribution, MassPoint, UniformBox};
 use seafast_engine::cargo::footprint::Footprint;
 use seafast_engine::cargo::{Cargo, Securing, Stowage};
 use seafast_engine::css_accelerations::{
     self, CssShip, CssShipField, ExposedAreas, Rounding, StowageLevel,
+};
+use seafast_engine::direct::analysis::{
+    CssCase, LabelledField, LoadCase, LoadCaseSource, RuleCase, expand,
 };
 use seafast_engine::limits::DeviceTemplate;
 use seafast_engine::quantities::{

@@ -1530,8 +1530,8 @@ impl From<seafast_engine::ShipPoint> for Coordinates {
 
 impl<T> TrendTable<T> {
     /// A table with one entry per trend kind.
-    pub fn from_fn(mut entry: impl FnMut(seafast_engine::trends::TrendKind) -> T) -> Self {
-        use seafast_engine::trends::TrendKind;
+    pub fn from_fn(mut entry: impl FnMut(seafast_engine::direct::trends::TrendKind) -> T) -> Self {
+        use seafast_engine::direct::trends::TrendKind;
         Self {
             slide_longitudinal: entry(TrendKind::SlideLongitudinal),
             slide_transverse: entry(TrendKind::SlideTransverse),

@@ -3,9 +3,9 @@
 //! `cargo bench --bench engine`; the closing figures are recorded in `docs/performance.md`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use seafast_engine::analysis::{LabelledField, LoadCase, LoadCaseSource, analyse, expand};
 use seafast_engine::cargo::Cargo;
 use seafast_engine::cargo::distribution::{MassDistribution, UniformBox};
+use seafast_engine::direct::analysis::{LabelledField, LoadCase, LoadCaseSource, analyse, expand};
 use seafast_engine::fixtures::{block, paper_statistics};
 use seafast_engine::quantities::{CombinationFactor, FrictionCoefficient, Gravity, GridCounts};
 use seafast_engine::sources::instant::RigidBodyState;

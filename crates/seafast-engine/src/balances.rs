@@ -18,10 +18,10 @@
 use crate::ShipVector;
 use crate::cargo::Cargo;
 use crate::css_accelerations::CssAccelerations;
-use crate::loads::CargoLoads;
+use crate::direct::loads::CargoLoads;
+use crate::direct::trends::Trend;
 use crate::quantities::Gravity;
 use crate::securing::{Device, Longitudinal, TippingEdge, Transverse};
-use crate::trends::Trend;
 
 /// The checks of a securing arrangement, in report order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

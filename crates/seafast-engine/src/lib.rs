@@ -9,21 +9,17 @@
 //! Frame: ship axes, x forward, y to port, z up; lengths in m, masses in t, forces in kN,
 //! moments in kN·m, specific forces in m/s².
 
-pub mod analysis;
 pub mod balances;
 pub mod cargo;
-pub mod contact_pressure;
 pub mod css_accelerations;
+pub mod direct;
 pub mod field;
 #[cfg(any(test, feature = "fixtures"))]
 pub mod fixtures;
 pub mod limits;
-pub mod loads;
 pub mod quantities;
 pub mod securing;
 pub mod sources;
-pub mod trends;
-pub mod twist;
 
 /// A position in ship axes (x forward, y to port, z up), in m.
 pub type ShipPoint = nalgebra::Point3<f64>;

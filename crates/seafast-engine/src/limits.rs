@@ -7,11 +7,11 @@
 //! "every balance passes" holds for all Hs below a limit. The limit is found by bisection on
 //! the assessment itself, with the case's rounding, to [`WAVE_HEIGHT_TOLERANCE_M`].
 
-use crate::analysis::{CssCase, assess_one};
 use crate::balances::Check;
 use crate::cargo::Cargo;
 use crate::cargo::footprint::Footprint;
 use crate::css_accelerations::WEATHER_FACTOR_WAVE_HEIGHT_M;
+use crate::direct::analysis::{CssCase, assess_one};
 use crate::quantities::Gravity;
 use crate::securing::{
     Device, DeviceAngles, DeviceError, DeviceGeometry, Longitudinal, Transverse,

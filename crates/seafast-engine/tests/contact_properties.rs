@@ -12,13 +12,13 @@ use proptest::prelude::*;
 use seafast_engine::cargo::Cargo;
 use seafast_engine::cargo::distribution::{MassDistribution, MassPoint, UniformBox};
 use seafast_engine::cargo::footprint::Footprint;
-use seafast_engine::contact_pressure::ContactPressure;
+use seafast_engine::direct::contact_pressure::ContactPressure;
+use seafast_engine::direct::loads::CargoLoads;
+use seafast_engine::direct::trends::{TrendKind, Trends};
 use seafast_engine::field::SpecificForceField;
 use seafast_engine::fixtures::block;
-use seafast_engine::loads::CargoLoads;
 use seafast_engine::quantities::{Dimension, FrictionCoefficient, Gravity, GridCounts, Mass};
 use seafast_engine::sources::instant::RigidBodyState;
-use seafast_engine::trends::{TrendKind, Trends};
 use seafast_engine::{ShipMatrix, ShipPoint, ShipVector};
 
 /// A cargo item of a random kind, with its friction coefficient.

@@ -5,9 +5,11 @@
 use proptest::prelude::*;
 use seafast_engine::cargo::Cargo;
 use seafast_engine::cargo::distribution::MassDistribution;
+use seafast_engine::direct::loads::{CargoLoads, mass_point_loads};
+use seafast_engine::direct::trends::{TrendKind, Trends};
+use seafast_engine::direct::twist::TwistFrictionBasis;
 use seafast_engine::field::SpecificForceField;
 use seafast_engine::fixtures::{block, paper_statistics};
-use seafast_engine::loads::{CargoLoads, mass_point_loads};
 use seafast_engine::quantities::{
     CombinationFactor, FrictionCoefficient, Gravity, GridCounts, TiltAngle,
 };
@@ -15,8 +17,6 @@ use seafast_engine::sources::instant::RigidBodyState;
 use seafast_engine::sources::motion_case::{
     CombinationFactors, Extreme, LongitudinalFactors, TransverseFactors, VerticalFactors,
 };
-use seafast_engine::trends::{TrendKind, Trends};
-use seafast_engine::twist::TwistFrictionBasis;
 use seafast_engine::{ShipMatrix, ShipPoint, ShipVector};
 
 fn cargo(distribution: MassDistribution, mu: f64) -> Cargo {
@@ -179,7 +179,7 @@ proptest! {
         let moment: ShipVector = points.iter().map(|point| (point.position - loads.center_of_gravity).cross(&point.force)).sum();
         let twist: f64 = points.iter().map(|point| point.force.y * (point.position.x - c.x) - point.force.x * (point.position.y - c.y)).sum();
         // Model §6, per edge [port, starboard, forward, aft]: (overturning, restoring).
-        let edge_sums = |point: &seafast_engine::loads::MassPointLoad| {
+        let edge_sums = |point: &seafast_engine::direct::loads::MassPointLoad| {
             let (r, f) = (point.position, point.force);
             [
                 (f.y * (r.z - c.z), f.z * (r.y - footprint.port_edge_y())),

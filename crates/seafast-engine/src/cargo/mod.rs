@@ -13,9 +13,9 @@ pub mod plan_coverage;
 use crate::cargo::distribution::{MassDistribution, MassMoments};
 use crate::cargo::footprint::Footprint;
 use crate::css_accelerations::{ExposedAreas, StowageLevel};
+use crate::direct::twist::TwistFriction;
 use crate::quantities::{FrictionCoefficient, InvalidQuantity};
 use crate::securing::Device;
-use crate::twist::TwistFriction;
 
 /// Where a cargo item is stowed, for the CSS Annex 13 assessment.
 #[derive(Debug, Clone, PartialEq)]
@@ -132,8 +132,8 @@ mod tests {
     use super::*;
     use crate::ShipPoint;
     use crate::cargo::distribution::MassPoint;
+    use crate::direct::loads::CargoLoads;
     use crate::fixtures::block;
-    use crate::loads::CargoLoads;
     use crate::quantities::{Gravity, Mass};
     use crate::sources::instant::RigidBodyState;
     use approx::assert_relative_eq;

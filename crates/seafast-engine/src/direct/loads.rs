@@ -11,11 +11,11 @@
 //!
 //! so one cargo × load case costs the same whatever its number of mass points. Only the twist
 //! friction capacity, which clips lifted mass, needs more when some mass lifts (see
-//! [`crate::twist`]).
+//! [`crate::direct::twist`]).
 
 use crate::cargo::Cargo;
+use crate::direct::twist::TwistFrictionBasis;
 use crate::field::SpecificForceField;
-use crate::twist::TwistFrictionBasis;
 use crate::{ShipMatrix, ShipPoint, ShipVector};
 
 /// Axis indices of ship axes.
@@ -191,10 +191,10 @@ pub fn mass_point_loads(cargo: &Cargo, field: &SpecificForceField) -> Option<Vec
 mod tests {
     use super::*;
     use crate::cargo::distribution::MassDistribution;
+    use crate::direct::twist::TwistFrictionBasis;
     use crate::fixtures::block;
     use crate::quantities::{FrictionCoefficient, Gravity, GridCounts, TiltAngle};
     use crate::sources::instant::RigidBodyState;
-    use crate::twist::TwistFrictionBasis;
     use approx::assert_relative_eq;
 
     fn paper_cargo(

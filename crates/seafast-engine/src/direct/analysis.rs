@@ -7,14 +7,14 @@ use crate::cargo::Cargo;
 use crate::css_accelerations::{
     CssAccelerations, CssShip, Rounding, css_accelerations, position_fraction,
 };
+use crate::direct::loads::{CargoLoads, MassPointLoad, mass_point_loads};
+use crate::direct::trends::{Trend, TrendKind, Trends};
 use crate::field::SpecificForceField;
-use crate::loads::{CargoLoads, MassPointLoad, mass_point_loads};
 use crate::quantities::Gravity;
 use crate::securing::Device;
 use crate::sources::instant::RigidBodyState;
 use crate::sources::motion_case::{CombinationFactors, Extreme, MotionStatistics};
 use crate::sources::rules::{GeneratedCase, Provenance, RuleFrame, dnv, noble_denton};
-use crate::trends::{Trend, TrendKind, Trends};
 
 /// A CSS Annex 13 assessment: the ship's particulars and the assessment's options.
 #[derive(Debug, Clone, PartialEq)]

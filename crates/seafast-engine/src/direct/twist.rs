@@ -30,7 +30,7 @@
 //! - **Contact pressure** otherwise (a footprint smaller than or different from the plan, an
 //!   explicit points geometry, a composite on skids or legs, any mass lifting): `N` spread over
 //!   the footprint as the linear no-tension pressure that balances it and its moments
-//!   ([`crate::contact_pressure`]), `M_f = μ·∫ p·r dA`. With no normal force there is no
+//!   ([`crate::direct::contact_pressure`]), `M_f = μ·∫ p·r dA`. With no normal force there is no
 //!   friction.
 //!
 //! Either way `M_f ≤ μ·N·d_max`, `d_max` the largest distance from `c` to a footprint point.
@@ -39,7 +39,7 @@ use crate::cargo::distribution::{
     DistributionKind, MassDistribution, MassPoint, SupportBox, UniformBox,
 };
 use crate::cargo::footprint::Footprint;
-use crate::contact_pressure::ContactRectangle;
+use crate::direct::contact_pressure::ContactRectangle;
 use crate::field::SpecificForceField;
 use crate::{ShipPoint, ShipVector};
 

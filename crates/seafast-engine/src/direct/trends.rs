@@ -11,7 +11,7 @@
 //!
 //! `utilization = demand / capacity` (none when capacity ≤ 0), `occurs = demand > capacity`.
 
-use crate::loads::{CargoLoads, EdgeMoments};
+use crate::direct::loads::{CargoLoads, EdgeMoments};
 use crate::quantities::Gravity;
 
 /// Which way a cargo item would move.
@@ -223,10 +223,10 @@ mod tests {
     use super::*;
     use crate::cargo::Cargo;
     use crate::cargo::distribution::{MassDistribution, UniformBox};
+    use crate::direct::twist::TwistFrictionBasis;
     use crate::fixtures::block;
     use crate::quantities::{FrictionCoefficient, GridCounts, TiltAngle};
     use crate::sources::instant::RigidBodyState;
-    use crate::twist::TwistFrictionBasis;
     use crate::{ShipPoint, ShipVector};
     use approx::assert_relative_eq;
 

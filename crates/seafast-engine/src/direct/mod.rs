@@ -1,0 +1,14 @@
+//! The direct method (`docs/model.md` §5–§7): a cargo item's loads integrated over its mass
+//! distribution in each field, and the motion trends they give.
+//!
+//! - [`loads`]: forces and moments from the mass moments, the tipping edges' moments;
+//! - [`twist`] and [`contact_pressure`]: the twist friction capacity, on the mass points or
+//!   from the no-tension pressure over the footprint;
+//! - [`trends`]: each trend as demand, capacity and utilisation;
+//! - [`analysis`]: load cases expanded into labelled fields, results and summary.
+
+pub mod analysis;
+pub mod contact_pressure;
+pub mod loads;
+pub mod trends;
+pub mod twist;
