@@ -7,13 +7,13 @@ use seafast_engine::balances::{CssMethod, CssOptions};
 use seafast_engine::cargo::distribution::{MassDistribution, MassPoint, UniformBox};
 use seafast_engine::cargo::footprint::Footprint;
 use seafast_engine::cargo::{Cargo, Securing, Stowage};
-use seafast_engine::css_accelerations::{
+use seafast_engine::css::accelerations::{
     self, CssShip, CssShipField, ExposedAreas, Rounding, StowageLevel,
 };
+use seafast_engine::css::limits::DeviceTemplate;
 use seafast_engine::direct::analysis::{
     CssCase, LabelledField, LoadCase, LoadCaseSource, RuleCase, expand,
 };
-use seafast_engine::limits::DeviceTemplate;
 use seafast_engine::quantities::{
     self, AngularAcceleration, AngularVelocity, CombinationFactor, Coordinate, Dimension,
     FrictionCoefficient, Gravity, GridCounts, InvalidQuantity, LinearAcceleration, Mass, TiltAngle,
@@ -641,8 +641,7 @@ fn css_positions(
     let (Some(length_pp), Some(aft)) = (ship.length_pp_m, ship.aft_perpendicular_x_m) else {
         return;
     };
-    if !(css_accelerations::MIN_LENGTH_PP_M..=css_accelerations::MAX_LENGTH_PP_M)
-        .contains(&length_pp)
+    if !(accelerations::MIN_LENGTH_PP_M..=accelerations::MAX_LENGTH_PP_M).contains(&length_pp)
         || Coordinate::new(aft).is_err()
     {
         return;
@@ -650,8 +649,8 @@ fn css_positions(
     for (index, (input, item)) in request.cargo.iter().zip(cargo).enumerate() {
         let Some(item) = item else { continue };
         let x = item.moments().center_of_gravity.x;
-        let fraction = css_accelerations::position_fraction(x, aft, length_pp);
-        if let Err(problem) = css_accelerations::on_the_ship(fraction) {
+        let fraction = accelerations::position_fraction(x, aft, length_pp);
+        if let Err(problem) = accelerations::on_the_ship(fraction) {
             let item_pointer = cargo_pointer.index(index);
             let geometry = item_pointer.key("geometry");
             match input.geometry {

@@ -17,7 +17,7 @@
 
 use crate::ShipVector;
 use crate::cargo::Cargo;
-use crate::css_accelerations::CssAccelerations;
+use crate::css::accelerations::CssAccelerations;
 use crate::direct::loads::CargoLoads;
 use crate::direct::trends::Trend;
 use crate::quantities::Gravity;
@@ -445,7 +445,7 @@ pub(crate) mod tests {
     use super::*;
     use crate::ShipPoint;
     use crate::cargo::distribution::MassDistribution;
-    use crate::css_accelerations::{
+    use crate::css::accelerations::{
         CssShip, ExposedAreas, Rounding, StowageLevel, css_accelerations,
     };
     use crate::fixtures::block;

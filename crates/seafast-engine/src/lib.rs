@@ -11,12 +11,11 @@
 
 pub mod balances;
 pub mod cargo;
-pub mod css_accelerations;
+pub mod css;
 pub mod direct;
 pub mod field;
 #[cfg(any(test, feature = "fixtures"))]
 pub mod fixtures;
-pub mod limits;
 pub mod quantities;
 pub mod securing;
 pub mod sources;

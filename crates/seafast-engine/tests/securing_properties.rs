@@ -9,13 +9,13 @@ use seafast_engine::balances::{
 use seafast_engine::cargo::Cargo;
 use seafast_engine::cargo::Stowage;
 use seafast_engine::cargo::distribution::MassDistribution;
-use seafast_engine::css_accelerations::{
+use seafast_engine::css::accelerations::{
     CssShip, ExposedAreas, Rounding, StowageLevel, css_accelerations,
 };
+use seafast_engine::css::limits::{WAVE_HEIGHT_TOLERANCE_M, WaveHeightLimit, wave_height_limit};
 use seafast_engine::direct::analysis::CssCase;
 use seafast_engine::direct::loads::CargoLoads;
 use seafast_engine::fixtures::block;
-use seafast_engine::limits::{WAVE_HEIGHT_TOLERANCE_M, WaveHeightLimit, wave_height_limit};
 use seafast_engine::quantities::{FrictionCoefficient, Gravity, TiltAngle};
 use seafast_engine::securing::{Device, DeviceAngles, DeviceGeometry, Longitudinal, Transverse};
 use seafast_engine::sources::instant::RigidBodyState;

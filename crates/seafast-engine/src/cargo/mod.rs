@@ -12,7 +12,7 @@ pub mod plan_coverage;
 
 use crate::cargo::distribution::{MassDistribution, MassMoments};
 use crate::cargo::footprint::Footprint;
-use crate::css_accelerations::{ExposedAreas, StowageLevel};
+use crate::css::accelerations::{ExposedAreas, StowageLevel};
 use crate::direct::twist::TwistFriction;
 use crate::quantities::{FrictionCoefficient, InvalidQuantity};
 use crate::securing::Device;

@@ -4,7 +4,7 @@
 use crate::ShipPoint;
 use crate::balances::{Balance, Check, CssOptions, css_balances, direct_balances};
 use crate::cargo::Cargo;
-use crate::css_accelerations::{
+use crate::css::accelerations::{
     CssAccelerations, CssShip, Rounding, css_accelerations, position_fraction,
 };
 use crate::direct::loads::{CargoLoads, MassPointLoad, mass_point_loads};

@@ -10,7 +10,7 @@
 use crate::balances::Check;
 use crate::cargo::Cargo;
 use crate::cargo::footprint::Footprint;
-use crate::css_accelerations::WEATHER_FACTOR_WAVE_HEIGHT_M;
+use crate::css::accelerations::WEATHER_FACTOR_WAVE_HEIGHT_M;
 use crate::direct::analysis::{CssCase, assess_one};
 use crate::quantities::Gravity;
 use crate::securing::{
@@ -179,7 +179,7 @@ mod tests {
     use super::*;
     use crate::balances::{self, CssMethod, CssOptions};
     use crate::cargo::Stowage;
-    use crate::css_accelerations::{CssShip, ExposedAreas, Rounding, StowageLevel};
+    use crate::css::accelerations::{CssShip, ExposedAreas, Rounding, StowageLevel};
 
     /// The 20 t crate of the balances tests (4 × 2 × 2 m, deck low, x/L = 0.8, μ = 0.3) on the
     /// TDC Code ship (134 m, 14.5 kn, B/GM 13.3).
