@@ -3,11 +3,11 @@
 use axum::extract::State;
 use rayon::prelude::*;
 
-use seafast_engine::balances::{Balance, Check};
 use seafast_engine::direct::analysis::{self, Analysis, CargoResult, CssResult, LabelledField};
 use seafast_engine::direct::loads::MassPointLoad;
 use seafast_engine::direct::trends::{Direction, Trend, TrendKind, TrendUnit as EngineUnit};
 use seafast_engine::direct::twist::TwistFrictionBasis;
+use seafast_engine::securing::balance::{Balance, Check};
 
 use super::AppState;
 use super::body::{AnswerEncoding, JsonBody, JsonResponse};

@@ -3,13 +3,13 @@
 
 use std::collections::HashMap;
 
-use seafast_engine::balances::{CssMethod, CssOptions};
 use seafast_engine::cargo::distribution::{MassDistribution, MassPoint, UniformBox};
 use seafast_engine::cargo::footprint::Footprint;
 use seafast_engine::cargo::{Cargo, Securing, Stowage};
 use seafast_engine::css::accelerations::{
     self, CssShip, CssShipField, ExposedAreas, Rounding, StowageLevel,
 };
+use seafast_engine::css::balances::{CssMethod, CssOptions};
 use seafast_engine::css::limits::DeviceTemplate;
 use seafast_engine::direct::analysis::{
     CssCase, LabelledField, LoadCase, LoadCaseSource, RuleCase, expand,
@@ -18,7 +18,7 @@ use seafast_engine::quantities::{
     self, AngularAcceleration, AngularVelocity, CombinationFactor, Coordinate, Dimension,
     FrictionCoefficient, Gravity, GridCounts, InvalidQuantity, LinearAcceleration, Mass, TiltAngle,
 };
-use seafast_engine::securing::{
+use seafast_engine::securing::device::{
     Device, DeviceAngles, DeviceField, DeviceGeometry, DeviceKind, Longitudinal, Transverse,
 };
 use seafast_engine::sources::instant::RigidBodyState;

@@ -1152,8 +1152,8 @@ impl<T> Default for SecuringChecksOutput<T> {
 }
 
 /// The JSON name of a securing check.
-pub fn check_name(check: seafast_engine::balances::Check) -> &'static str {
-    use seafast_engine::balances::Check;
+pub fn check_name(check: seafast_engine::securing::balance::Check) -> &'static str {
+    use seafast_engine::securing::balance::Check;
     match check {
         Check::SlidePort => "slide_port",
         Check::SlideStarboard => "slide_starboard",
@@ -1170,8 +1170,8 @@ pub fn check_name(check: seafast_engine::balances::Check) -> &'static str {
 
 impl<T> SecuringChecksOutput<T> {
     /// The slot of one check.
-    pub fn slot(&mut self, check: seafast_engine::balances::Check) -> &mut Option<T> {
-        use seafast_engine::balances::Check;
+    pub fn slot(&mut self, check: seafast_engine::securing::balance::Check) -> &mut Option<T> {
+        use seafast_engine::securing::balance::Check;
         match check {
             Check::SlidePort => &mut self.slide_port,
             Check::SlideStarboard => &mut self.slide_starboard,

@@ -9,7 +9,6 @@
 //! Frame: ship axes, x forward, y to port, z up; lengths in m, masses in t, forces in kN,
 //! moments in kN·m, specific forces in m/s².
 
-pub mod balances;
 pub mod cargo;
 pub mod css;
 pub mod direct;

@@ -3,21 +3,23 @@
 
 use proptest::prelude::*;
 use seafast_engine::ShipPoint;
-use seafast_engine::balances::{
-    Balance, Check, CssMethod, CssOptions, css_balances, direct_balances,
-};
 use seafast_engine::cargo::Cargo;
 use seafast_engine::cargo::Stowage;
 use seafast_engine::cargo::distribution::MassDistribution;
 use seafast_engine::css::accelerations::{
     CssShip, ExposedAreas, Rounding, StowageLevel, css_accelerations,
 };
+use seafast_engine::css::balances::{CssMethod, CssOptions, css_balances};
 use seafast_engine::css::limits::{WAVE_HEIGHT_TOLERANCE_M, WaveHeightLimit, wave_height_limit};
 use seafast_engine::direct::analysis::CssCase;
 use seafast_engine::direct::loads::CargoLoads;
 use seafast_engine::fixtures::block;
 use seafast_engine::quantities::{FrictionCoefficient, Gravity, TiltAngle};
-use seafast_engine::securing::{Device, DeviceAngles, DeviceGeometry, Longitudinal, Transverse};
+use seafast_engine::securing::balance::{Balance, Check};
+use seafast_engine::securing::device::{
+    Device, DeviceAngles, DeviceGeometry, Longitudinal, Transverse,
+};
+use seafast_engine::securing::direct::direct_balances;
 use seafast_engine::sources::instant::RigidBodyState;
 
 /// A 30 t box of 6 × 3 × 2.5 m centred on the centre line, on deck at z_b = 0.

@@ -15,7 +15,7 @@ use crate::cargo::footprint::Footprint;
 use crate::css::accelerations::{ExposedAreas, StowageLevel};
 use crate::direct::twist::TwistFriction;
 use crate::quantities::{FrictionCoefficient, InvalidQuantity};
-use crate::securing::Device;
+use crate::securing::device::Device;
 
 /// Where a cargo item is stowed, for the CSS Annex 13 assessment.
 #[derive(Debug, Clone, PartialEq)]

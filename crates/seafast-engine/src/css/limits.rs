@@ -7,13 +7,13 @@
 //! "every balance passes" holds for all Hs below a limit. The limit is found by bisection on
 //! the assessment itself, with the case's rounding, to [`WAVE_HEIGHT_TOLERANCE_M`].
 
-use crate::balances::Check;
 use crate::cargo::Cargo;
 use crate::cargo::footprint::Footprint;
 use crate::css::accelerations::WEATHER_FACTOR_WAVE_HEIGHT_M;
 use crate::direct::analysis::{CssCase, assess_one};
 use crate::quantities::Gravity;
-use crate::securing::{
+use crate::securing::balance::Check;
+use crate::securing::device::{
     Device, DeviceAngles, DeviceError, DeviceGeometry, Longitudinal, Transverse,
 };
 
@@ -177,14 +177,15 @@ pub fn devices_per_side(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::balances::{self, CssMethod, CssOptions};
     use crate::cargo::Stowage;
     use crate::css::accelerations::{CssShip, ExposedAreas, Rounding, StowageLevel};
+    use crate::css::balances::{CssMethod, CssOptions};
+    use crate::securing::balance;
 
     /// The 20 t crate of the balances tests (4 × 2 × 2 m, deck low, x/L = 0.8, μ = 0.3) on the
     /// TDC Code ship (134 m, 14.5 kn, B/GM 13.3).
     fn crate_on_deck() -> Cargo {
-        balances::tests::crate_on_deck().with_stowage(Stowage {
+        balance::tests::crate_on_deck().with_stowage(Stowage {
             level: StowageLevel::OnDeckLow,
             exposed_areas: ExposedAreas::of_bounding_box(StowageLevel::OnDeckLow, 4.0, 2.0, 2.0),
         })

@@ -3,8 +3,10 @@
 //!
 //! - [`accelerations`]: Table 1's basic accelerations and their corrections, and the external
 //!   forces on a cargo item;
+//! - [`balances`]: the assessment of a securing arrangement by its balances;
 //! - [`limits`]: the largest significant wave height that passes, and the devices a heavier
 //!   item needs.
 
 pub mod accelerations;
+pub mod balances;
 pub mod limits;

@@ -2,16 +2,18 @@
 //! of each trend per cargo item.
 
 use crate::ShipPoint;
-use crate::balances::{Balance, Check, CssOptions, css_balances, direct_balances};
 use crate::cargo::Cargo;
 use crate::css::accelerations::{
     CssAccelerations, CssShip, Rounding, css_accelerations, position_fraction,
 };
+use crate::css::balances::{CssOptions, css_balances};
 use crate::direct::loads::{CargoLoads, MassPointLoad, mass_point_loads};
 use crate::direct::trends::{Trend, TrendKind, Trends};
 use crate::field::SpecificForceField;
 use crate::quantities::Gravity;
-use crate::securing::Device;
+use crate::securing::balance::{Balance, Check};
+use crate::securing::device::Device;
+use crate::securing::direct::direct_balances;
 use crate::sources::instant::RigidBodyState;
 use crate::sources::motion_case::{CombinationFactors, Extreme, MotionStatistics};
 use crate::sources::rules::{GeneratedCase, Provenance, RuleFrame, dnv, noble_denton};
