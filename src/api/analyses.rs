@@ -3,10 +3,16 @@
 use axum::extract::State;
 use rayon::prelude::*;
 
-use seafast_engine::direct::analysis::{self, Analysis, CargoResult, CssResult, LabelledField};
+use seafast_engine::css::assessment::CssResult;
+
+use seafast_engine::css::assessment;
+use seafast_engine::direct::analysis::{self, Analysis, CargoResult};
+use seafast_engine::direct::summary;
+
 use seafast_engine::direct::loads::MassPointLoad;
 use seafast_engine::direct::trends::{Direction, Trend, TrendKind, TrendUnit as EngineUnit};
 use seafast_engine::direct::twist::TwistFrictionBasis;
+use seafast_engine::load_case::LabelledField;
 use seafast_engine::securing::balance::{Balance, Check};
 
 use super::AppState;
@@ -58,7 +64,7 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<Analysed, ApiError> {
     } else {
         analysis::analyse(&valid.cargo, &fields, gravity, include_mass_points)
     };
-    let css = analysis::assess_css(
+    let css = assessment::assess_css(
         &valid.cargo,
         &valid.motions.load_cases,
         valid.motions.gravity,
@@ -111,10 +117,10 @@ fn respond(
             // Every list is cargo-major: each item's part is found by bisection, so the
             // summary stays linear in the number of cargo items.
             let direct =
-                analysis::of_cargo(&outcome.summary, cargo, |summary| summary.cargo).first();
-            let checks = analysis::securing_summary(
-                analysis::of_cargo(&outcome.results, cargo, |result| result.cargo),
-                analysis::of_cargo(&css, cargo, |result| result.cargo),
+                summary::of_cargo(&outcome.summary, cargo, |summary| summary.cargo).first();
+            let checks = summary::securing_summary(
+                summary::of_cargo(&outcome.results, cargo, |result| result.cargo),
+                summary::of_cargo(&css, cargo, |result| result.cargo),
             );
             CargoSummaryOutput {
                 cargo_id: cargo_id.clone(),

@@ -4,7 +4,7 @@
 use axum::extract::State;
 
 use seafast_engine::css::limits::{WaveHeightLimit, devices_per_side, wave_height_limit};
-use seafast_engine::direct::analysis::LoadCaseSource;
+use seafast_engine::load_case::LoadCaseSource;
 
 use super::AppState;
 use super::body::{AnswerEncoding, JsonBody, JsonResponse};

@@ -11,7 +11,7 @@ use seafast_engine::css::accelerations::{
 };
 use seafast_engine::css::balances::{CssMethod, CssOptions};
 use seafast_engine::css::limits::DeviceTemplate;
-use seafast_engine::direct::analysis::{
+use seafast_engine::load_case::{
     CssCase, LabelledField, LoadCase, LoadCaseSource, RuleCase, expand,
 };
 use seafast_engine::quantities::{

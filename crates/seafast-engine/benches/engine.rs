@@ -5,8 +5,9 @@
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use seafast_engine::cargo::Cargo;
 use seafast_engine::cargo::distribution::{MassDistribution, UniformBox};
-use seafast_engine::direct::analysis::{LabelledField, LoadCase, LoadCaseSource, analyse, expand};
+use seafast_engine::direct::analysis::analyse;
 use seafast_engine::fixtures::{block, paper_statistics};
+use seafast_engine::load_case::{LabelledField, LoadCase, LoadCaseSource, expand};
 use seafast_engine::quantities::{CombinationFactor, FrictionCoefficient, Gravity, GridCounts};
 use seafast_engine::sources::instant::RigidBodyState;
 use seafast_engine::sources::motion_case::{

@@ -31,3 +31,16 @@ pub fn paper_statistics() -> MotionStatistics {
         yaw_acceleration: AngularAcceleration::new(0.01).unwrap(),
     }
 }
+
+/// A load case `id` of a steady heel of `degrees` (positive: starboard down), no motion.
+pub fn heel(id: &str, degrees: f64) -> crate::load_case::LoadCase {
+    crate::load_case::LoadCase {
+        id: id.to_owned(),
+        source: crate::load_case::LoadCaseSource::Instant(
+            crate::sources::instant::RigidBodyState {
+                roll: TiltAngle::from_degrees(degrees).unwrap(),
+                ..crate::sources::instant::RigidBodyState::default()
+            },
+        ),
+    }
+}

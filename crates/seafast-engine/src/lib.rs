@@ -15,6 +15,7 @@ pub mod direct;
 pub mod field;
 #[cfg(any(test, feature = "fixtures"))]
 pub mod fixtures;
+pub mod load_case;
 pub mod quantities;
 pub mod securing;
 pub mod sources;

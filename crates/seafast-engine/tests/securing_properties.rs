@@ -11,9 +11,9 @@ use seafast_engine::css::accelerations::{
 };
 use seafast_engine::css::balances::{CssMethod, CssOptions, css_balances};
 use seafast_engine::css::limits::{WAVE_HEIGHT_TOLERANCE_M, WaveHeightLimit, wave_height_limit};
-use seafast_engine::direct::analysis::CssCase;
 use seafast_engine::direct::loads::CargoLoads;
 use seafast_engine::fixtures::block;
+use seafast_engine::load_case::CssCase;
 use seafast_engine::quantities::{FrictionCoefficient, Gravity, TiltAngle};
 use seafast_engine::securing::balance::{Balance, Check};
 use seafast_engine::securing::device::{

@@ -10,7 +10,8 @@
 use crate::cargo::Cargo;
 use crate::cargo::footprint::Footprint;
 use crate::css::accelerations::WEATHER_FACTOR_WAVE_HEIGHT_M;
-use crate::direct::analysis::{CssCase, assess_one};
+use crate::css::assessment::assess_one;
+use crate::load_case::CssCase;
 use crate::quantities::Gravity;
 use crate::securing::balance::Check;
 use crate::securing::device::{

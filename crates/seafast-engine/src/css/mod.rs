@@ -3,10 +3,12 @@
 //!
 //! - [`accelerations`]: Table 1's basic accelerations and their corrections, and the external
 //!   forces on a cargo item;
+//! - [`assessment`]: each cargo item in each CSS load case;
 //! - [`balances`]: the assessment of a securing arrangement by its balances;
 //! - [`limits`]: the largest significant wave height that passes, and the devices a heavier
 //!   item needs.
 
 pub mod accelerations;
+pub mod assessment;
 pub mod balances;
 pub mod limits;

@@ -5,10 +5,12 @@
 //! - [`twist`] and [`contact_pressure`]: the twist friction capacity, on the mass points or
 //!   from the no-tension pressure over the footprint;
 //! - [`trends`]: each trend as demand, capacity and utilisation;
-//! - [`analysis`]: load cases expanded into labelled fields, results and summary.
+//! - [`analysis`]: every cargo item in every field;
+//! - [`summary`]: the governing case of each trend, and the securing checks side by side.
 
 pub mod analysis;
 pub mod contact_pressure;
 pub mod loads;
+pub mod summary;
 pub mod trends;
 pub mod twist;
