@@ -4,7 +4,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use seafast::api::analyses;
-use seafast::api::validate::Limits;
+use seafast::api::validate::RequestCaps;
 
 fn benchmarks(criterion: &mut Criterion) {
     let body = std::fs::read(concat!(
@@ -12,7 +12,7 @@ fn benchmarks(criterion: &mut Criterion) {
         "/openapi/examples/paper-21000teu.json"
     ))
     .expect("the paper example");
-    let limits = Limits::default();
+    let limits = RequestCaps::default();
     let mut group = criterion.benchmark_group("paper example");
     group.bench_function("parse, validate and compute", |bench| {
         bench.iter(|| {

@@ -9,7 +9,7 @@ use std::time::Duration;
 use axum::http::HeaderValue;
 use clap::{Args, Parser, Subcommand};
 
-use crate::api::validate::Limits;
+use crate::api::validate::RequestCaps;
 use crate::api::{self, ApiConfig, CorsOrigins, analyses};
 
 /// Direct calculation of the inertial loads and motion trends of heavy cargo on ships.
@@ -36,22 +36,22 @@ enum Command {
 #[derive(Debug, Args)]
 struct LimitArgs {
     /// Most mass points in one request (and most per-point result rows).
-    #[arg(long, env = "SEAFAST_MAX_MASS_POINTS", default_value_t = Limits::default().max_mass_points)]
+    #[arg(long, env = "SEAFAST_MAX_MASS_POINTS", default_value_t = RequestCaps::default().max_mass_points)]
     max_mass_points: u64,
     /// Most per-point result rows (mass points × load-case extremes) in one request.
-    #[arg(long, env = "SEAFAST_MAX_MASS_POINT_ROWS", default_value_t = Limits::default().max_mass_point_rows)]
+    #[arg(long, env = "SEAFAST_MAX_MASS_POINT_ROWS", default_value_t = RequestCaps::default().max_mass_point_rows)]
     max_mass_point_rows: u64,
     /// Most cargo items × load cases in one request.
-    #[arg(long, env = "SEAFAST_MAX_EVALUATIONS", default_value_t = Limits::default().max_evaluations)]
+    #[arg(long, env = "SEAFAST_MAX_EVALUATIONS", default_value_t = RequestCaps::default().max_evaluations)]
     max_evaluations: u64,
     /// Most work units in one request: (mass points, or 2500 per continuum box) × load-case extremes.
-    #[arg(long, env = "SEAFAST_MAX_WORK_UNITS", default_value_t = Limits::default().max_work_units)]
+    #[arg(long, env = "SEAFAST_MAX_WORK_UNITS", default_value_t = RequestCaps::default().max_work_units)]
     max_work_units: u64,
 }
 
 impl LimitArgs {
-    fn limits(&self) -> Limits {
-        Limits {
+    fn limits(&self) -> RequestCaps {
+        RequestCaps {
             max_mass_points: self.max_mass_points,
             max_mass_point_rows: self.max_mass_point_rows,
             max_evaluations: self.max_evaluations,

@@ -4,11 +4,11 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use seafast::api::validate::Limits;
+use seafast::api::validate::RequestCaps;
 use seafast::api::{accelerations, analyses, limits};
 
 /// Caps small enough that one input stays fast, large enough to reach every code path.
-const LIMITS: Limits = Limits {
+const LIMITS: RequestCaps = RequestCaps {
     max_mass_points: 20_000,
     max_mass_point_rows: 20_000,
     max_evaluations: 2_000,

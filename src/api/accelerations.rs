@@ -6,11 +6,11 @@ use super::AppState;
 use super::body::{AnswerEncoding, JsonBody, JsonResponse};
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
-use super::validate::{self, Limits};
+use super::validate::{self, RequestCaps};
 use super::wire::{AccelerationRequest, AccelerationResponse, FieldPointOutput};
 
 /// Runs an acceleration request from its JSON bytes.
-pub fn run(body: &[u8], limits: &Limits) -> Result<AccelerationResponse, ApiError> {
+pub fn run(body: &[u8], limits: &RequestCaps) -> Result<AccelerationResponse, ApiError> {
     let request: AccelerationRequest = parse(body)?;
     let valid = validate::accelerations(&request, limits)?;
     let fields = valid.motions.fields();

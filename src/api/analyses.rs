@@ -6,7 +6,7 @@ use rayon::prelude::*;
 use seafast_engine::css::assessment::CssResult;
 
 use seafast_engine::css::assessment;
-use seafast_engine::direct::analysis::{self, Analysis, CargoResult};
+use seafast_engine::direct::analysis::{self, CargoResult, DirectResults};
 use seafast_engine::direct::summary;
 
 use seafast_engine::direct::loads::MassPointLoad;
@@ -19,7 +19,7 @@ use super::AppState;
 use super::body::{AnswerEncoding, JsonBody, JsonResponse};
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
-use super::validate::{self, Limits};
+use super::validate::{self, RequestCaps};
 use super::wire::{
     AnalysisRequest, AnalysisResponse, BreakdownOutput, CargoResultOutput, CargoSummaryOutput,
     CheckComparisonOutput, CssAnnex13Output, CssFactorsOutput, DeviceContributionOutput,
@@ -42,7 +42,7 @@ pub struct Analysed {
 
 /// Runs an analysis request from its JSON bytes: the whole path shared by the HTTP handler and
 /// `seafast analyze`.
-pub fn run(body: &[u8], limits: &Limits) -> Result<Analysed, ApiError> {
+pub fn run(body: &[u8], limits: &RequestCaps) -> Result<Analysed, ApiError> {
     let request: AnalysisRequest = parse(body)?;
     let valid = validate::analysis(&request, limits)?;
     let fields = valid.motions.fields();
@@ -51,7 +51,7 @@ pub fn run(body: &[u8], limits: &Limits) -> Result<Analysed, ApiError> {
     // than it saves when many requests arrive at once.
     let (gravity, include_mass_points) = (valid.motions.gravity, valid.include_mass_points);
     let outcome = if valid.cargo.len() >= PARALLEL_FROM_CARGO_ITEMS {
-        Analysis::gather(
+        DirectResults::gather(
             valid
                 .cargo
                 .par_iter()
@@ -103,9 +103,9 @@ pub async fn create(
 }
 
 fn respond(
-    valid: &validate::Analysis,
+    valid: &validate::ValidAnalysis,
     fields: &[LabelledField],
-    outcome: Analysis,
+    outcome: DirectResults,
     css: Vec<CssResult>,
 ) -> AnalysisResponse {
     let motions = &valid.motions;
@@ -242,7 +242,7 @@ fn respond(
 }
 
 /// What a field is and where it comes from.
-fn describe(labelled: &LabelledField, motions: &validate::Motions) -> FieldDescriptionOutput {
+fn describe(labelled: &LabelledField, motions: &validate::LoadCaseSet) -> FieldDescriptionOutput {
     let field = &labelled.field;
     let (standard, provenance) = match labelled.provenance {
         Some(source) => (source.standard, source.provenance),

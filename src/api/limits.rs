@@ -10,11 +10,11 @@ use super::AppState;
 use super::body::{AnswerEncoding, JsonBody, JsonResponse};
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
-use super::validate::{self, Limits};
+use super::validate::{self, RequestCaps};
 use super::wire::{CargoLimitsOutput, LimitsRequest, LimitsResponse, check_name};
 
 /// Runs a limits request from its JSON bytes.
-pub fn run(body: &[u8], limits: &Limits) -> Result<LimitsResponse, ApiError> {
+pub fn run(body: &[u8], limits: &RequestCaps) -> Result<LimitsResponse, ApiError> {
     let request: LimitsRequest = parse(body)?;
     let question = validate::limits(&request, limits)?;
     let valid = &question.analysis;

@@ -40,7 +40,7 @@ use utoipa_swagger_ui::SwaggerUi;
 
 use body::{AnswerEncoding, JsonBody, JsonResponse};
 use error::{ApiError, PROBLEM_JSON};
-use validate::Limits;
+use validate::RequestCaps;
 
 /// Which browser origins may call the API.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
@@ -60,7 +60,7 @@ pub struct ApiConfig {
     /// Largest accepted request body, in bytes.
     pub body_limit_bytes: usize,
     /// Caps on the work of one request.
-    pub limits: Limits,
+    pub limits: RequestCaps,
     /// Browser origins allowed to call the API.
     pub cors_origins: CorsOrigins,
     /// Most calculations running at once.
@@ -82,7 +82,7 @@ impl Default for ApiConfig {
     fn default() -> Self {
         Self {
             body_limit_bytes: 16 * 1024 * 1024,
-            limits: Limits::default(),
+            limits: RequestCaps::default(),
             cors_origins: CorsOrigins::None,
             max_in_flight: Self::default_max_in_flight(),
             max_queue: 64,
@@ -122,7 +122,7 @@ impl AppState {
         &self,
         encoding: AnswerEncoding,
         body: JsonBody,
-        run: impl FnOnce(&[u8], &Limits) -> Result<T, ApiError> + Send + 'static,
+        run: impl FnOnce(&[u8], &RequestCaps) -> Result<T, ApiError> + Send + 'static,
     ) -> Result<JsonResponse, ApiError> {
         let limits = self.config.limits;
         let result = self

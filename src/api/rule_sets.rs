@@ -154,7 +154,7 @@ pub fn rule_sets() -> RuleSetsResponse {
                 "y of the centre line in the request's frame, m",
             ),
         ],
-        dnv::LoadCase::ALL
+        dnv::DnvCase::ALL
             .iter()
             .map(|case| case.name().to_owned())
             .collect(),

@@ -56,7 +56,7 @@ pub const DEVICE_WORK: u64 = 100;
 
 /// Caps on the work one request may ask for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Limits {
+pub struct RequestCaps {
     /// Most mass points over all cargo items of one request.
     pub max_mass_points: u64,
     /// Most per-point result rows (mass points × load-case extremes) of one request.
@@ -69,7 +69,7 @@ pub struct Limits {
     pub max_work_units: u64,
 }
 
-impl Default for Limits {
+impl Default for RequestCaps {
     fn default() -> Self {
         Self {
             max_mass_points: 2_000_000,
@@ -82,7 +82,7 @@ impl Default for Limits {
 
 /// The validated load cases of a request, with what they need from the ship and options.
 #[derive(Debug)]
-pub struct Motions {
+pub struct LoadCaseSet {
     /// The ship's motion reference point, in m.
     pub motion_reference: ShipPoint,
     /// Load cases, in request order.
@@ -91,7 +91,7 @@ pub struct Motions {
     pub gravity: Gravity,
 }
 
-impl Motions {
+impl LoadCaseSet {
     /// The fields the load cases produce, labelled, in request order.
     pub fn fields(&self) -> Vec<LabelledField> {
         expand(&self.load_cases, self.motion_reference, self.gravity)
@@ -105,7 +105,7 @@ impl Motions {
 
 /// A validated analysis request.
 #[derive(Debug)]
-pub struct Analysis {
+pub struct ValidAnalysis {
     /// Cargo ids, in request order.
     pub cargo_ids: Vec<String>,
     /// Cargo items, in request order.
@@ -113,7 +113,7 @@ pub struct Analysis {
     /// The ids of each cargo item's securing devices, in request order.
     pub device_ids: Vec<Vec<String>>,
     /// Load cases and what they need.
-    pub motions: Motions,
+    pub motions: LoadCaseSet,
     /// Whether to return per-point loads.
     pub include_mass_points: bool,
     /// Whether to return every result (else only the summary).
@@ -126,11 +126,14 @@ pub struct Accelerations {
     /// Point ids and positions, in request order.
     pub points: Vec<(String, ShipPoint)>,
     /// Load cases and what they need.
-    pub motions: Motions,
+    pub motions: LoadCaseSet,
 }
 
 /// Validates an analysis request against `limits`.
-pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, ApiError> {
+pub fn analysis(
+    request: &AnalysisRequest,
+    limits: &RequestCaps,
+) -> Result<ValidAnalysis, ApiError> {
     let mut errors = Errors::default();
     let root = Pointer::root();
     let motions = motions(
@@ -255,7 +258,7 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
     }
 
     let valid = (|| {
-        Some(Analysis {
+        Some(ValidAnalysis {
             cargo_ids: request.cargo.iter().map(|item| item.id.clone()).collect(),
             device_ids: request
                 .cargo
@@ -280,7 +283,7 @@ pub fn analysis(request: &AnalysisRequest, limits: &Limits) -> Result<Analysis, 
 /// Validates an acceleration request against `limits`.
 pub fn accelerations(
     request: &AccelerationRequest,
-    limits: &Limits,
+    limits: &RequestCaps,
 ) -> Result<Accelerations, ApiError> {
     let mut errors = Errors::default();
     let root = Pointer::root();
@@ -329,7 +332,7 @@ pub fn accelerations(
 #[derive(Debug)]
 pub struct LimitsQuestion {
     /// The cargo items and the assessment as a one-case analysis.
-    pub analysis: Analysis,
+    pub analysis: ValidAnalysis,
     /// The device to add, if any.
     pub added_device: Option<DeviceTemplate>,
     /// Most added devices per side to try.
@@ -341,7 +344,7 @@ const MAX_DEVICES_PER_SIDE: u32 = 500;
 
 /// Validates a limits request: the assessment is checked as the only load case of an analysis
 /// (its errors point at `/assessment`), the added device as a device given by angles.
-pub fn limits(request: &LimitsRequest, limits: &Limits) -> Result<LimitsQuestion, ApiError> {
+pub fn limits(request: &LimitsRequest, limits: &RequestCaps) -> Result<LimitsQuestion, ApiError> {
     let as_analysis = AnalysisRequest {
         ship: request.ship.clone(),
         cargo: request.cargo.clone(),
@@ -411,7 +414,7 @@ fn device_template(
     errors: &mut Errors,
     pointer: &Pointer,
     device: &DeviceInput,
-    valid: &Analysis,
+    valid: &ValidAnalysis,
 ) -> Option<DeviceTemplate> {
     // Without angles the error is already recorded.
     let angles = device.angles.as_ref()?;
@@ -453,7 +456,7 @@ fn motions(
     ship_input: &ShipInput,
     cases: &[LoadCaseInput],
     gravity_m_s2: f64,
-) -> Option<Motions> {
+) -> Option<LoadCaseSet> {
     let root = Pointer::root();
     let (motion_reference, statistics) = ship(errors, &root.key("ship"), ship_input);
     let css = cases
@@ -475,7 +478,7 @@ fn motions(
         &root.key("options").key("gravity_m_s2"),
         Gravity::new(gravity_m_s2),
     );
-    Some(Motions {
+    Some(LoadCaseSet {
         motion_reference: motion_reference?,
         load_cases: load_cases?,
         gravity: gravity?,
@@ -668,7 +671,7 @@ fn within_evaluation_cap(
     errors: &mut Errors,
     (items, noun): (usize, &str),
     cases: usize,
-    limits: &Limits,
+    limits: &RequestCaps,
 ) -> bool {
     within_cap(
         errors,
@@ -686,7 +689,7 @@ fn within_cap(
     pointer: &Pointer,
     (items, noun): (usize, &str),
     (per_item, per_item_noun): (usize, &str),
-    limits: &Limits,
+    limits: &RequestCaps,
 ) -> bool {
     let evaluations = items as u64 * per_item as u64;
     let within = evaluations <= limits.max_evaluations;
@@ -750,7 +753,7 @@ fn generated_names(case: &LoadCaseInput) -> Vec<String> {
             .collect(),
         LoadCaseInput::DnvRules(dnv_case) => match &dnv_case.cases {
             Some(names) => names.clone(),
-            None => dnv::LoadCase::ALL
+            None => dnv::DnvCase::ALL
                 .iter()
                 .map(|case| case.name().to_owned())
                 .collect(),
@@ -1019,7 +1022,7 @@ fn load_case(
             let mut cases = Vec::new();
             let mut valid = true;
             for (index, name) in generated_names(case).iter().enumerate() {
-                match dnv::LoadCase::from_name(name) {
+                match dnv::DnvCase::from_name(name) {
                     Some(found) if cases.contains(&found) => {
                         valid = false;
                         errors.push(
@@ -1034,7 +1037,7 @@ fn load_case(
                             &names_pointer.index(index),
                             format!(
                                 "unknown case `{name}`; expected one of {}",
-                                dnv::LoadCase::ALL.map(dnv::LoadCase::name).join(", ")
+                                dnv::DnvCase::ALL.map(dnv::DnvCase::name).join(", ")
                             ),
                         );
                     }

@@ -47,7 +47,7 @@ pub enum RuleCase {
         /// Load scenario factor f_ps.
         scenario_factor: f64,
         /// The cases to generate, in order.
-        cases: Vec<dnv::LoadCase>,
+        cases: Vec<dnv::DnvCase>,
         /// The rules' coordinates in the request's frame.
         frame: RuleFrame,
     },

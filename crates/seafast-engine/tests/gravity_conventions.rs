@@ -10,7 +10,7 @@ use seafast_engine::sources::motion_case::{
     CombinationFactors, Extreme, LongitudinalFactors, MotionStatistics, TransverseFactors,
 };
 use seafast_engine::sources::rules::RuleFrame;
-use seafast_engine::sources::rules::dnv::{self, DnvShip, LoadCase, Motions};
+use seafast_engine::sources::rules::dnv::{self, DnvCase, DnvMotions, DnvShip};
 use seafast_engine::sources::rules::noble_denton::{self, Criteria, HeaveDirection};
 use seafast_engine::{ShipPoint, ShipVector};
 
@@ -87,7 +87,7 @@ fn dnv_keeps_minus_g_on_z_and_is_longer_than_g() {
     // (f_β·C_XG·g·sin θ, −f_β·C_YG·g·sin φ, −g) = (0, 0.8·9.81·0.3420201, −9.81)
     // = (0, 2.684174, −9.81) toward port; |·| = √(2.684174² + 9.81²) = √103.440890 = 10.170589.
     let ship = DnvShip::new(170.4, 30.2, 28.8, 0.83, 8.7, 8.7, 10.57, 2.114, true).unwrap();
-    let motions = Motions {
+    let motions = DnvMotions {
         a0: 0.0,
         roll_axis_height_m: 11.55,
         roll_period_s: 16.0,
@@ -111,7 +111,7 @@ fn dnv_keeps_minus_g_on_z_and_is_longer_than_g() {
         centerline_y: 0.0,
         baseline_z: 0.0,
     };
-    let case = dnv::case(&ship, &motions, LoadCase::Bsr1P, &frame, G);
+    let case = dnv::case(&ship, &motions, DnvCase::Bsr1P, &frame, G);
     let expected = ShipVector::new(0.0, 2.684174, -9.81);
     assert_relative_eq!(case.field.gravity(), expected, epsilon = 1e-6);
     assert_relative_eq!(case.field.gravity().norm(), 10.170589, epsilon = 1e-6);

@@ -29,7 +29,7 @@ pub struct CargoResult {
 
 /// Every result and the per-cargo summary.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Analysis {
+pub struct DirectResults {
     /// One result per cargo × field, cargo-major.
     pub results: Vec<CargoResult>,
     /// One summary per cargo item (none when there are no fields).
@@ -42,8 +42,8 @@ pub fn analyse(
     fields: &[LabelledField],
     gravity: Gravity,
     include_mass_points: bool,
-) -> Analysis {
-    Analysis::gather(
+) -> DirectResults {
+    DirectResults::gather(
         cargo
             .iter()
             .enumerate()
@@ -85,12 +85,12 @@ pub fn analyse_one(
     (results, summary)
 }
 
-impl Analysis {
+impl DirectResults {
     /// Puts per-cargo analyses, in cargo order, together.
     pub fn gather(
         parts: impl IntoIterator<Item = (Vec<CargoResult>, Option<CargoSummary>)>,
     ) -> Self {
-        let mut analysis = Analysis {
+        let mut analysis = DirectResults {
             results: Vec::new(),
             summary: Vec::new(),
         };

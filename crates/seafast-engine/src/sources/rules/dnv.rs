@@ -27,7 +27,7 @@
 //!
 //! Letters as in `docs/model.md`: φ is the roll and θ the pitch (the rule text writes them the
 //! other way round, θ for roll and φ for pitch). For load case `k`, with its combination factors `C_..` (a function of
-//! `f = f_T` and `L₁ = min(L, 250)`, see [`LoadCase::factors`]) and `f_β` = 0.8 for BSR and
+//! `f = f_T` and `L₁ = min(L, 250)`, see [`DnvCase::factors`]) and `f_β` = 0.8 for BSR and
 //! BSP, 1.0 otherwise, a point at rule coordinates `(x, y, z)` (x from the aft end of L, y from
 //! the centre line, + port, z from the baseline) accelerates by
 //!
@@ -336,7 +336,7 @@ impl ServiceRestriction {
 
 /// The rule's ship motions (Sec.3) with every intermediate value.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Motions {
+pub struct DnvMotions {
     /// The acceleration parameter a0, dimensionless.
     pub a0: f64,
     /// The roll axis height above the baseline R, in m.
@@ -382,7 +382,7 @@ pub fn motions(
     restriction: ServiceRestriction,
     scenario_factor: f64,
     gravity: Gravity,
-) -> Motions {
+) -> DnvMotions {
     let g = gravity.get();
     let length = ship.rule_length;
     let f_p = scenario_factor * restriction.factor();
@@ -427,7 +427,7 @@ pub fn motions(
     };
 
     let scale = f_p * a0 * g;
-    Motions {
+    DnvMotions {
         a0,
         roll_axis_height_m: roll_axis_height,
         roll_period_s: roll_period,
@@ -565,7 +565,7 @@ impl Family {
 /// The 22 dynamic load cases: head sea (HSM, HSA), following sea (FSM), beam sea (BSR, BSP)
 /// and oblique sea (OST, OSA); "-1"/"-2" the two extremes, "P"/"S" port or starboard.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum LoadCase {
+pub enum DnvCase {
     /// HSM-1, head sea, maximum vertical bending moment.
     Hsm1,
     /// HSM-2.
@@ -612,69 +612,69 @@ pub enum LoadCase {
     Osa2S,
 }
 
-impl LoadCase {
+impl DnvCase {
     /// Every load case, in the order of the rules' table.
-    pub const ALL: [LoadCase; 22] = [
-        LoadCase::Hsm1,
-        LoadCase::Hsm2,
-        LoadCase::Hsa1,
-        LoadCase::Hsa2,
-        LoadCase::Fsm1,
-        LoadCase::Fsm2,
-        LoadCase::Bsr1P,
-        LoadCase::Bsr2P,
-        LoadCase::Bsr1S,
-        LoadCase::Bsr2S,
-        LoadCase::Bsp1P,
-        LoadCase::Bsp2P,
-        LoadCase::Bsp1S,
-        LoadCase::Bsp2S,
-        LoadCase::Ost1P,
-        LoadCase::Ost2P,
-        LoadCase::Ost1S,
-        LoadCase::Ost2S,
-        LoadCase::Osa1P,
-        LoadCase::Osa2P,
-        LoadCase::Osa1S,
-        LoadCase::Osa2S,
+    pub const ALL: [DnvCase; 22] = [
+        DnvCase::Hsm1,
+        DnvCase::Hsm2,
+        DnvCase::Hsa1,
+        DnvCase::Hsa2,
+        DnvCase::Fsm1,
+        DnvCase::Fsm2,
+        DnvCase::Bsr1P,
+        DnvCase::Bsr2P,
+        DnvCase::Bsr1S,
+        DnvCase::Bsr2S,
+        DnvCase::Bsp1P,
+        DnvCase::Bsp2P,
+        DnvCase::Bsp1S,
+        DnvCase::Bsp2S,
+        DnvCase::Ost1P,
+        DnvCase::Ost2P,
+        DnvCase::Ost1S,
+        DnvCase::Ost2S,
+        DnvCase::Osa1P,
+        DnvCase::Osa2P,
+        DnvCase::Osa1S,
+        DnvCase::Osa2S,
     ];
 
     /// The rules' name of the case, e.g. `HSM-1`, `BSR-2S`.
     pub fn name(self) -> &'static str {
         match self {
-            LoadCase::Hsm1 => "HSM-1",
-            LoadCase::Hsm2 => "HSM-2",
-            LoadCase::Hsa1 => "HSA-1",
-            LoadCase::Hsa2 => "HSA-2",
-            LoadCase::Fsm1 => "FSM-1",
-            LoadCase::Fsm2 => "FSM-2",
-            LoadCase::Bsr1P => "BSR-1P",
-            LoadCase::Bsr2P => "BSR-2P",
-            LoadCase::Bsr1S => "BSR-1S",
-            LoadCase::Bsr2S => "BSR-2S",
-            LoadCase::Bsp1P => "BSP-1P",
-            LoadCase::Bsp2P => "BSP-2P",
-            LoadCase::Bsp1S => "BSP-1S",
-            LoadCase::Bsp2S => "BSP-2S",
-            LoadCase::Ost1P => "OST-1P",
-            LoadCase::Ost2P => "OST-2P",
-            LoadCase::Ost1S => "OST-1S",
-            LoadCase::Ost2S => "OST-2S",
-            LoadCase::Osa1P => "OSA-1P",
-            LoadCase::Osa2P => "OSA-2P",
-            LoadCase::Osa1S => "OSA-1S",
-            LoadCase::Osa2S => "OSA-2S",
+            DnvCase::Hsm1 => "HSM-1",
+            DnvCase::Hsm2 => "HSM-2",
+            DnvCase::Hsa1 => "HSA-1",
+            DnvCase::Hsa2 => "HSA-2",
+            DnvCase::Fsm1 => "FSM-1",
+            DnvCase::Fsm2 => "FSM-2",
+            DnvCase::Bsr1P => "BSR-1P",
+            DnvCase::Bsr2P => "BSR-2P",
+            DnvCase::Bsr1S => "BSR-1S",
+            DnvCase::Bsr2S => "BSR-2S",
+            DnvCase::Bsp1P => "BSP-1P",
+            DnvCase::Bsp2P => "BSP-2P",
+            DnvCase::Bsp1S => "BSP-1S",
+            DnvCase::Bsp2S => "BSP-2S",
+            DnvCase::Ost1P => "OST-1P",
+            DnvCase::Ost2P => "OST-2P",
+            DnvCase::Ost1S => "OST-1S",
+            DnvCase::Ost2S => "OST-2S",
+            DnvCase::Osa1P => "OSA-1P",
+            DnvCase::Osa2P => "OSA-2P",
+            DnvCase::Osa1S => "OSA-1S",
+            DnvCase::Osa2S => "OSA-2S",
         }
     }
 
-    /// The case of a name exactly as [`LoadCase::name`] spells it (upper case), if any.
+    /// The case of a name exactly as [`DnvCase::name`] spells it (upper case), if any.
     pub fn from_name(name: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|case| case.name() == name)
     }
 
     /// The column of the factor table, whether this is a "-2" case, whether an "S" case.
     fn parts(self) -> (Family, bool, bool) {
-        use LoadCase::*;
+        use DnvCase::*;
         match self {
             Hsm1 => (Family::Hsm, false, false),
             Hsm2 => (Family::Hsm, true, false),
@@ -732,8 +732,8 @@ impl LoadCase {
 /// case's nine factors.
 pub fn case(
     ship: &DnvShip,
-    motions: &Motions,
-    case: LoadCase,
+    motions: &DnvMotions,
+    case: DnvCase,
     frame: &RuleFrame,
     gravity: Gravity,
 ) -> GeneratedCase {
@@ -896,7 +896,7 @@ mod tests {
         // f = (−0.1338249, 0, −(9.81 + 4.6746754)) = (−0.1338249, 0, −14.4846754).
         let ship = test_vector_ship();
         let m = motions(&ship, ServiceRestriction::R0, 1.0, Gravity::STANDARD);
-        let generated = case(&ship, &m, LoadCase::Hsa1, &ORIGIN_FRAME, Gravity::STANDARD);
+        let generated = case(&ship, &m, DnvCase::Hsa1, &ORIGIN_FRAME, Gravity::STANDARD);
         assert_eq!(generated.name, "HSA-1");
         let f = generated.field.at(&ShipPoint::new(113.6, 0.0, 0.0));
         assert_relative_eq!(f.x, -0.1338, epsilon = 0.5e-4);
@@ -1029,7 +1029,7 @@ mod tests {
             centerline_y: 0.5,
             baseline_z: -2.0,
         };
-        let generated = case(&ship, &m, LoadCase::Bsr1P, &frame, Gravity::STANDARD);
+        let generated = case(&ship, &m, DnvCase::Bsr1P, &frame, Gravity::STANDARD);
         let f = generated.field.at(&ShipPoint::new(50.0, 12.5, 18.0));
         assert_relative_eq!(f.x, 0.0, epsilon = 1e-12);
         assert_relative_eq!(f.y, 3.299466, max_relative = 1e-6);
@@ -1054,7 +1054,7 @@ mod tests {
         // reference (0.45·170.4, 0, 11.55) = (76.68, 0, 11.55).
         let ship = test_vector_ship();
         let m = motions(&ship, ServiceRestriction::R0, 1.0, Gravity::STANDARD);
-        let field = case(&ship, &m, LoadCase::Osa1P, &ORIGIN_FRAME, Gravity::STANDARD).field;
+        let field = case(&ship, &m, DnvCase::Osa1P, &ORIGIN_FRAME, Gravity::STANDARD).field;
         let g = 9.81;
         assert_relative_eq!(
             field.gravity(),
@@ -1093,7 +1093,7 @@ mod tests {
         // C_ZH = 0.5 − 0.15 = 0.35, C_ZP = −0.7, the rest 0.
         let ship = test_vector_ship();
         let m = motions(&ship, ServiceRestriction::R0, 1.0, Gravity::STANDARD);
-        let generated = case(&ship, &m, LoadCase::Hsm1, &ORIGIN_FRAME, Gravity::STANDARD);
+        let generated = case(&ship, &m, DnvCase::Hsm1, &ORIGIN_FRAME, Gravity::STANDARD);
         let names: Vec<_> = generated.parameters.iter().map(|(name, _)| *name).collect();
         assert_eq!(
             names,
@@ -1134,7 +1134,7 @@ mod tests {
         // R0, f_ps = 1: f_p = 1·1.0 = 1. With R2 (f_r = 0.8) and f_ps = 0.5: f_p = 0.4.
         assert_eq!(parameter(&generated, "probability_factor"), 1.0);
         let m = motions(&ship, ServiceRestriction::R2, 0.5, Gravity::STANDARD);
-        let generated = case(&ship, &m, LoadCase::Hsm1, &ORIGIN_FRAME, Gravity::STANDARD);
+        let generated = case(&ship, &m, DnvCase::Hsm1, &ORIGIN_FRAME, Gravity::STANDARD);
         assert_relative_eq!(
             parameter(&generated, "probability_factor"),
             0.4,
@@ -1145,7 +1145,7 @@ mod tests {
         assert_relative_eq!(parameter(&generated, "C_ZH"), 0.35, epsilon = 1e-15);
         // L₁ stops at 250: for L = 300, C_XP = −0.15 − 250/300 = −0.9833333.
         assert_relative_eq!(
-            LoadCase::Hsm1.factors(1.0, 300.0).c_xp,
+            DnvCase::Hsm1.factors(1.0, 300.0).c_xp,
             -0.15 - 250.0 / 300.0,
             epsilon = 1e-15
         );
@@ -1231,9 +1231,9 @@ mod tests {
 
     #[test]
     fn names_round_trip_and_unknown_names_are_rejected() {
-        let names: Vec<_> = LoadCase::ALL.map(LoadCase::name).into();
-        for case in LoadCase::ALL {
-            assert_eq!(LoadCase::from_name(case.name()), Some(case));
+        let names: Vec<_> = DnvCase::ALL.map(DnvCase::name).into();
+        for case in DnvCase::ALL {
+            assert_eq!(DnvCase::from_name(case.name()), Some(case));
         }
         let mut unique = names.clone();
         unique.sort_unstable();
@@ -1242,14 +1242,14 @@ mod tests {
         assert_eq!(names[0], "HSM-1");
         assert_eq!(names[6], "BSR-1P");
         assert_eq!(names[21], "OSA-2S");
-        assert_eq!(LoadCase::from_name("HSX-1"), None);
-        assert_eq!(LoadCase::from_name(""), None);
-        assert_eq!(LoadCase::from_name("hsa-1"), None);
+        assert_eq!(DnvCase::from_name("HSX-1"), None);
+        assert_eq!(DnvCase::from_name(""), None);
+        assert_eq!(DnvCase::from_name("hsa-1"), None);
     }
 
     #[test]
     fn f_beta_is_reduced_for_beam_seas_only() {
-        for case in LoadCase::ALL {
+        for case in DnvCase::ALL {
             let expected = if case.name().starts_with("BS") {
                 0.8
             } else {
@@ -1260,8 +1260,8 @@ mod tests {
     }
 
     /// The "-1" and "-2", and the "P" and "S" partners of each case.
-    fn partner(case: LoadCase, change: fn(&str) -> String) -> LoadCase {
-        LoadCase::from_name(&change(case.name())).unwrap()
+    fn partner(case: DnvCase, change: fn(&str) -> String) -> DnvCase {
+        DnvCase::from_name(&change(case.name())).unwrap()
     }
 
     fn second_of(name: &str) -> String {
@@ -1273,8 +1273,8 @@ mod tests {
     }
 
     /// The cases whose name satisfies `keep`, e.g. every "-1" case.
-    fn cases_where(keep: fn(&str) -> bool) -> Vec<LoadCase> {
-        LoadCase::ALL
+    fn cases_where(keep: fn(&str) -> bool) -> Vec<DnvCase> {
+        DnvCase::ALL
             .into_iter()
             .filter(|case| keep(case.name()))
             .collect()
