@@ -111,7 +111,13 @@ fn dnv_keeps_minus_g_on_z_and_is_longer_than_g() {
         centerline_y: 0.0,
         baseline_z: 0.0,
     };
-    let case = dnv::case(&ship, &motions, DnvCase::Bsr1P, &frame, G);
+    let case = dnv::case(
+        &ship,
+        &motions,
+        DnvCase::from_name("BSR-1P").unwrap(),
+        &frame,
+        G,
+    );
     let expected = ShipVector::new(0.0, 2.684174, -9.81);
     assert_relative_eq!(case.field.gravity(), expected, epsilon = 1e-6);
     assert_relative_eq!(case.field.gravity().norm(), 10.170589, epsilon = 1e-6);

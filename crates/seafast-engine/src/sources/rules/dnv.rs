@@ -520,19 +520,60 @@ impl LoadCombinationFactors {
     }
 }
 
-/// The seven kinds of dynamic load case (the columns of the factor table).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Family {
+/// The seven kinds of dynamic load case (the columns of the factor table): head sea (HSM,
+/// HSA), following sea (FSM), beam sea (BSR, BSP) and oblique sea (OST, OSA).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum DnvFamily {
+    /// HSM, head sea, maximum vertical bending moment.
     Hsm,
+    /// HSA, head sea, maximum vertical acceleration.
     Hsa,
+    /// FSM, following sea, maximum bending moment.
     Fsm,
+    /// BSR, beam sea, maximum roll.
     Bsr,
+    /// BSP, beam sea, maximum pressure at the waterline.
     Bsp,
+    /// OST, oblique sea, maximum torsion.
     Ost,
+    /// OSA, oblique sea, maximum pitch acceleration.
     Osa,
 }
 
-impl Family {
+impl DnvFamily {
+    /// Every family, in the order of the rules' table.
+    pub const ALL: [DnvFamily; 7] = [
+        DnvFamily::Hsm,
+        DnvFamily::Hsa,
+        DnvFamily::Fsm,
+        DnvFamily::Bsr,
+        DnvFamily::Bsp,
+        DnvFamily::Ost,
+        DnvFamily::Osa,
+    ];
+
+    /// The rules' three letters.
+    pub fn code(self) -> &'static str {
+        match self {
+            DnvFamily::Hsm => "HSM",
+            DnvFamily::Hsa => "HSA",
+            DnvFamily::Fsm => "FSM",
+            DnvFamily::Bsr => "BSR",
+            DnvFamily::Bsp => "BSP",
+            DnvFamily::Ost => "OST",
+            DnvFamily::Osa => "OSA",
+        }
+    }
+
+    /// Whether its cases come as a port ("P") and a starboard ("S") pair: the beam and
+    /// oblique seas.
+    pub const fn has_sides(self) -> bool {
+        matches!(
+            self,
+            DnvFamily::Bsr | DnvFamily::Bsp | DnvFamily::Ost | DnvFamily::Osa
+        )
+    }
+
     /// The factors of the "-1" (and, for the beam and oblique seas, "P") case, for `f = f_T`
     /// and `L₁ = min(L, 250)` in m.
     fn first_factors(self, f: f64, l1: f64) -> LoadCombinationFactors {
@@ -549,122 +590,88 @@ impl Family {
         };
         #[rustfmt::skip]
         let table = match self {
-            //                C_XS             C_XP              C_XG            C_YS             C_YR             C_YG             C_ZH             C_ZR             C_ZP
-            Family::Hsm => [0.6 - 0.2 * f,   -0.15 - l1 / 300.0, 0.6,          0.0,             0.0,             0.0,             0.5 * f - 0.15,  0.0,             -0.7],
-            Family::Hsa => [0.2,             -1.0,             0.4 * f + 0.1,  0.0,             0.0,             0.0,             0.4,             0.0,             -1.0],
-            Family::Fsm => [0.2 - 0.4 * f,   0.15,             -0.2,           0.0,             0.0,             0.0,             0.0,             0.0,             0.15],
-            Family::Bsr => [0.0,             0.0,              0.0,            0.2 - 0.2 * f,   1.0,             -1.0,            0.7 - 0.4 * f,   1.0,             0.0],
-            Family::Bsp => [0.0,             0.1 - 0.3 * f,    0.3 * f - 0.1,  -0.9,            0.3,             -0.2,            1.0,             0.3,             0.1 - 0.3 * f],
-            Family::Ost => [0.1 * f - 0.15,  0.7 - 0.3 * f,    0.2 * f - 0.45, 0.0,             0.4 * f - 0.25,  0.1 - 0.2 * f,   0.2 * f - 0.05,  0.4 * f - 0.25,  0.7 - 0.3 * f],
-            Family::Osa => [-0.45,           0.5,              -0.8,           -0.2 - 0.1 * f,  0.3 - 0.2 * f,   0.1 * f - 0.2,   -0.2 * f,        0.3 - 0.2 * f,   1.0],
+            //                   C_XS             C_XP              C_XG            C_YS             C_YR             C_YG             C_ZH             C_ZR             C_ZP
+            DnvFamily::Hsm => [0.6 - 0.2 * f,   -0.15 - l1 / 300.0, 0.6,          0.0,             0.0,             0.0,             0.5 * f - 0.15,  0.0,             -0.7],
+            DnvFamily::Hsa => [0.2,             -1.0,             0.4 * f + 0.1,  0.0,             0.0,             0.0,             0.4,             0.0,             -1.0],
+            DnvFamily::Fsm => [0.2 - 0.4 * f,   0.15,             -0.2,           0.0,             0.0,             0.0,             0.0,             0.0,             0.15],
+            DnvFamily::Bsr => [0.0,             0.0,              0.0,            0.2 - 0.2 * f,   1.0,             -1.0,            0.7 - 0.4 * f,   1.0,             0.0],
+            DnvFamily::Bsp => [0.0,             0.1 - 0.3 * f,    0.3 * f - 0.1,  -0.9,            0.3,             -0.2,            1.0,             0.3,             0.1 - 0.3 * f],
+            DnvFamily::Ost => [0.1 * f - 0.15,  0.7 - 0.3 * f,    0.2 * f - 0.45, 0.0,             0.4 * f - 0.25,  0.1 - 0.2 * f,   0.2 * f - 0.05,  0.4 * f - 0.25,  0.7 - 0.3 * f],
+            DnvFamily::Osa => [-0.45,           0.5,              -0.8,           -0.2 - 0.1 * f,  0.3 - 0.2 * f,   0.1 * f - 0.2,   -0.2 * f,        0.3 - 0.2 * f,   1.0],
         };
         factors(table)
     }
 }
 
-/// The 22 dynamic load cases: head sea (HSM, HSA), following sea (FSM), beam sea (BSR, BSP)
-/// and oblique sea (OST, OSA); "-1"/"-2" the two extremes, "P"/"S" port or starboard.
+/// Which side a beam or oblique sea case has down: "P" or "S".
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum DnvCase {
-    /// HSM-1, head sea, maximum vertical bending moment.
-    Hsm1,
-    /// HSM-2.
-    Hsm2,
-    /// HSA-1, head sea, maximum vertical acceleration.
-    Hsa1,
-    /// HSA-2.
-    Hsa2,
-    /// FSM-1, following sea, maximum bending moment.
-    Fsm1,
-    /// FSM-2.
-    Fsm2,
-    /// BSR-1P, beam sea, maximum roll, port down.
-    Bsr1P,
-    /// BSR-2P.
-    Bsr2P,
-    /// BSR-1S.
-    Bsr1S,
-    /// BSR-2S.
-    Bsr2S,
-    /// BSP-1P, beam sea, maximum pressure at the waterline.
-    Bsp1P,
-    /// BSP-2P.
-    Bsp2P,
-    /// BSP-1S.
-    Bsp1S,
-    /// BSP-2S.
-    Bsp2S,
-    /// OST-1P, oblique sea, maximum torsion.
-    Ost1P,
-    /// OST-2P.
-    Ost2P,
-    /// OST-1S.
-    Ost1S,
-    /// OST-2S.
-    Ost2S,
-    /// OSA-1P, oblique sea, maximum pitch acceleration.
-    Osa1P,
-    /// OSA-2P.
-    Osa2P,
-    /// OSA-1S.
-    Osa1S,
-    /// OSA-2S.
-    Osa2S,
+pub enum DnvSide {
+    /// "P".
+    Port,
+    /// "S".
+    Starboard,
+}
+
+/// One of the 22 dynamic load cases: a family, its "-1" or "-2" extreme, and for the beam and
+/// oblique seas its side. Its name is formatted from these (`HSM-1`, `BSR-2S`), so the list of
+/// cases, their names and their table columns cannot drift apart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct DnvCase {
+    /// Its column of the factor table.
+    pub family: DnvFamily,
+    /// Whether it is the "-2" case: every factor of the "-1" case reversed.
+    pub second: bool,
+    /// Its side, for the beam and oblique seas; `None` for head and following seas.
+    pub side: Option<DnvSide>,
 }
 
 impl DnvCase {
-    /// Every load case, in the order of the rules' table.
-    pub const ALL: [DnvCase; 22] = [
-        DnvCase::Hsm1,
-        DnvCase::Hsm2,
-        DnvCase::Hsa1,
-        DnvCase::Hsa2,
-        DnvCase::Fsm1,
-        DnvCase::Fsm2,
-        DnvCase::Bsr1P,
-        DnvCase::Bsr2P,
-        DnvCase::Bsr1S,
-        DnvCase::Bsr2S,
-        DnvCase::Bsp1P,
-        DnvCase::Bsp2P,
-        DnvCase::Bsp1S,
-        DnvCase::Bsp2S,
-        DnvCase::Ost1P,
-        DnvCase::Ost2P,
-        DnvCase::Ost1S,
-        DnvCase::Ost2S,
-        DnvCase::Osa1P,
-        DnvCase::Osa2P,
-        DnvCase::Osa1S,
-        DnvCase::Osa2S,
-    ];
+    /// Every load case, in the order of the rules' table: by family, then side, then extreme.
+    pub const ALL: [DnvCase; 22] = {
+        let mut all = [DnvCase {
+            family: DnvFamily::Hsm,
+            second: false,
+            side: None,
+        }; 22];
+        let (mut index, mut family) = (0, 0);
+        while family < DnvFamily::ALL.len() {
+            let kind = DnvFamily::ALL[family];
+            let sides: &[Option<DnvSide>] = if kind.has_sides() {
+                &[Some(DnvSide::Port), Some(DnvSide::Starboard)]
+            } else {
+                &[None]
+            };
+            let mut side = 0;
+            while side < sides.len() {
+                let mut extreme = 0;
+                while extreme < 2 {
+                    all[index] = DnvCase {
+                        family: kind,
+                        second: extreme == 1,
+                        side: sides[side],
+                    };
+                    index += 1;
+                    extreme += 1;
+                }
+                side += 1;
+            }
+            family += 1;
+        }
+        all
+    };
 
     /// The rules' name of the case, e.g. `HSM-1`, `BSR-2S`.
-    pub fn name(self) -> &'static str {
-        match self {
-            DnvCase::Hsm1 => "HSM-1",
-            DnvCase::Hsm2 => "HSM-2",
-            DnvCase::Hsa1 => "HSA-1",
-            DnvCase::Hsa2 => "HSA-2",
-            DnvCase::Fsm1 => "FSM-1",
-            DnvCase::Fsm2 => "FSM-2",
-            DnvCase::Bsr1P => "BSR-1P",
-            DnvCase::Bsr2P => "BSR-2P",
-            DnvCase::Bsr1S => "BSR-1S",
-            DnvCase::Bsr2S => "BSR-2S",
-            DnvCase::Bsp1P => "BSP-1P",
-            DnvCase::Bsp2P => "BSP-2P",
-            DnvCase::Bsp1S => "BSP-1S",
-            DnvCase::Bsp2S => "BSP-2S",
-            DnvCase::Ost1P => "OST-1P",
-            DnvCase::Ost2P => "OST-2P",
-            DnvCase::Ost1S => "OST-1S",
-            DnvCase::Ost2S => "OST-2S",
-            DnvCase::Osa1P => "OSA-1P",
-            DnvCase::Osa2P => "OSA-2P",
-            DnvCase::Osa1S => "OSA-1S",
-            DnvCase::Osa2S => "OSA-2S",
-        }
+    pub fn name(self) -> String {
+        let side = match self.side {
+            None => "",
+            Some(DnvSide::Port) => "P",
+            Some(DnvSide::Starboard) => "S",
+        };
+        format!(
+            "{}-{}{side}",
+            self.family.code(),
+            if self.second { 2 } else { 1 }
+        )
     }
 
     /// The case of a name exactly as [`DnvCase::name`] spells it (upper case), if any.
@@ -672,46 +679,16 @@ impl DnvCase {
         Self::ALL.into_iter().find(|case| case.name() == name)
     }
 
-    /// The column of the factor table, whether this is a "-2" case, whether an "S" case.
-    fn parts(self) -> (Family, bool, bool) {
-        use DnvCase::*;
-        match self {
-            Hsm1 => (Family::Hsm, false, false),
-            Hsm2 => (Family::Hsm, true, false),
-            Hsa1 => (Family::Hsa, false, false),
-            Hsa2 => (Family::Hsa, true, false),
-            Fsm1 => (Family::Fsm, false, false),
-            Fsm2 => (Family::Fsm, true, false),
-            Bsr1P => (Family::Bsr, false, false),
-            Bsr2P => (Family::Bsr, true, false),
-            Bsr1S => (Family::Bsr, false, true),
-            Bsr2S => (Family::Bsr, true, true),
-            Bsp1P => (Family::Bsp, false, false),
-            Bsp2P => (Family::Bsp, true, false),
-            Bsp1S => (Family::Bsp, false, true),
-            Bsp2S => (Family::Bsp, true, true),
-            Ost1P => (Family::Ost, false, false),
-            Ost2P => (Family::Ost, true, false),
-            Ost1S => (Family::Ost, false, true),
-            Ost2S => (Family::Ost, true, true),
-            Osa1P => (Family::Osa, false, false),
-            Osa2P => (Family::Osa, true, false),
-            Osa1S => (Family::Osa, false, true),
-            Osa2S => (Family::Osa, true, true),
-        }
-    }
-
     /// The case's load combination factors for the draught factor `f = f_T` and the rule
     /// length L in m (`L₁ = min(L, 250)`): the table's "-1"/"P" column, every factor reversed
     /// for "-2", and C_YS, C_YR, C_YG, C_ZR reversed for "S".
     pub fn factors(self, draught_factor: f64, rule_length_m: f64) -> LoadCombinationFactors {
-        let (family, second, starboard) = self.parts();
         let l1 = rule_length_m.min(MAX_FACTOR_LENGTH_M);
-        let mut factors = family.first_factors(draught_factor, l1);
-        if second {
+        let mut factors = self.family.first_factors(draught_factor, l1);
+        if self.second {
             factors = factors.reversed();
         }
-        if starboard {
+        if self.side == Some(DnvSide::Starboard) {
             factors = factors.mirrored();
         }
         factors
@@ -720,8 +697,8 @@ impl DnvCase {
     /// The factor f_β on all of the case's accelerations, dimensionless: 0.8 for BSR and BSP,
     /// 1.0 otherwise.
     pub fn f_beta(self) -> f64 {
-        match self.parts().0 {
-            Family::Bsr | Family::Bsp => 0.8,
+        match self.family {
+            DnvFamily::Bsr | DnvFamily::Bsp => 0.8,
             _ => 1.0,
         }
     }
@@ -788,7 +765,7 @@ pub fn case(
     ];
     parameters.extend(k.named());
     GeneratedCase {
-        name: case.name().to_owned(),
+        name: case.name(),
         field: SpecificForceField::new(reference, gravity_part, inertial, gradient),
         parameters,
     }
@@ -802,6 +779,10 @@ mod tests {
     use proptest::prelude::*;
 
     /// `actual` equals a value derived by hand to 7 significant digits.
+    fn case_named(name: &str) -> DnvCase {
+        DnvCase::from_name(name).unwrap()
+    }
+
     fn by_hand(actual: f64, expected: f64) {
         assert_relative_eq!(actual, expected, max_relative = 1e-6);
     }
@@ -896,7 +877,13 @@ mod tests {
         // f = (−0.1338249, 0, −(9.81 + 4.6746754)) = (−0.1338249, 0, −14.4846754).
         let ship = test_vector_ship();
         let m = motions(&ship, ServiceRestriction::R0, 1.0, Gravity::STANDARD);
-        let generated = case(&ship, &m, DnvCase::Hsa1, &ORIGIN_FRAME, Gravity::STANDARD);
+        let generated = case(
+            &ship,
+            &m,
+            case_named("HSA-1"),
+            &ORIGIN_FRAME,
+            Gravity::STANDARD,
+        );
         assert_eq!(generated.name, "HSA-1");
         let f = generated.field.at(&ShipPoint::new(113.6, 0.0, 0.0));
         assert_relative_eq!(f.x, -0.1338, epsilon = 0.5e-4);
@@ -1029,7 +1016,7 @@ mod tests {
             centerline_y: 0.5,
             baseline_z: -2.0,
         };
-        let generated = case(&ship, &m, DnvCase::Bsr1P, &frame, Gravity::STANDARD);
+        let generated = case(&ship, &m, case_named("BSR-1P"), &frame, Gravity::STANDARD);
         let f = generated.field.at(&ShipPoint::new(50.0, 12.5, 18.0));
         assert_relative_eq!(f.x, 0.0, epsilon = 1e-12);
         assert_relative_eq!(f.y, 3.299466, max_relative = 1e-6);
@@ -1054,7 +1041,14 @@ mod tests {
         // reference (0.45·170.4, 0, 11.55) = (76.68, 0, 11.55).
         let ship = test_vector_ship();
         let m = motions(&ship, ServiceRestriction::R0, 1.0, Gravity::STANDARD);
-        let field = case(&ship, &m, DnvCase::Osa1P, &ORIGIN_FRAME, Gravity::STANDARD).field;
+        let field = case(
+            &ship,
+            &m,
+            case_named("OSA-1P"),
+            &ORIGIN_FRAME,
+            Gravity::STANDARD,
+        )
+        .field;
         let g = 9.81;
         assert_relative_eq!(
             field.gravity(),
@@ -1093,7 +1087,13 @@ mod tests {
         // C_ZH = 0.5 − 0.15 = 0.35, C_ZP = −0.7, the rest 0.
         let ship = test_vector_ship();
         let m = motions(&ship, ServiceRestriction::R0, 1.0, Gravity::STANDARD);
-        let generated = case(&ship, &m, DnvCase::Hsm1, &ORIGIN_FRAME, Gravity::STANDARD);
+        let generated = case(
+            &ship,
+            &m,
+            case_named("HSM-1"),
+            &ORIGIN_FRAME,
+            Gravity::STANDARD,
+        );
         let names: Vec<_> = generated.parameters.iter().map(|(name, _)| *name).collect();
         assert_eq!(
             names,
@@ -1134,7 +1134,13 @@ mod tests {
         // R0, f_ps = 1: f_p = 1·1.0 = 1. With R2 (f_r = 0.8) and f_ps = 0.5: f_p = 0.4.
         assert_eq!(parameter(&generated, "probability_factor"), 1.0);
         let m = motions(&ship, ServiceRestriction::R2, 0.5, Gravity::STANDARD);
-        let generated = case(&ship, &m, DnvCase::Hsm1, &ORIGIN_FRAME, Gravity::STANDARD);
+        let generated = case(
+            &ship,
+            &m,
+            case_named("HSM-1"),
+            &ORIGIN_FRAME,
+            Gravity::STANDARD,
+        );
         assert_relative_eq!(
             parameter(&generated, "probability_factor"),
             0.4,
@@ -1145,7 +1151,7 @@ mod tests {
         assert_relative_eq!(parameter(&generated, "C_ZH"), 0.35, epsilon = 1e-15);
         // L₁ stops at 250: for L = 300, C_XP = −0.15 − 250/300 = −0.9833333.
         assert_relative_eq!(
-            DnvCase::Hsm1.factors(1.0, 300.0).c_xp,
+            case_named("HSM-1").factors(1.0, 300.0).c_xp,
             -0.15 - 250.0 / 300.0,
             epsilon = 1e-15
         );
@@ -1233,7 +1239,7 @@ mod tests {
     fn names_round_trip_and_unknown_names_are_rejected() {
         let names: Vec<_> = DnvCase::ALL.map(DnvCase::name).into();
         for case in DnvCase::ALL {
-            assert_eq!(DnvCase::from_name(case.name()), Some(case));
+            assert_eq!(DnvCase::from_name(&case.name()), Some(case));
         }
         let mut unique = names.clone();
         unique.sort_unstable();
@@ -1261,7 +1267,7 @@ mod tests {
 
     /// The "-1" and "-2", and the "P" and "S" partners of each case.
     fn partner(case: DnvCase, change: fn(&str) -> String) -> DnvCase {
-        DnvCase::from_name(&change(case.name())).unwrap()
+        DnvCase::from_name(&change(&case.name())).unwrap()
     }
 
     fn second_of(name: &str) -> String {
@@ -1276,7 +1282,7 @@ mod tests {
     fn cases_where(keep: fn(&str) -> bool) -> Vec<DnvCase> {
         DnvCase::ALL
             .into_iter()
-            .filter(|case| keep(case.name()))
+            .filter(|case| keep(&case.name()))
             .collect()
     }
 
