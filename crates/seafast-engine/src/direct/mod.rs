@@ -9,6 +9,7 @@
 //! - [`summary`]: the governing case of each trend, and the securing checks side by side.
 
 pub mod analysis;
+pub mod contact_polygon;
 pub mod contact_pressure;
 pub mod loads;
 pub mod summary;
