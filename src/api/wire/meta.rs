@@ -1,0 +1,40 @@
+//! `GET /healthz`: the service's health and the limits it runs with.
+
+use serde::Serialize;
+use utoipa::ToSchema;
+
+/// The response of `GET /healthz`.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct Health {
+    /// `ok` while the service serves.
+    pub status: String,
+    /// The service's version.
+    pub version: String,
+    /// Calculations running now.
+    pub in_flight: usize,
+    /// Requests waiting for a calculation place now.
+    pub queued: usize,
+    /// The limits in force.
+    pub limits: HealthLimits,
+}
+
+/// The limits a service runs with.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+pub struct HealthLimits {
+    /// Largest request body, in bytes.
+    pub body_limit_bytes: usize,
+    /// Most calculations at once.
+    pub max_in_flight: usize,
+    /// Most requests waiting.
+    pub max_queue: usize,
+    /// Time limit of a request, in s.
+    pub request_timeout_s: f64,
+    /// Most mass points per request.
+    pub max_mass_points: u64,
+    /// Most per-point rows per request.
+    pub max_mass_point_rows: u64,
+    /// Most cargo × load cases per request.
+    pub max_evaluations: u64,
+    /// Most work units per request.
+    pub max_work_units: u64,
+}
