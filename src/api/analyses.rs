@@ -10,8 +10,7 @@ use seafast_engine::direct::analysis::{self, CargoResult, DirectResults};
 use seafast_engine::direct::summary;
 
 use seafast_engine::direct::loads::MassPointLoad;
-use seafast_engine::direct::trends::{Direction, Trend, TrendKind, TrendUnit as EngineUnit};
-use seafast_engine::direct::twist::TwistFrictionBasis;
+use seafast_engine::direct::trends::{Trend, TrendKind};
 use seafast_engine::load_case::LabelledField;
 use seafast_engine::securing::balance::{Balance, Check};
 
@@ -25,7 +24,7 @@ use super::wire::{
     CheckComparisonOutput, CssAnnex13Output, CssFactorsOutput, DeviceContributionOutput,
     FieldDescriptionOutput, FieldOutput, GoverningCheckOutput, GoverningOutput, Horizontal,
     MassPointOutput, SecuringCheckOutput, SecuringChecksOutput, SecuringOutput, SourceOutput,
-    TrendDirection, TrendOutput, TrendTable, TrendUnit, TwistFrictionBasisOutput,
+    TrendDirection, TrendOutput, TrendTable, TrendUnit,
 };
 
 /// The batch size from which cargo items are analysed in parallel.
@@ -286,10 +285,7 @@ fn with_direct(result: &CargoResult, output: CargoResultOutput) -> CargoResultOu
         friction_capacity_kn: Some(loads.friction_capacity),
         twist_moment_knm: Some(loads.twist_moment),
         twist_friction_capacity_knm: Some(loads.twist_friction_capacity),
-        twist_friction_basis: Some(match loads.twist_friction_basis {
-            TwistFrictionBasis::MassPoints => TwistFrictionBasisOutput::MassPoints,
-            TwistFrictionBasis::ContactPressure => TwistFrictionBasisOutput::ContactPressure,
-        }),
+        twist_friction_basis: Some(loads.twist_friction_basis.into()),
         trends: Some(TrendTable::from_fn(|kind| {
             trend_output(kind, result.trends.get(kind))
         })),
@@ -368,21 +364,11 @@ fn checks_output(
 fn trend_output(kind: TrendKind, trend: &Trend) -> TrendOutput {
     TrendOutput {
         occurs: trend.occurs(),
-        direction: trend.direction.map(|direction| match direction {
-            Direction::Forward => TrendDirection::Forward,
-            Direction::Aft => TrendDirection::Aft,
-            Direction::Port => TrendDirection::Port,
-            Direction::Starboard => TrendDirection::Starboard,
-            Direction::Counterclockwise => TrendDirection::Counterclockwise,
-            Direction::Clockwise => TrendDirection::Clockwise,
-        }),
+        direction: trend.direction.map(TrendDirection::from),
         demand: trend.demand,
         capacity: trend.capacity,
         utilization: trend.utilization(),
-        unit: match kind.unit() {
-            EngineUnit::Kilonewton => TrendUnit::Kilonewton,
-            EngineUnit::KilonewtonMetre => TrendUnit::KilonewtonMetre,
-        },
+        unit: kind.unit().into(),
     }
 }
 

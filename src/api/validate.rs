@@ -6,10 +6,8 @@ use std::collections::HashMap;
 use seafast_engine::cargo::distribution::{MassDistribution, MassPoint, UniformBox};
 use seafast_engine::cargo::footprint::Footprint;
 use seafast_engine::cargo::{Cargo, Securing, Stowage};
-use seafast_engine::css::accelerations::{
-    self, CssShip, CssShipField, ExposedAreas, Rounding, StowageLevel,
-};
-use seafast_engine::css::balances::{CssMethod, CssOptions};
+use seafast_engine::css::accelerations::{self, CssShip, CssShipField, ExposedAreas, StowageLevel};
+use seafast_engine::css::balances::CssOptions;
 use seafast_engine::css::limits::DeviceTemplate;
 use seafast_engine::load_case::{
     CssCase, LabelledField, LoadCase, LoadCaseSource, RuleCase, expand,
@@ -32,10 +30,9 @@ use seafast_engine::{ShipPoint, ShipVector};
 use super::error::{ApiError, Errors, Pointer};
 use super::wire::{
     AccelerationRequest, AnalysisOptions, AnalysisRequest, BoxInput, CargoInput, Coordinates,
-    CssMethodInput, DeviceAnglesInput, DeviceInput, DeviceKindInput, ExposedAreasInput,
-    FootprintInput, GeometryInput, HeaveDirectionInput, LimitsRequest, LoadCaseInput,
-    LongitudinalWayInput, MotionStatisticsInput, ResultsDetail, RoundingInput,
-    ServiceRestrictionInput, ShipInput, StowageLevelInput, TransverseSideInput, VesselClassInput,
+    CssMethodInput, DeviceAnglesInput, DeviceInput, ExposedAreasInput, FootprintInput,
+    GeometryInput, LimitsRequest, LoadCaseInput, MotionStatisticsInput, ResultsDetail, ShipInput,
+    TransverseSideInput,
 };
 
 /// Most securing devices of one cargo item.
@@ -440,11 +437,8 @@ fn device_angles(angles: &DeviceAnglesInput) -> DeviceAngles {
     DeviceAngles {
         vertical_deg: angles.vertical_deg,
         horizontal_deg: angles.horizontal_deg,
-        pulls_transverse: angles.pulls_toward.transverse.map(|side| match side {
-            TransverseSideInput::Port => Transverse::Port,
-            TransverseSideInput::Starboard => Transverse::Starboard,
-        }),
-        pulls_longitudinal: angles.pulls_toward.longitudinal.map(longitudinal_way),
+        pulls_transverse: angles.pulls_toward.transverse.map(Transverse::from),
+        pulls_longitudinal: angles.pulls_toward.longitudinal.map(Longitudinal::from),
         tipping_lever_m: angles.tipping_lever_m,
     }
 }
@@ -982,13 +976,7 @@ fn load_case(
     let statistics = &context.statistics;
     let source = match case {
         LoadCaseInput::NobleDenton(nd) => {
-            let class = match nd.vessel_class {
-                VesselClassInput::SmallCargoBarge => noble_denton::VesselClass::SmallCargoBarge,
-                VesselClassInput::LargeCargoBarge => noble_denton::VesselClass::LargeCargoBarge,
-                VesselClassInput::SmallVessel => noble_denton::VesselClass::SmallVessel,
-                VesselClassInput::LargeVessel => noble_denton::VesselClass::LargeVessel,
-            };
-            let defaults = noble_denton::Criteria::of_class(class);
+            let defaults = noble_denton::Criteria::of_class(nd.vessel_class.into());
             let criteria = noble_denton::Criteria::new(
                 nd.roll_deg.unwrap_or(defaults.roll_deg),
                 nd.pitch_deg.unwrap_or(defaults.pitch_deg),
@@ -1009,12 +997,7 @@ fn load_case(
             Some(LoadCaseSource::Rule(RuleCase::NobleDenton {
                 criteria: criteria?,
                 rotation_center: rotation_center?,
-                heave: match nd.heave_direction {
-                    HeaveDirectionInput::EarthVertical => {
-                        noble_denton::HeaveDirection::EarthVertical
-                    }
-                    HeaveDirectionInput::ShipZ => noble_denton::HeaveDirection::ShipZ,
-                },
+                heave: nd.heave_direction.into(),
             }))
         }
         LoadCaseInput::DnvRules(dnv_case) => {
@@ -1054,20 +1037,12 @@ fn load_case(
                 &pointer.key("scenario_factor"),
                 quantities::positive(dnv_case.scenario_factor, 0.01, 2.0),
             );
-            let restriction = match dnv_case.service_restriction {
-                ServiceRestrictionInput::R0 => dnv::ServiceRestriction::R0,
-                ServiceRestrictionInput::R1 => dnv::ServiceRestriction::R1,
-                ServiceRestrictionInput::R2 => dnv::ServiceRestriction::R2,
-                ServiceRestrictionInput::R3 => dnv::ServiceRestriction::R3,
-                ServiceRestrictionInput::R4 => dnv::ServiceRestriction::R4,
-                ServiceRestrictionInput::RE => dnv::ServiceRestriction::Re,
-            };
             // The particulars' errors are reported at /ship by dnv_particulars.
             let (ship, frame) = context.dnv?;
             valid.then_some(())?;
             Some(LoadCaseSource::Rule(RuleCase::Dnv {
                 ship,
-                restriction,
+                restriction: dnv_case.service_restriction.into(),
                 scenario_factor: scenario_factor?,
                 cases,
                 frame,
@@ -1099,18 +1074,12 @@ fn load_case(
                 ship,
                 aft_perpendicular_x,
                 options: CssOptions {
-                    method: match css.method {
-                        CssMethodInput::BalanceOfForces => CssMethod::BalanceOfForces,
-                        CssMethodInput::Alternative => CssMethod::Alternative,
-                    },
+                    method: css.method.into(),
                     vertical_factor: vertical_factor?,
                     short_voyage: css.short_voyage,
                 },
                 significant_wave_height: significant_wave_height?,
-                rounding: match css.rounding {
-                    RoundingInput::Table => Rounding::Table,
-                    RoundingInput::Exact => Rounding::Exact,
-                },
+                rounding: css.rounding.into(),
             }))
         }
         LoadCaseInput::Instant(instant) => {
@@ -1299,7 +1268,7 @@ fn cargo_item(
             "is required by css_annex13 load cases",
         ),
         (None, false) => None,
-        (Some(level), _) => Some(stowage_level(level)),
+        (Some(level), _) => Some(level.into()),
     };
     let areas = item
         .exposed_areas_m2
@@ -1374,15 +1343,6 @@ fn cargo_item(
     }
 }
 
-fn stowage_level(level: StowageLevelInput) -> StowageLevel {
-    match level {
-        StowageLevelInput::OnDeckHigh => StowageLevel::OnDeckHigh,
-        StowageLevelInput::OnDeckLow => StowageLevel::OnDeckLow,
-        StowageLevelInput::TweenDeck => StowageLevel::TweenDeck,
-        StowageLevelInput::LowerHold => StowageLevel::LowerHold,
-    }
-}
-
 fn exposed_areas(
     errors: &mut Errors,
     pointer: &Pointer,
@@ -1443,7 +1403,7 @@ fn securing_device(
     };
     let strength = match (device.msl_kn, device.breaking_strength_kn, device.kind) {
         (Some(msl), None, None) => Some(Strength::Msl(msl)),
-        (None, Some(breaking), Some(kind)) => Some(Strength::Breaking(breaking, device_kind(kind))),
+        (None, Some(breaking), Some(kind)) => Some(Strength::Breaking(breaking, kind.into())),
         (None, Some(_), None) => errors.reject(
             &pointer.key("kind"),
             "is required with breaking_strength_kn",
@@ -1484,31 +1444,10 @@ fn securing_device(
         .ok()
 }
 
-fn longitudinal_way(way: LongitudinalWayInput) -> Longitudinal {
-    match way {
-        LongitudinalWayInput::Forward => Longitudinal::Forward,
-        LongitudinalWayInput::Aft => Longitudinal::Aft,
-    }
-}
-
 /// How a device's strength is given.
 enum Strength {
     Msl(f64),
     Breaking(f64, DeviceKind),
-}
-
-fn device_kind(kind: DeviceKindInput) -> DeviceKind {
-    match kind {
-        DeviceKindInput::ShacklesRingsDeckEyesTurnbuckles => {
-            DeviceKind::ShacklesRingsDeckEyesTurnbuckles
-        }
-        DeviceKindInput::FibreRope => DeviceKind::FibreRope,
-        DeviceKindInput::WebLashing => DeviceKind::WebLashing,
-        DeviceKindInput::WireRopeSingleUse => DeviceKind::WireRopeSingleUse,
-        DeviceKindInput::WireRopeReusable => DeviceKind::WireRopeReusable,
-        DeviceKindInput::SteelBandSingleUse => DeviceKind::SteelBandSingleUse,
-        DeviceKindInput::Chains => DeviceKind::Chains,
-    }
 }
 
 fn bare_cargo(

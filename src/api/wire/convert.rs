@@ -1,9 +1,123 @@
-//! Conversions between engine values and wire types.
+//! Conversions between engine values and wire types: the wire enums into the engine's, the
+//! engine's result enums and vectors into wire types.
+//!
+//! The wire keeps enums of its own, although most mirror an engine enum variant for variant:
+//! their JSON names and schema documentation are the contract's, and the engine does not depend
+//! on serde or utoipa.
 
-use super::Coordinates;
+use seafast_engine::css::accelerations::{Rounding, StowageLevel};
+use seafast_engine::css::balances::CssMethod;
+use seafast_engine::direct::trends::{self, Direction};
+use seafast_engine::direct::twist::TwistFrictionBasis;
+use seafast_engine::securing::device::{DeviceKind, Longitudinal, Transverse};
+use seafast_engine::sources::rules::{dnv, noble_denton};
+use seafast_engine::{ShipPoint, ShipVector};
 
-impl From<seafast_engine::ShipVector> for Coordinates {
-    fn from(vector: seafast_engine::ShipVector) -> Self {
+use super::{
+    Coordinates, CssMethodInput, DeviceKindInput, HeaveDirectionInput, LongitudinalWayInput,
+    RoundingInput, ServiceRestrictionInput, StowageLevelInput, TransverseSideInput, TrendDirection,
+    TrendUnit, TwistFrictionBasisOutput, VesselClassInput,
+};
+
+/// `impl From<from> for to`, variant by variant. The match is on the source, so a variant
+/// added there without its counterpart is a compile error here, not a silent default.
+macro_rules! enum_conversion {
+    ($from:ty => $to:ty { $($a:ident => $b:ident),+ $(,)? }) => {
+        impl From<$from> for $to {
+            fn from(value: $from) -> Self {
+                // An alias, because a `ty` fragment cannot be followed by `::Variant`.
+                type Source = $from;
+                match value {
+                    $(Source::$a => Self::$b,)+
+                }
+            }
+        }
+    };
+}
+
+// Requests: wire → engine.
+
+enum_conversion!(VesselClassInput => noble_denton::VesselClass {
+    SmallCargoBarge => SmallCargoBarge,
+    LargeCargoBarge => LargeCargoBarge,
+    SmallVessel => SmallVessel,
+    LargeVessel => LargeVessel,
+});
+
+enum_conversion!(HeaveDirectionInput => noble_denton::HeaveDirection {
+    EarthVertical => EarthVertical,
+    ShipZ => ShipZ,
+});
+
+enum_conversion!(ServiceRestrictionInput => dnv::ServiceRestriction {
+    R0 => R0,
+    R1 => R1,
+    R2 => R2,
+    R3 => R3,
+    R4 => R4,
+    RE => Re,
+});
+
+enum_conversion!(CssMethodInput => CssMethod {
+    BalanceOfForces => BalanceOfForces,
+    Alternative => Alternative,
+});
+
+enum_conversion!(RoundingInput => Rounding {
+    Table => Table,
+    Exact => Exact,
+});
+
+enum_conversion!(StowageLevelInput => StowageLevel {
+    OnDeckHigh => OnDeckHigh,
+    OnDeckLow => OnDeckLow,
+    TweenDeck => TweenDeck,
+    LowerHold => LowerHold,
+});
+
+enum_conversion!(TransverseSideInput => Transverse {
+    Port => Port,
+    Starboard => Starboard,
+});
+
+enum_conversion!(LongitudinalWayInput => Longitudinal {
+    Forward => Forward,
+    Aft => Aft,
+});
+
+enum_conversion!(DeviceKindInput => DeviceKind {
+    ShacklesRingsDeckEyesTurnbuckles => ShacklesRingsDeckEyesTurnbuckles,
+    FibreRope => FibreRope,
+    WebLashing => WebLashing,
+    WireRopeSingleUse => WireRopeSingleUse,
+    WireRopeReusable => WireRopeReusable,
+    SteelBandSingleUse => SteelBandSingleUse,
+    Chains => Chains,
+});
+
+// Responses: engine → wire.
+
+enum_conversion!(TwistFrictionBasis => TwistFrictionBasisOutput {
+    MassPoints => MassPoints,
+    ContactPressure => ContactPressure,
+});
+
+enum_conversion!(Direction => TrendDirection {
+    Forward => Forward,
+    Aft => Aft,
+    Port => Port,
+    Starboard => Starboard,
+    Counterclockwise => Counterclockwise,
+    Clockwise => Clockwise,
+});
+
+enum_conversion!(trends::TrendUnit => TrendUnit {
+    Kilonewton => Kilonewton,
+    KilonewtonMetre => KilonewtonMetre,
+});
+
+impl From<ShipVector> for Coordinates {
+    fn from(vector: ShipVector) -> Self {
         Self {
             x: vector.x,
             y: vector.y,
@@ -12,8 +126,8 @@ impl From<seafast_engine::ShipVector> for Coordinates {
     }
 }
 
-impl From<seafast_engine::ShipPoint> for Coordinates {
-    fn from(point: seafast_engine::ShipPoint) -> Self {
+impl From<ShipPoint> for Coordinates {
+    fn from(point: ShipPoint) -> Self {
         point.coords.into()
     }
 }
