@@ -1,0 +1,388 @@
+//! Load cases: each variant validated by its own function, against what the ship gives.
+
+use std::collections::HashMap;
+
+use seafast_engine::css::balances::CssOptions;
+use seafast_engine::load_case::{CssCase, LoadCase, LoadCaseSource, RuleCase};
+use seafast_engine::quantities::{
+    self, AngularAcceleration, AngularVelocity, CombinationFactor, LinearAcceleration, TiltAngle,
+};
+use seafast_engine::sources::instant::RigidBodyState;
+use seafast_engine::sources::motion_case::{
+    CombinationFactors, LongitudinalFactors, TransverseFactors, VerticalFactors,
+};
+use seafast_engine::sources::rules::{dnv, noble_denton};
+
+use crate::api::error::{Errors, Pointer};
+use crate::api::wire::{
+    CssCaseInput, CssMethodInput, DnvRulesInput, InstantInput, LoadCaseInput, MotionCaseInput,
+    NobleDentonInput,
+};
+
+use super::ship::{ShipContext, Statistics};
+use super::{coordinates, non_empty, unique_ids, vector};
+
+/// The load cases, each valid, with unique ids and result labels.
+pub(super) fn load_cases(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    cases: &[LoadCaseInput],
+    context: &ShipContext,
+) -> Option<Vec<LoadCase>> {
+    non_empty(errors, pointer, cases);
+    unique_ids(errors, pointer, cases.iter().map(LoadCaseInput::id));
+    unique_labels(errors, pointer, cases);
+    let converted: Vec<Option<LoadCase>> = cases
+        .iter()
+        .enumerate()
+        .map(|(index, case)| load_case(errors, &pointer.index(index), case, context))
+        .collect();
+    converted.into_iter().collect()
+}
+
+/// Result labels (`<id>`, `<id>_1`, `<id>_2`) must identify one result each.
+fn unique_labels(errors: &mut Errors, pointer: &Pointer, cases: &[LoadCaseInput]) {
+    let mut labels: HashMap<String, usize> = HashMap::new();
+    for (index, case) in cases.iter().enumerate() {
+        let own: Vec<String> = match case {
+            LoadCaseInput::MotionCase(_) => {
+                vec![format!("{}_1", case.id()), format!("{}_2", case.id())]
+            }
+            LoadCaseInput::Instant(_) | LoadCaseInput::CssAnnex13(_) => vec![case.id().to_owned()],
+            LoadCaseInput::NobleDenton(_) | LoadCaseInput::DnvRules(_) => generated_names(case)
+                .iter()
+                .map(|name| format!("{}:{name}", case.id()))
+                .collect(),
+        };
+        for label in own {
+            match labels.get(&label) {
+                Some(&first) if first != index && cases[first].id() != case.id() => errors.push(
+                    &pointer.index(index).key("id"),
+                    format!(
+                        "its result label `{label}` is also a label of {}",
+                        pointer.index(first).render()
+                    ),
+                ),
+                _ => {
+                    labels.entry(label).or_insert(index);
+                }
+            }
+        }
+    }
+}
+
+/// The names of the cases a generator load case asks for (unknown DNV names are kept, to be
+/// reported by the validation of the case).
+pub(super) fn generated_names(case: &LoadCaseInput) -> Vec<String> {
+    match case {
+        LoadCaseInput::NobleDenton(_) => noble_denton::CASE_NAMES
+            .iter()
+            .map(|name| (*name).to_owned())
+            .collect(),
+        LoadCaseInput::DnvRules(dnv_case) => match &dnv_case.cases {
+            Some(names) => names.clone(),
+            None => dnv::DnvCase::ALL
+                .iter()
+                .map(|case| case.name().to_owned())
+                .collect(),
+        },
+        _ => Vec::new(),
+    }
+}
+
+/// The names of the cases a `dnv_rules` case asks for: its list, or all of them.
+fn dnv_case_names(dnv_case: &DnvRulesInput) -> Vec<String> {
+    match &dnv_case.cases {
+        Some(names) => names.clone(),
+        None => dnv::DnvCase::ALL
+            .iter()
+            .map(|case| case.name().to_owned())
+            .collect(),
+    }
+}
+
+fn load_case(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    case: &LoadCaseInput,
+    context: &ShipContext,
+) -> Option<LoadCase> {
+    let source = match case {
+        LoadCaseInput::NobleDenton(nd) => noble_denton_source(errors, pointer, nd, context),
+        LoadCaseInput::DnvRules(dnv_case) => dnv_source(errors, pointer, dnv_case, context),
+        LoadCaseInput::CssAnnex13(css) => css_source(errors, pointer, css, context),
+        LoadCaseInput::Instant(instant) => instant_source(errors, pointer, instant),
+        LoadCaseInput::MotionCase(motion_case) => {
+            motion_case_source(errors, pointer, motion_case, &context.statistics)
+        }
+    }?;
+    Some(LoadCase {
+        id: case.id().to_owned(),
+        source,
+    })
+}
+
+/// A `noble_denton` case: the vessel class's criteria with the case's overrides, about its
+/// rotation centre (default the ship's motion reference point).
+fn noble_denton_source(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    nd: &NobleDentonInput,
+    context: &ShipContext,
+) -> Option<LoadCaseSource> {
+    let defaults = noble_denton::Criteria::of_class(nd.vessel_class.into());
+    let criteria = noble_denton::Criteria::new(
+        nd.roll_deg.unwrap_or(defaults.roll_deg),
+        nd.pitch_deg.unwrap_or(defaults.pitch_deg),
+        nd.roll_period_s.unwrap_or(defaults.roll_period_s),
+        nd.pitch_period_s.unwrap_or(defaults.pitch_period_s),
+        nd.heave_g.unwrap_or(defaults.heave_g),
+    )
+    .map_err(|problems| {
+        for (field, problem) in problems {
+            errors.push(&pointer.key(field.name()), problem.message());
+        }
+    })
+    .ok();
+    let rotation_center = match &nd.rotation_center_m {
+        Some(center) => coordinates(errors, &pointer.key("rotation_center_m"), center),
+        None => context.motion_reference,
+    };
+    Some(LoadCaseSource::Rule(RuleCase::NobleDenton {
+        criteria: criteria?,
+        rotation_center: rotation_center?,
+        heave: nd.heave_direction.into(),
+    }))
+}
+
+/// A `dnv_rules` case: its case names (known, each once), service restriction and scenario
+/// factor, on the DNV particulars of the ship.
+fn dnv_source(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    dnv_case: &DnvRulesInput,
+    context: &ShipContext,
+) -> Option<LoadCaseSource> {
+    let names_pointer = pointer.key("cases");
+    let mut cases = Vec::new();
+    let mut valid = true;
+    for (index, name) in dnv_case_names(dnv_case).iter().enumerate() {
+        match dnv::DnvCase::from_name(name) {
+            Some(found) if cases.contains(&found) => {
+                valid = false;
+                errors.push(
+                    &names_pointer.index(index),
+                    format!("`{name}` is asked for twice"),
+                );
+            }
+            Some(found) => cases.push(found),
+            None => {
+                valid = false;
+                errors.push(
+                    &names_pointer.index(index),
+                    format!(
+                        "unknown case `{name}`; expected one of {}",
+                        dnv::DnvCase::ALL.map(dnv::DnvCase::name).join(", ")
+                    ),
+                );
+            }
+        }
+    }
+    if dnv_case.cases.as_ref().is_some_and(Vec::is_empty) {
+        valid = false;
+        errors.push(
+            &names_pointer,
+            "must not be empty (leave it out for all 22 cases)",
+        );
+    }
+    let scenario_factor = errors.check(
+        &pointer.key("scenario_factor"),
+        quantities::positive(dnv_case.scenario_factor, 0.01, 2.0),
+    );
+    // The particulars' errors are reported at /ship by dnv_particulars.
+    let (ship, frame) = context.dnv?;
+    valid.then_some(())?;
+    Some(LoadCaseSource::Rule(RuleCase::Dnv {
+        ship,
+        restriction: dnv_case.service_restriction.into(),
+        scenario_factor: scenario_factor?,
+        cases,
+        frame,
+    }))
+}
+
+/// A `css_annex13` case: its options, on the CSS particulars of the ship.
+fn css_source(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    css: &CssCaseInput,
+    context: &ShipContext,
+) -> Option<LoadCaseSource> {
+    let vertical_factor = errors.check(
+        &pointer.key("vertical_factor"),
+        quantities::non_negative(css.vertical_factor, 1.0),
+    );
+    if css.short_voyage && css.method == CssMethodInput::BalanceOfForces {
+        errors.push(
+            &pointer.key("short_voyage"),
+            "applies to the alternative method only (Appendix 4's factor 1.15)",
+        );
+    }
+    let significant_wave_height = css
+        .significant_wave_height_m
+        .map(|height| {
+            errors.check(
+                &pointer.key("significant_wave_height_m"),
+                quantities::positive(height, 0.01, 30.0),
+            )
+        })
+        .map_or(Some(None), |height| height.map(Some));
+    // The particulars' errors are reported at /ship by css_particulars.
+    let (ship, aft_perpendicular_x) = context.css?;
+    Some(LoadCaseSource::CssAnnex13(CssCase {
+        ship,
+        aft_perpendicular_x,
+        options: CssOptions {
+            method: css.method.into(),
+            vertical_factor: vertical_factor?,
+            short_voyage: css.short_voyage,
+        },
+        significant_wave_height: significant_wave_height?,
+        rounding: css.rounding.into(),
+    }))
+}
+
+/// An `instant` case: a rigid-body state; it needs nothing of the ship.
+fn instant_source(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    instant: &InstantInput,
+) -> Option<LoadCaseSource> {
+    let roll = errors.check(
+        &pointer.key("roll_deg"),
+        TiltAngle::from_degrees(instant.roll_deg),
+    );
+    let pitch = errors.check(
+        &pointer.key("pitch_deg"),
+        TiltAngle::from_degrees(instant.pitch_deg),
+    );
+    let acceleration = pointer.key("acceleration");
+    let given = &instant.acceleration;
+    let linear_acceleration = vector(
+        errors,
+        &acceleration,
+        [
+            ("surge_m_s2", given.surge_m_s2),
+            ("sway_m_s2", given.sway_m_s2),
+            ("heave_m_s2", given.heave_m_s2),
+        ],
+        |value| LinearAcceleration::new(value).map(LinearAcceleration::get),
+    );
+    let angular_acceleration = vector(
+        errors,
+        &acceleration,
+        [
+            ("roll_rad_s2", given.roll_rad_s2),
+            ("pitch_rad_s2", given.pitch_rad_s2),
+            ("yaw_rad_s2", given.yaw_rad_s2),
+        ],
+        |value| AngularAcceleration::new(value).map(AngularAcceleration::get),
+    );
+    let rates = &instant.angular_velocity;
+    let angular_velocity = vector(
+        errors,
+        &pointer.key("angular_velocity"),
+        [
+            ("roll_rad_s", rates.roll_rad_s),
+            ("pitch_rad_s", rates.pitch_rad_s),
+            ("yaw_rad_s", rates.yaw_rad_s),
+        ],
+        |value| AngularVelocity::new(value).map(AngularVelocity::get),
+    );
+    Some(LoadCaseSource::Instant(RigidBodyState {
+        roll: roll?,
+        pitch: pitch?,
+        linear_acceleration: linear_acceleration?,
+        angular_acceleration: angular_acceleration?,
+        angular_velocity: angular_velocity?,
+    }))
+}
+
+/// A `motion_case`: its combination factors on the ship's motion statistics, with the gravity
+/// angles they give kept within ±90°.
+fn motion_case_source(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    motion_case: &MotionCaseInput,
+    statistics: &Statistics,
+) -> Option<LoadCaseSource> {
+    let factors = pointer.key("factors");
+    let f = &motion_case.factors;
+    let mut factor = |axis: &str, name: &str, value: f64| {
+        errors.check(&factors.key(axis).key(name), CombinationFactor::new(value))
+    };
+    let longitudinal = (
+        factor("x", "surge", f.x.surge),
+        factor("x", "pitch", f.x.pitch),
+        factor("x", "yaw", f.x.yaw),
+        factor("x", "gravity", f.x.gravity),
+    );
+    let transverse = (
+        factor("y", "sway", f.y.sway),
+        factor("y", "roll", f.y.roll),
+        factor("y", "yaw", f.y.yaw),
+        factor("y", "gravity", f.y.gravity),
+    );
+    let vertical = (
+        factor("z", "heave", f.z.heave),
+        factor("z", "roll", f.z.roll),
+        factor("z", "pitch", f.z.pitch),
+    );
+    let statistics = match statistics {
+        Statistics::Valid(statistics) => Some(statistics.clone()),
+        Statistics::Invalid => None,
+        Statistics::Absent => errors.reject(
+            pointer,
+            "a motion case needs ship.motion_statistics, which the request does not give",
+        ),
+    };
+    if let Some(statistics) = &statistics {
+        // θe = C_xG·Θ and φe = C_yG·Φ are angles of the gravity vector; past 90° the
+        // weight would point up.
+        for (axis, factor, amplitude) in [
+            ("x", longitudinal.3, statistics.pitch_amplitude),
+            ("y", transverse.3, statistics.roll_amplitude),
+        ] {
+            let Some(factor) = factor else { continue };
+            let angle = (factor.get() * amplitude.radians()).to_degrees();
+            if angle.abs() >= 90.0 {
+                errors.push(
+                    &factors.key(axis).key("gravity"),
+                    format!("gives a gravity angle of {angle:.1}°; it must stay within ±90°"),
+                );
+            }
+        }
+    }
+    Some(LoadCaseSource::MotionCase {
+        factors: CombinationFactors {
+            longitudinal: LongitudinalFactors {
+                surge: longitudinal.0?,
+                pitch: longitudinal.1?,
+                yaw: longitudinal.2?,
+                gravity: longitudinal.3?,
+            },
+            transverse: TransverseFactors {
+                sway: transverse.0?,
+                roll: transverse.1?,
+                yaw: transverse.2?,
+                gravity: transverse.3?,
+            },
+            vertical: VerticalFactors {
+                heave: vertical.0?,
+                roll: vertical.1?,
+                pitch: vertical.2?,
+            },
+        },
+        statistics: statistics?,
+    })
+}
