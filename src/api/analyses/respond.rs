@@ -1,0 +1,359 @@
+//! The answer of `POST /v1/analyses`, built from the engine's results: one function per block
+//! of it (field descriptions, results with their trends, securing and CSS blocks, summary).
+
+use seafast_engine::cargo::Cargo;
+use seafast_engine::css::assessment::CssResult;
+use seafast_engine::direct::analysis::{CargoResult, DirectResults};
+use seafast_engine::direct::loads::MassPointLoad;
+use seafast_engine::direct::summary::{self, CargoSummary, CheckSummary};
+use seafast_engine::direct::trends::{Trend, TrendKind};
+use seafast_engine::load_case::LabelledField;
+use seafast_engine::securing::balance::{Balance, Check};
+
+use crate::api::validate::{LoadCaseSet, ValidAnalysis};
+use crate::api::wire::{
+    AnalysisResponse, BreakdownOutput, CargoResultOutput, CargoSummaryOutput,
+    CheckComparisonOutput, CssAnnex13Output, CssFactorsOutput, DeviceContributionOutput,
+    FieldDescriptionOutput, FieldOutput, GoverningCheckOutput, GoverningOutput, Horizontal,
+    MassPointOutput, SecuringCheckOutput, SecuringChecksOutput, SecuringOutput, SourceOutput,
+    TrendOutput, TrendTable, TrendUnit,
+};
+
+/// The answer: every field, every result (none when only the summary is asked for), and one
+/// summary per cargo item.
+pub(super) fn respond(
+    valid: &ValidAnalysis,
+    fields: &[LabelledField],
+    outcome: DirectResults,
+    css: Vec<CssResult>,
+) -> AnalysisResponse {
+    let summary = valid
+        .cargo_ids
+        .iter()
+        .enumerate()
+        .map(|(cargo, cargo_id)| cargo_summary(valid, fields, &outcome, &css, cargo, cargo_id))
+        .collect();
+    let results = if valid.full_results {
+        results(valid, fields, outcome.results, css)
+    } else {
+        Vec::new()
+    };
+    AnalysisResponse {
+        load_cases: fields
+            .iter()
+            .map(|field| describe(field, &valid.motions))
+            .collect(),
+        results,
+        summary,
+    }
+}
+
+/// The results, cargo-major and in request order: the engine lists both kinds in that order,
+/// so each list is walked once, the direct results of a load case before its CSS result.
+fn results(
+    valid: &ValidAnalysis,
+    fields: &[LabelledField],
+    direct: Vec<CargoResult>,
+    css: Vec<CssResult>,
+) -> Vec<CargoResultOutput> {
+    let mut direct_results = direct.into_iter().peekable();
+    let mut css_results = css.into_iter().peekable();
+    let mut results = Vec::new();
+    for (cargo, cargo_id) in valid.cargo_ids.iter().enumerate() {
+        let item = &valid.cargo[cargo];
+        let device_ids = &valid.device_ids[cargo];
+        for (case_index, case) in valid.motions.load_cases.iter().enumerate() {
+            while let Some(result) = direct_results.next_if(|result| {
+                result.cargo == cargo && fields[result.field].load_case == case_index
+            }) {
+                let field = &fields[result.field];
+                let extreme = field.extreme.map(|extreme| extreme.number());
+                results.push(direct_result(
+                    &result,
+                    item,
+                    device_ids,
+                    base(cargo_id, item, &case.id, extreme, &field.label),
+                ));
+            }
+            if let Some(result) = css_results
+                .next_if(|result| result.cargo == cargo && result.load_case == case_index)
+            {
+                results.push(CargoResultOutput {
+                    css_annex13: Some(Box::new(css_block(&result, device_ids))),
+                    ..base(cargo_id, item, &case.id, None, &case.id)
+                });
+            }
+        }
+    }
+    results
+}
+
+/// A result's identity and the cargo item's mass and centre of gravity; every method's block
+/// empty.
+fn base(
+    cargo_id: &str,
+    item: &Cargo,
+    load_case_id: &str,
+    extreme: Option<u8>,
+    label: &str,
+) -> CargoResultOutput {
+    let moments = item.moments();
+    CargoResultOutput {
+        cargo_id: cargo_id.to_owned(),
+        load_case_id: load_case_id.to_owned(),
+        extreme,
+        label: label.to_owned(),
+        mass_t: moments.mass,
+        center_of_gravity_m: moments.center_of_gravity.into(),
+        specific_force_at_cog_m_s2: None,
+        force_kn: None,
+        moment_about_cog_knm: None,
+        normal_force_kn: None,
+        friction_capacity_kn: None,
+        twist_moment_knm: None,
+        twist_friction_capacity_knm: None,
+        twist_friction_basis: None,
+        trends: None,
+        mass_points: None,
+        css_annex13: None,
+        securing: None,
+    }
+}
+
+/// `output` with the direct method's loads, trends, mass points and securing checks of
+/// `result`.
+fn direct_result(
+    result: &CargoResult,
+    item: &Cargo,
+    device_ids: &[String],
+    output: CargoResultOutput,
+) -> CargoResultOutput {
+    let loads = &result.loads;
+    let safety_factor = item.securing().map(|securing| securing.safety_factor);
+    CargoResultOutput {
+        specific_force_at_cog_m_s2: Some(loads.specific_force_at_cog.into()),
+        force_kn: Some(loads.force.into()),
+        moment_about_cog_knm: Some(loads.moment_about_cog.into()),
+        normal_force_kn: Some(loads.normal_force),
+        friction_capacity_kn: Some(loads.friction_capacity),
+        twist_moment_knm: Some(loads.twist_moment),
+        twist_friction_capacity_knm: Some(loads.twist_friction_capacity),
+        twist_friction_basis: Some(loads.twist_friction_basis.into()),
+        trends: Some(TrendTable::from_fn(|kind| {
+            trend_output(kind, result.trends.get(kind))
+        })),
+        mass_points: result
+            .mass_points
+            .as_ref()
+            .map(|points| points.iter().map(mass_point_output).collect()),
+        securing: result
+            .securing
+            .as_ref()
+            .zip(safety_factor)
+            .map(|(balances, safety_factor)| {
+                Box::new(SecuringOutput {
+                    safety_factor,
+                    checks: checks_output(balances, device_ids),
+                })
+            }),
+        ..output
+    }
+}
+
+/// One motion trend.
+fn trend_output(kind: TrendKind, trend: &Trend) -> TrendOutput {
+    TrendOutput {
+        occurs: trend.occurs(),
+        direction: trend.direction.map(Into::into),
+        demand: trend.demand,
+        capacity: trend.capacity,
+        utilization: trend.utilization(),
+        unit: kind.unit().into(),
+    }
+}
+
+/// The load on one mass point.
+fn mass_point_output(point: &MassPointLoad) -> MassPointOutput {
+    MassPointOutput {
+        position_m: point.position.into(),
+        mass_t: point.mass,
+        specific_force_m_s2: point.specific_force.into(),
+        force_kn: point.force.into(),
+    }
+}
+
+/// The CSS Annex 13 block of a result: its accelerations, factors, forces and balances.
+fn css_block(result: &CssResult, device_ids: &[String]) -> CssAnnex13Output {
+    let css = &result.accelerations;
+    CssAnnex13Output {
+        position_fraction: css.position_fraction,
+        outside_table: css.outside_table,
+        basic_accelerations_m_s2: css.basic.into(),
+        factors: CssFactorsOutput {
+            length_speed: css.length_speed_factor,
+            b_over_gm: css.b_over_gm_factor,
+            weather: css.weather_factor,
+        },
+        accelerations_m_s2: css.accelerations.into(),
+        wind_kn: Horizontal {
+            x: css.wind.0,
+            y: css.wind.1,
+        },
+        sloshing_kn: Horizontal {
+            x: css.sloshing.0,
+            y: css.sloshing.1,
+        },
+        external_forces_kn: css.external_forces.into(),
+        checks: checks_output(&result.balances, device_ids),
+    }
+}
+
+/// The securing checks of one result (direct or CSS), each with its breakdown.
+fn checks_output(
+    balances: &[Balance],
+    device_ids: &[String],
+) -> SecuringChecksOutput<SecuringCheckOutput> {
+    let mut table = SecuringChecksOutput::default();
+    for balance in balances {
+        let trend = balance.trend();
+        *table.slot(balance.check) = Some(SecuringCheckOutput {
+            occurs: trend.occurs(),
+            demand: trend.demand,
+            capacity: trend.capacity,
+            utilization: trend.utilization(),
+            unit: check_unit(balance.check),
+            breakdown: BreakdownOutput {
+                friction: balance.friction,
+                weight: balance.weight,
+                devices: balance
+                    .devices
+                    .iter()
+                    .map(|device| DeviceContributionOutput {
+                        id: device_ids[device.device].clone(),
+                        cs_kn: device.calculated_strength,
+                        efficiency: device.efficiency,
+                        lever_m: device.lever,
+                        contribution: device.contribution,
+                    })
+                    .collect(),
+                capacity_factor: balance.capacity_factor,
+            },
+        });
+    }
+    table
+}
+
+/// Tipping checks balance moments, the others forces.
+fn check_unit(check: Check) -> TrendUnit {
+    match check {
+        Check::TipPort | Check::TipStarboard | Check::TipForward | Check::TipAft => {
+            TrendUnit::KilonewtonMetre
+        }
+        _ => TrendUnit::Kilonewton,
+    }
+}
+
+/// The summary of one cargo item.
+fn cargo_summary(
+    valid: &ValidAnalysis,
+    fields: &[LabelledField],
+    outcome: &DirectResults,
+    css: &[CssResult],
+    cargo: usize,
+    cargo_id: &str,
+) -> CargoSummaryOutput {
+    // Every list is cargo-major: each item's part is found by bisection, so the summary stays
+    // linear in the number of cargo items.
+    let direct = summary::of_cargo(&outcome.summary, cargo, |summary| summary.cargo).first();
+    let checks = summary::securing_summary(
+        summary::of_cargo(&outcome.results, cargo, |result| result.cargo),
+        summary::of_cargo(css, cargo, |result| result.cargo),
+    );
+    CargoSummaryOutput {
+        cargo_id: cargo_id.to_owned(),
+        any_occurs: direct.is_some_and(|summary| summary.any_occurs)
+            || checks.iter().any(|check| {
+                [check.css, check.direct]
+                    .iter()
+                    .flatten()
+                    .any(|(_, trend)| trend.occurs())
+            }),
+        governing: direct.map(|summary| governing_trends(summary, fields)),
+        securing: (!checks.is_empty()).then(|| securing_comparison(&checks, valid, fields)),
+    }
+}
+
+/// The governing result of each trend over the direct load cases.
+fn governing_trends(
+    summary: &CargoSummary,
+    fields: &[LabelledField],
+) -> TrendTable<GoverningOutput> {
+    TrendTable::from_fn(|kind| {
+        let governing = summary.governing(kind);
+        GoverningOutput {
+            label: fields[governing.field].label.clone(),
+            utilization: governing.trend.utilization(),
+            occurs: governing.trend.occurs(),
+        }
+    })
+}
+
+/// Each securing check's governing result by the CSS method (labelled by its load case) and
+/// by the direct method (labelled by its field).
+fn securing_comparison(
+    checks: &[CheckSummary],
+    valid: &ValidAnalysis,
+    fields: &[LabelledField],
+) -> SecuringChecksOutput<CheckComparisonOutput> {
+    let governing = |label: String, trend: &Trend| GoverningCheckOutput {
+        label,
+        utilization: trend.utilization(),
+        occurs: trend.occurs(),
+    };
+    let mut table = SecuringChecksOutput::default();
+    for check in checks {
+        *table.slot(check.check) = Some(CheckComparisonOutput {
+            css: check.css.map(|(load_case, trend)| {
+                governing(valid.motions.load_cases[load_case].id.clone(), &trend)
+            }),
+            direct: check
+                .direct
+                .map(|(field, trend)| governing(fields[field].label.clone(), &trend)),
+        });
+    }
+    table
+}
+
+/// What a field is and where it comes from.
+fn describe(labelled: &LabelledField, motions: &LoadCaseSet) -> FieldDescriptionOutput {
+    let field = &labelled.field;
+    let (standard, provenance) = match labelled.provenance {
+        Some(source) => (source.standard, source.provenance),
+        None => match labelled.extreme {
+            Some(_) => (
+                "motion case (Han et al. 2024)",
+                "combination factors given in the request on the ship's motion statistics",
+            ),
+            None => ("instant", "rigid-body state given in the request"),
+        },
+    };
+    let gradient = field.gradient();
+    FieldDescriptionOutput {
+        label: labelled.label.clone(),
+        load_case_id: motions.load_case_id(labelled).to_owned(),
+        source: SourceOutput {
+            standard: standard.to_owned(),
+            provenance: provenance.to_owned(),
+        },
+        parameters: labelled
+            .parameters
+            .iter()
+            .map(|(name, value)| ((*name).to_owned(), *value))
+            .collect(),
+        field: FieldOutput {
+            reference_m: field.reference().into(),
+            f0_m_s2: field.offset().into(),
+            gradient_per_s2: [0, 1, 2].map(|row| [0, 1, 2].map(|column| gradient[(row, column)])),
+        },
+    }
+}
