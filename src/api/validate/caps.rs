@@ -203,3 +203,179 @@ fn field_count(load_cases: &[LoadCaseInput]) -> u64 {
         })
         .sum()
 }
+
+#[cfg(test)]
+mod tests {
+    use serde_json::json;
+
+    use super::super::testing::{error, run, wire};
+    use super::*;
+
+    /// A 10 t box, 2 m each way.
+    fn box_part() -> serde_json::Value {
+        json!({"mass_t": 10.0, "center_m": {"x": 0.0, "y": 0.0, "z": 1.0},
+            "length_m": 2.0, "breadth_m": 2.0, "height_m": 2.0})
+    }
+
+    /// A cargo item of one box, on a grid if `grid` is given.
+    fn box_cargo(id: &str, grid: Option<[u32; 3]>) -> serde_json::Value {
+        let mut geometry = box_part();
+        geometry["type"] = json!("box");
+        let mut cargo = json!({"id": id, "friction_coefficient": 0.3, "geometry": geometry});
+        if let Some([nx, ny, nz]) = grid {
+            cargo["grid"] = json!({"nx": nx, "ny": ny, "nz": nz});
+        }
+        cargo
+    }
+
+    fn request(cargo: Vec<serde_json::Value>, load_cases: serde_json::Value) -> AnalysisRequest {
+        wire(json!({"ship": {}, "cargo": cargo, "load_cases": load_cases}))
+    }
+
+    fn still_water() -> serde_json::Value {
+        json!([{"type": "instant", "id": "still"}])
+    }
+
+    #[test]
+    fn mass_points_are_counted_from_the_request() {
+        let item = |json| wire::<CargoInput>(json);
+        // A grid puts nx·ny·nz points in each box; a continuum has none; points are counted.
+        assert_eq!(
+            requested_mass_points(&item(box_cargo("a", Some([2, 3, 4])))),
+            24
+        );
+        assert_eq!(requested_mass_points(&item(box_cargo("a", None))), 0);
+        assert_eq!(continuum_parts(&item(box_cargo("a", None))), 1);
+        let composite = item(json!({
+            "id": "c", "friction_coefficient": 0.3, "grid": {"nx": 10, "ny": 10, "nz": 10},
+            "geometry": {"type": "composite", "parts": [box_part(), box_part()]},
+        }));
+        assert_eq!(continuum_parts(&composite), 2);
+        assert_eq!(requested_mass_points(&composite), 2_000);
+        let points = item(json!({
+            "id": "p", "friction_coefficient": 0.3,
+            "geometry": {"type": "points", "points": [
+                {"mass_t": 1.0, "position_m": {"x": 0.0, "y": 0.0, "z": 0.0}},
+                {"mass_t": 1.0, "position_m": {"x": 1.0, "y": 0.0, "z": 0.0}}]},
+        }));
+        assert_eq!(continuum_parts(&points), 0);
+        assert_eq!(requested_mass_points(&points), 2);
+        // Saturates instead of overflowing: a few bytes can ask for 10¹⁸ points.
+        let huge = item(box_cargo("a", Some([1_000_000, 1_000_000, 1_000_000])));
+        assert_eq!(requested_mass_points(&huge), 1_000_000_000_000_000_000);
+    }
+
+    #[test]
+    fn each_load_case_counts_its_extremes() {
+        let cases: Vec<LoadCaseInput> = wire(json!([
+            {"type": "motion_case", "id": "m"},
+            {"type": "instant", "id": "i"},
+            {"type": "css_annex13", "id": "c"},
+            {"type": "noble_denton", "id": "n", "vessel_class": "small_cargo_barge"},
+            {"type": "dnv_rules", "id": "d", "cases": ["HSM-1", "BSR-1P"]},
+            {"type": "dnv_rules", "id": "all"},
+        ]));
+        // 2 + 1 + 0 (CSS: no mass point is evaluated) + 8 + 2 + 22.
+        assert_eq!(field_count(&cases), 35);
+    }
+
+    #[test]
+    fn a_request_within_the_caps_passes() {
+        let request = request(vec![box_cargo("a", Some([2, 2, 2]))], still_water());
+        let (within, errors) =
+            run(|errors| analysis_within_caps(errors, &request, &RequestCaps::default()));
+        assert!(within);
+        assert!(errors.is_empty());
+    }
+
+    #[test]
+    fn too_many_evaluations_point_at_the_load_cases() {
+        let request = request(
+            vec![box_cargo("a", None), box_cargo("b", None)],
+            still_water(),
+        );
+        let caps = RequestCaps {
+            max_evaluations: 1,
+            ..RequestCaps::default()
+        };
+        let (within, errors) = run(|errors| analysis_within_caps(errors, &request, &caps));
+        assert!(!within);
+        assert_eq!(
+            errors,
+            [error(
+                "/load_cases",
+                "2 cargo items × 1 load cases = 2 evaluations; at most 1 are allowed"
+            )]
+        );
+    }
+
+    #[test]
+    fn too_many_mass_points_point_at_the_cargo_and_silence_the_work_cap() {
+        let request = request(vec![box_cargo("a", Some([3, 3, 3]))], still_water());
+        let caps = RequestCaps {
+            max_mass_points: 10,
+            max_work_units: 1,
+            ..RequestCaps::default()
+        };
+        let (within, errors) = run(|errors| analysis_within_caps(errors, &request, &caps));
+        assert!(!within);
+        assert_eq!(
+            errors,
+            [error(
+                "/cargo",
+                "the cargo has 27 mass points; at most 10 are allowed"
+            )]
+        );
+    }
+
+    #[test]
+    fn per_point_rows_are_capped_only_when_asked_for() {
+        let mut request = request(
+            vec![box_cargo("a", Some([3, 3, 3]))],
+            json!([{"type": "motion_case", "id": "m"}]),
+        );
+        let caps = RequestCaps {
+            max_mass_point_rows: 50,
+            ..RequestCaps::default()
+        };
+        let (within, _) = run(|errors| analysis_within_caps(errors, &request, &caps));
+        assert!(within);
+        request.options.include_mass_points = true;
+        let (within, errors) = run(|errors| analysis_within_caps(errors, &request, &caps));
+        assert!(!within);
+        // 27 points × 2 extremes.
+        assert_eq!(
+            errors,
+            [error(
+                "/options/include_mass_points",
+                "would return 54 per-point rows (mass points × load-case extremes); at most 50 are allowed"
+            )]
+        );
+    }
+
+    #[test]
+    fn a_continuum_box_and_each_device_count_as_work() {
+        let mut cargo = box_cargo("a", None);
+        cargo["securing"] = json!({"devices": [{"id": "l1"}, {"id": "l2"}]});
+        let request = request(vec![cargo], still_water());
+        // 2 500 for the box + 2 devices × 100, in one result.
+        let caps = RequestCaps {
+            max_work_units: 2_699,
+            ..RequestCaps::default()
+        };
+        let (within, errors) = run(|errors| analysis_within_caps(errors, &request, &caps));
+        assert!(!within);
+        assert_eq!(
+            errors,
+            [error(
+                "/cargo",
+                "needs up to 2700 work units ((mass points, or 2500 per continuum box) × load-case extremes, plus 100 per device per result); at most 2699 are allowed"
+            )]
+        );
+        let caps = RequestCaps {
+            max_work_units: 2_700,
+            ..RequestCaps::default()
+        };
+        assert!(run(|errors| analysis_within_caps(errors, &request, &caps)).0);
+    }
+}

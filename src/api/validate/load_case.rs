@@ -386,3 +386,268 @@ fn motion_case_source(
         statistics: statistics?,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use serde_json::{Value, json};
+
+    use seafast_engine::css::accelerations::Rounding;
+    use seafast_engine::css::balances::CssMethod;
+    use seafast_engine::{ShipPoint, ShipVector};
+
+    use super::super::ship;
+    use super::super::testing::{error, run, wire};
+    use super::*;
+    use crate::api::wire::ShipInput;
+
+    /// The load cases validated against the ship, as a request gives them.
+    fn validate(ship_json: Value, cases: Value) -> (Option<Vec<LoadCase>>, Vec<(String, String)>) {
+        let ship_input: ShipInput = wire(ship_json);
+        let cases: Vec<LoadCaseInput> = wire(cases);
+        run(|errors| {
+            let root = Pointer::root();
+            let context = ship::context(errors, &root.key("ship"), &ship_input, &cases);
+            load_cases(errors, &root.key("load_cases"), &cases, &context)
+        })
+    }
+
+    /// The only load case's source, for a request that must pass.
+    fn source(ship_json: Value, case: Value) -> LoadCaseSource {
+        let (cases, errors) = validate(ship_json, json!([case]));
+        assert_eq!(errors, []);
+        cases.expect("valid load cases").remove(0).source
+    }
+
+    fn with_statistics(pitch_deg: f64) -> Value {
+        json!({"motion_statistics": {
+            "amplitudes": {"roll_deg": 20.0, "pitch_deg": pitch_deg},
+            "accelerations": {"surge_m_s2": 1.0, "sway_m_s2": 1.0, "heave_m_s2": 1.0,
+                "roll_rad_s2": 0.1, "pitch_rad_s2": 0.1, "yaw_rad_s2": 0.0}}})
+    }
+
+    /// Every particular the CSS and DNV cases need.
+    fn particulars() -> Value {
+        json!({"length_pp_m": 100.0, "breadth_m": 20.0, "depth_m": 10.0, "draught_m": 6.0,
+            "block_coefficient": 0.7, "speed_knots": 12.0, "gm_m": 2.0,
+            "aft_perpendicular_x_m": 0.0})
+    }
+
+    #[test]
+    fn an_instant_gives_its_rigid_body_state() {
+        let case = json!({"type": "instant", "id": "heel", "roll_deg": 10.0,
+            "acceleration": {"surge_m_s2": 1.0, "yaw_rad_s2": 0.5}});
+        let LoadCaseSource::Instant(state) = source(json!({}), case) else {
+            panic!("an instant gives a rigid-body state");
+        };
+        assert_eq!(state.roll.radians(), 10.0_f64.to_radians());
+        assert_eq!(state.linear_acceleration, ShipVector::new(1.0, 0.0, 0.0));
+        assert_eq!(state.angular_acceleration, ShipVector::new(0.0, 0.0, 0.5));
+    }
+
+    #[test]
+    fn an_instant_rejects_a_right_angle_and_a_fast_spin() {
+        let (cases, errors) = validate(
+            json!({}),
+            json!([{"type": "instant", "id": "i", "roll_deg": 90.0,
+                "angular_velocity": {"roll_rad_s": 20.0}}]),
+        );
+        assert!(cases.is_none());
+        assert_eq!(
+            errors,
+            [
+                error(
+                    "/load_cases/0/roll_deg",
+                    "must be greater than -90 and less than 90 (degrees)"
+                ),
+                error(
+                    "/load_cases/0/angular_velocity/roll_rad_s",
+                    "must be between -10 and 10"
+                ),
+            ]
+        );
+    }
+
+    #[test]
+    fn a_motion_case_needs_the_ship_statistics() {
+        let (cases, errors) = validate(json!({}), json!([{"type": "motion_case", "id": "m"}]));
+        assert!(cases.is_none());
+        assert_eq!(
+            errors,
+            [error(
+                "/load_cases/0",
+                "a motion case needs ship.motion_statistics, which the request does not give"
+            )]
+        );
+    }
+
+    #[test]
+    fn a_motion_case_keeps_gravity_within_a_right_angle() {
+        // θe = C_xG·Θ: 10 × 10° = 100° would turn the weight upward; 8 × 10° = 80° does not.
+        let case = |gravity: f64| json!([{"type": "motion_case", "id": "m", "factors": {"x": {"gravity": gravity}}}]);
+        // The factors themselves are valid, so the case is built; the recorded error alone
+        // rejects the request.
+        let (_, errors) = validate(with_statistics(10.0), case(10.0));
+        assert_eq!(
+            errors,
+            [error(
+                "/load_cases/0/factors/x/gravity",
+                "gives a gravity angle of 100.0°; it must stay within ±90°"
+            )]
+        );
+        let (cases, errors) = validate(with_statistics(10.0), case(8.0));
+        assert_eq!(errors, []);
+        let Some(LoadCaseSource::MotionCase { factors, .. }) =
+            cases.map(|mut cases| cases.remove(0).source)
+        else {
+            panic!("a motion case gives its factors");
+        };
+        assert_eq!(factors.longitudinal.gravity.get(), 8.0);
+        // A factor beyond the sanity limit is reported as such, with no angle to add.
+        let (_, errors) = validate(with_statistics(10.0), case(11.0));
+        assert_eq!(
+            errors,
+            [error(
+                "/load_cases/0/factors/x/gravity",
+                "must be between -10 and 10"
+            )]
+        );
+    }
+
+    #[test]
+    fn noble_denton_overrides_the_class_defaults() {
+        let case = json!({"type": "noble_denton", "id": "nd",
+            "vessel_class": "small_cargo_barge", "roll_deg": 22.0});
+        let LoadCaseSource::Rule(RuleCase::NobleDenton {
+            criteria,
+            rotation_center,
+            heave,
+        }) = source(json!({}), case)
+        else {
+            panic!("a noble_denton case gives its criteria");
+        };
+        // A small cargo barge: roll 25° (overridden to 22°), pitch 15°; about the motion
+        // reference point, the origin by default; heave along the earth vertical.
+        assert_eq!(criteria.roll_deg, 22.0);
+        assert_eq!(criteria.pitch_deg, 15.0);
+        assert_eq!(rotation_center, ShipPoint::origin());
+        assert_eq!(heave, noble_denton::HeaveDirection::EarthVertical);
+    }
+
+    #[test]
+    fn dnv_case_names_are_known_and_asked_for_once() {
+        let (cases, errors) = validate(
+            particulars(),
+            json!([{"type": "dnv_rules", "id": "d", "cases": ["HSM-1", "HSM-1", "XYZ"],
+                "scenario_factor": 3.0}]),
+        );
+        assert!(cases.is_none());
+        assert_eq!(errors.len(), 3);
+        assert_eq!(
+            errors[0],
+            error("/load_cases/0/cases/1", "`HSM-1` is asked for twice")
+        );
+        assert_eq!(errors[1].0, "/load_cases/0/cases/2");
+        assert!(
+            errors[1]
+                .1
+                .starts_with("unknown case `XYZ`; expected one of HSM-1, ")
+        );
+        assert_eq!(
+            errors[2],
+            error("/load_cases/0/scenario_factor", "must be at most 2")
+        );
+        let (_, errors) = validate(
+            particulars(),
+            json!([{"type": "dnv_rules", "id": "d", "cases": []}]),
+        );
+        assert_eq!(
+            errors,
+            [error(
+                "/load_cases/0/cases",
+                "must not be empty (leave it out for all 22 cases)"
+            )]
+        );
+    }
+
+    #[test]
+    fn a_dnv_case_gives_the_cases_asked_for() {
+        let case = json!({"type": "dnv_rules", "id": "d", "cases": ["BSR-1P", "HSM-2"],
+            "service_restriction": "R2"});
+        let LoadCaseSource::Rule(RuleCase::Dnv {
+            cases,
+            restriction,
+            scenario_factor,
+            ..
+        }) = source(particulars(), case)
+        else {
+            panic!("a dnv_rules case gives its cases");
+        };
+        let names: Vec<&str> = cases.iter().map(|case| case.name()).collect();
+        assert_eq!(names, ["BSR-1P", "HSM-2"]);
+        assert_eq!(restriction, dnv::ServiceRestriction::R2);
+        assert_eq!(scenario_factor, 1.0);
+    }
+
+    #[test]
+    fn a_css_case_checks_its_options() {
+        let (cases, errors) = validate(
+            particulars(),
+            json!([{"type": "css_annex13", "id": "c", "short_voyage": true,
+                "vertical_factor": 1.5, "significant_wave_height_m": 0.0}]),
+        );
+        assert!(cases.is_none());
+        assert_eq!(
+            errors,
+            [
+                error("/load_cases/0/vertical_factor", "must be between 0 and 1"),
+                error(
+                    "/load_cases/0/short_voyage",
+                    "applies to the alternative method only (Appendix 4's factor 1.15)"
+                ),
+                error(
+                    "/load_cases/0/significant_wave_height_m",
+                    "must be greater than 0"
+                ),
+            ]
+        );
+        let case = json!({"type": "css_annex13", "id": "c", "method": "alternative",
+            "short_voyage": true, "significant_wave_height_m": 4.0});
+        let LoadCaseSource::CssAnnex13(css) = source(particulars(), case) else {
+            panic!("a css_annex13 case gives its assessment");
+        };
+        assert_eq!(css.options.method, CssMethod::Alternative);
+        assert!(css.options.short_voyage);
+        assert_eq!(css.options.vertical_factor, 1.0);
+        assert_eq!(css.significant_wave_height, Some(4.0));
+        assert_eq!(css.rounding, Rounding::Table);
+        assert_eq!(css.aft_perpendicular_x, 0.0);
+    }
+
+    #[test]
+    fn result_labels_identify_one_result_each() {
+        // A motion case `a` gives `a_1` and `a_2`: an instant may not be called `a_1`.
+        let (_, errors) = validate(
+            with_statistics(5.0),
+            json!([{"type": "motion_case", "id": "a"}, {"type": "instant", "id": "a_1"}]),
+        );
+        assert_eq!(
+            errors,
+            [error(
+                "/load_cases/1/id",
+                "its result label `a_1` is also a label of /load_cases/0"
+            )]
+        );
+        // A repeated id is reported once, as a duplicate id.
+        let (_, errors) = validate(
+            json!({}),
+            json!([{"type": "instant", "id": "a"}, {"type": "instant", "id": "a"}]),
+        );
+        assert_eq!(
+            errors,
+            [error(
+                "/load_cases/1/id",
+                "duplicates the id of /load_cases/0/id"
+            )]
+        );
+    }
+}

@@ -368,3 +368,96 @@ pub(super) fn vector(
     let [x, y, z] = components.map(|(name, value)| errors.check(&object.key(name), parse(value)));
     Some(ShipVector::new(x?, y?, z?))
 }
+
+/// What the unit tests of the validating constructors share.
+#[cfg(test)]
+mod testing {
+    use serde::de::DeserializeOwned;
+
+    use super::{ApiError, Errors};
+
+    /// Runs `validate` on an empty collector: its value, and each error it recorded as
+    /// (pointer, message), in order.
+    pub(super) fn run<T>(validate: impl FnOnce(&mut Errors) -> T) -> (T, Vec<(String, String)>) {
+        let mut errors = Errors::default();
+        let value = validate(&mut errors);
+        let recorded = match errors.finish(None::<()>) {
+            Err(ApiError::InvalidRequest(found)) => found
+                .into_iter()
+                .map(|error| (error.pointer, error.message))
+                .collect(),
+            _ => Vec::new(),
+        };
+        (value, recorded)
+    }
+
+    /// A wire value read from JSON, as a request would give it.
+    pub(super) fn wire<T: DeserializeOwned>(json: serde_json::Value) -> T {
+        serde_json::from_value(json).expect("a well-formed wire value")
+    }
+
+    /// One error as the tests write it.
+    pub(super) fn error(pointer: &str, message: &str) -> (String, String) {
+        (pointer.to_owned(), message.to_owned())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::testing::{error, run};
+    use super::*;
+
+    #[test]
+    fn ids_must_be_present_short_and_unique() {
+        let long = "x".repeat(MAX_ID_CHARS + 1);
+        let ids = ["a", " ", long.as_str(), "a", "b"];
+        let (_, errors) = run(|errors| {
+            unique_ids(errors, &Pointer::root().key("cargo"), ids.into_iter());
+        });
+        assert_eq!(
+            errors,
+            [
+                error("/cargo/1/id", "must not be empty"),
+                error("/cargo/2/id", "must be at most 256 characters"),
+                error("/cargo/3/id", "duplicates the id of /cargo/0/id"),
+            ]
+        );
+    }
+
+    #[test]
+    fn a_list_must_not_be_empty() {
+        let (_, errors) = run(|errors| non_empty::<u8>(errors, &Pointer::root().key("cargo"), &[]));
+        assert_eq!(errors, [error("/cargo", "must not be empty")]);
+        let (_, errors) = run(|errors| non_empty(errors, &Pointer::root().key("cargo"), &[1]));
+        assert!(errors.is_empty());
+    }
+
+    #[test]
+    fn coordinates_are_checked_component_by_component() {
+        let root = Pointer::root();
+        let pointer = root.key("center_m");
+        // 10 km is the sanity limit of a coordinate.
+        let far = Coordinates {
+            x: 1.0,
+            y: -2.0e4,
+            z: 3.0e4,
+        };
+        let (point, errors) = run(|errors| coordinates(errors, &pointer, &far));
+        assert_eq!(point, None);
+        assert_eq!(
+            errors,
+            [
+                error("/center_m/y", "must be between -10000 and 10000"),
+                error("/center_m/z", "must be between -10000 and 10000"),
+            ]
+        );
+        let near = Coordinates {
+            x: 1.0,
+            y: -2.0,
+            z: 3.0,
+        };
+        let (point, errors) = run(|errors| coordinates(errors, &pointer, &near));
+        assert_eq!(point, Some(ShipPoint::new(1.0, -2.0, 3.0)));
+        assert!(errors.is_empty());
+    }
+}

@@ -306,3 +306,207 @@ fn css_particulars(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use serde_json::json;
+
+    use super::super::testing::{error, run, wire};
+    use super::*;
+
+    /// A 100 m × 20 m ship with every particular the rules need.
+    fn particulars() -> serde_json::Value {
+        json!({"length_pp_m": 100.0, "breadth_m": 20.0, "depth_m": 10.0, "draught_m": 6.0,
+            "block_coefficient": 0.7, "speed_knots": 12.0, "gm_m": 2.0,
+            "aft_perpendicular_x_m": -5.0})
+    }
+
+    #[test]
+    fn an_empty_ship_is_at_the_origin_without_statistics() {
+        let ship_input: ShipInput = wire(json!({}));
+        let root = Pointer::root();
+        let pointer = root.key("ship");
+        let ((reference, statistics), errors) = run(|errors| ship(errors, &pointer, &ship_input));
+        assert_eq!(reference, Some(ShipPoint::origin()));
+        assert!(matches!(statistics, Statistics::Absent));
+        assert!(errors.is_empty());
+    }
+
+    #[test]
+    fn given_particulars_are_checked_even_when_no_case_needs_them() {
+        let ship_input: ShipInput = wire(json!({"breadth_m": -1.0, "speed_knots": 200.0,
+            "motion_reference_m": {"x": 0.0, "y": 0.0, "z": 2.0e4}}));
+        let root = Pointer::root();
+        let pointer = root.key("ship");
+        let ((reference, _), errors) = run(|errors| ship(errors, &pointer, &ship_input));
+        assert_eq!(reference, None);
+        assert_eq!(
+            errors,
+            [
+                error("/ship/breadth_m", "must be greater than 0"),
+                error("/ship/speed_knots", "must be between 0 and 100"),
+                error(
+                    "/ship/motion_reference_m/z",
+                    "must be between -10000 and 10000"
+                ),
+            ]
+        );
+    }
+
+    #[test]
+    fn motion_amplitudes_are_non_negative_tilts() {
+        let statistics: MotionStatisticsInput = wire(json!({
+            "amplitudes": {"roll_deg": -5.0, "pitch_deg": 95.0},
+            "accelerations": {"surge_m_s2": 1.0, "sway_m_s2": 1.0, "heave_m_s2": -1.0,
+                "roll_rad_s2": 0.1, "pitch_rad_s2": 0.1, "yaw_rad_s2": 0.0},
+        }));
+        let root = Pointer::root();
+        let ship_pointer = root.key("ship");
+        let pointer = ship_pointer.key("motion_statistics");
+        let (valid, errors) = run(|errors| motion_statistics(errors, &pointer, &statistics));
+        assert!(valid.is_none());
+        let amplitude_message = "must not be negative (an amplitude; the factors carry the sign)";
+        assert_eq!(
+            errors,
+            [
+                error(
+                    "/ship/motion_statistics/amplitudes/roll_deg",
+                    amplitude_message
+                ),
+                error(
+                    "/ship/motion_statistics/amplitudes/pitch_deg",
+                    "must be greater than -90 and less than 90 (degrees)"
+                ),
+                error(
+                    "/ship/motion_statistics/accelerations/heave_m_s2",
+                    amplitude_message
+                ),
+            ]
+        );
+    }
+
+    #[test]
+    fn valid_motion_statistics_pass() {
+        let statistics: MotionStatisticsInput = wire(json!({
+            "amplitudes": {"roll_deg": 20.0, "pitch_deg": 5.0},
+            "accelerations": {"surge_m_s2": 1.0, "sway_m_s2": 2.0, "heave_m_s2": 3.0,
+                "roll_rad_s2": 0.1, "pitch_rad_s2": 0.2, "yaw_rad_s2": 0.0},
+        }));
+        let root = Pointer::root();
+        let ship_pointer = root.key("ship");
+        let pointer = ship_pointer.key("motion_statistics");
+        let (valid, errors) = run(|errors| motion_statistics(errors, &pointer, &statistics));
+        assert!(errors.is_empty());
+        let valid = valid.expect("valid statistics");
+        assert_eq!(valid.roll_amplitude.radians(), 20.0_f64.to_radians());
+        assert_eq!(valid.heave_acceleration.get(), 3.0);
+    }
+
+    #[test]
+    fn css_cases_require_five_particulars() {
+        let ship_input: ShipInput = wire(json!({}));
+        let root = Pointer::root();
+        let pointer = root.key("ship");
+        let (css, errors) = run(|errors| css_particulars(errors, &pointer, &ship_input));
+        assert!(css.is_none());
+        let required = "is required by css_annex13 load cases";
+        assert_eq!(
+            errors,
+            [
+                error("/ship/length_pp_m", required),
+                error("/ship/breadth_m", required),
+                error("/ship/speed_knots", required),
+                error("/ship/gm_m", required),
+                error("/ship/aft_perpendicular_x_m", required),
+            ]
+        );
+        let ship_input: ShipInput = wire(particulars());
+        let (css, errors) = run(|errors| css_particulars(errors, &pointer, &ship_input));
+        assert!(errors.is_empty());
+        let (css_ship, aft) = css.expect("valid particulars");
+        assert_eq!(css_ship, CssShip::new(100.0, 20.0, 12.0, 2.0).unwrap());
+        assert_eq!(aft, -5.0);
+    }
+
+    #[test]
+    fn dnv_cases_require_six_particulars() {
+        let ship_input: ShipInput = wire(json!({}));
+        let root = Pointer::root();
+        let pointer = root.key("ship");
+        let (dnv, errors) = run(|errors| dnv_particulars(errors, &pointer, &ship_input));
+        assert!(dnv.is_none());
+        let required = "is required by dnv_rules load cases";
+        assert_eq!(
+            errors,
+            [
+                error("/ship/length_pp_m", required),
+                error("/ship/breadth_m", required),
+                error("/ship/depth_m", required),
+                error("/ship/block_coefficient", required),
+                error("/ship/draught_m", required),
+                error("/ship/aft_perpendicular_x_m", required),
+            ]
+        );
+    }
+
+    #[test]
+    fn dnv_defaults_follow_the_rule() {
+        let root = Pointer::root();
+        let pointer = root.key("ship");
+        let mut given = particulars();
+        given.as_object_mut().unwrap().remove("gm_m");
+        let ship_input: ShipInput = wire(given);
+        let (dnv, errors) = run(|errors| dnv_particulars(errors, &pointer, &ship_input));
+        assert!(errors.is_empty());
+        let (dnv_ship, frame) = dnv.expect("valid particulars");
+        // B = 20 m: k_r = 0.39·B = 7.8 m, GM = 0.07·B = 1.4 m; T_SC = T = 6 m; bilge keels.
+        let expected = DnvShip::new(
+            100.0,
+            20.0,
+            10.0,
+            0.7,
+            6.0,
+            6.0,
+            0.39 * 20.0,
+            0.07 * 20.0,
+            true,
+        );
+        assert_eq!(dnv_ship, expected.unwrap());
+        assert_eq!(
+            frame,
+            RuleFrame {
+                aft_perpendicular_x: -5.0,
+                centerline_y: 0.0,
+                baseline_z: 0.0,
+            }
+        );
+        // A given GM below 0.05·B = 1 m is raised to it.
+        let mut given = particulars();
+        given["gm_m"] = json!(0.5);
+        let ship_input: ShipInput = wire(given);
+        let (dnv, _) = run(|errors| dnv_particulars(errors, &pointer, &ship_input));
+        let expected = DnvShip::new(100.0, 20.0, 10.0, 0.7, 6.0, 6.0, 0.39 * 20.0, 1.0, true);
+        assert_eq!(dnv.map(|(ship, _)| ship), Some(expected.unwrap()));
+    }
+
+    #[test]
+    fn dnv_errors_point_at_the_field_given() {
+        let root = Pointer::root();
+        let pointer = root.key("ship");
+        let mut given = particulars();
+        given["rule_length_m"] = json!(5.0);
+        given["gm_m"] = json!(-1.0);
+        let ship_input: ShipInput = wire(given);
+        let (dnv, errors) = run(|errors| dnv_particulars(errors, &pointer, &ship_input));
+        assert!(dnv.is_none());
+        // The rule length is `rule_length_m` when given (else `length_pp_m`); a negative GM is
+        // rejected before the rule's floor could hide it.
+        assert_eq!(
+            errors,
+            [
+                error("/ship/gm_m", "must be greater than 0"),
+                error("/ship/rule_length_m", "must be at least 10"),
+            ]
+        );
+    }
+}
