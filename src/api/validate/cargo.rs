@@ -278,3 +278,213 @@ pub(super) fn css_positions(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use serde_json::{Value, json};
+
+    use seafast_engine::ShipPoint;
+
+    use super::super::testing::{error, run, wire};
+    use super::*;
+
+    /// A 10 t box, `length` × 2 m × 3 m, centred at x = `x`, standing on the deck at z = 0.
+    fn box_cargo(x: f64, length: f64) -> Value {
+        json!({"id": "a", "friction_coefficient": 0.3,
+            "geometry": {"type": "box", "mass_t": 10.0, "center_m": {"x": x, "y": 0.0, "z": 1.5},
+                "length_m": length, "breadth_m": 2.0, "height_m": 3.0}})
+    }
+
+    fn points_cargo() -> Value {
+        json!({"id": "p", "friction_coefficient": 0.3,
+            "footprint": {"center_m": {"x": 0.0, "y": 0.0, "z": 0.0}, "length_m": 1.0, "breadth_m": 1.0},
+            "geometry": {"type": "points", "points": [
+                {"mass_t": 1.0, "position_m": {"x": 0.0, "y": 0.0, "z": 0.5}}]}})
+    }
+
+    fn direct_only() -> CargoNeeds {
+        CargoNeeds {
+            include_mass_points: false,
+            stowage: false,
+            safety_factor: Some(1.5),
+        }
+    }
+
+    /// The cargo item validated as `/cargo/0`.
+    fn validate(item: Value, needs: &CargoNeeds) -> (Option<Cargo>, Vec<(String, String)>) {
+        let item: CargoInput = wire(item);
+        run(|errors| {
+            let root = Pointer::root();
+            let cargo = root.key("cargo");
+            cargo_item(errors, &cargo.index(0), &item, needs)
+        })
+    }
+
+    #[test]
+    fn a_box_stands_on_its_bottom_face() {
+        let (cargo, errors) = validate(box_cargo(0.0, 4.0), &direct_only());
+        assert_eq!(errors, []);
+        let cargo = cargo.expect("a valid box");
+        assert_eq!(cargo.moments().mass, 10.0);
+        assert_eq!(
+            cargo.moments().center_of_gravity,
+            ShipPoint::new(0.0, 0.0, 1.5)
+        );
+        // No footprint given: the bottom of the box, 4 m × 2 m at z = 0.
+        assert_eq!(cargo.footprint().length(), 4.0);
+        assert_eq!(cargo.footprint().breadth(), 2.0);
+        assert_eq!(cargo.footprint().contact_z(), 0.0);
+        assert!(cargo.stowage().is_none());
+        assert!(cargo.securing().is_none());
+    }
+
+    #[test]
+    fn each_bad_value_is_reported_at_its_field() {
+        let mut item = box_cargo(0.0, 4.0);
+        item["friction_coefficient"] = json!(2.0);
+        item["geometry"]["mass_t"] = json!(0.0);
+        item["geometry"]["height_m"] = json!(-1.0);
+        let (cargo, errors) = validate(item, &direct_only());
+        assert!(cargo.is_none());
+        assert_eq!(
+            errors,
+            [
+                error("/cargo/0/friction_coefficient", "must be between 0 and 1.5"),
+                error("/cargo/0/geometry/mass_t", "must be greater than 0"),
+                error("/cargo/0/geometry/height_m", "must be greater than 0"),
+            ]
+        );
+    }
+
+    #[test]
+    fn a_composite_needs_parts() {
+        let item = json!({"id": "c", "friction_coefficient": 0.3,
+            "geometry": {"type": "composite", "parts": []}});
+        let (cargo, errors) = validate(item, &direct_only());
+        assert!(cargo.is_none());
+        assert_eq!(
+            errors,
+            [error("/cargo/0/geometry/parts", "must not be empty")]
+        );
+    }
+
+    #[test]
+    fn a_grid_is_for_boxes_and_needed_for_mass_points() {
+        let mut item = points_cargo();
+        item["grid"] = json!({"nx": 2, "ny": 2, "nz": 2});
+        let (_, errors) = validate(item, &direct_only());
+        assert_eq!(
+            errors,
+            [error(
+                "/cargo/0/grid",
+                "applies to box and composite geometries only"
+            )]
+        );
+        let needs = CargoNeeds {
+            include_mass_points: true,
+            ..direct_only()
+        };
+        let (_, errors) = validate(box_cargo(0.0, 4.0), &needs);
+        assert_eq!(
+            errors,
+            [error(
+                "/cargo/0/grid",
+                "is required when options.include_mass_points is true"
+            )]
+        );
+    }
+
+    #[test]
+    fn css_cases_need_a_stowage_level_and_areas_for_points_on_deck() {
+        let css = CargoNeeds {
+            stowage: true,
+            ..direct_only()
+        };
+        // The item is still built, unstowed; the recorded error alone rejects the request.
+        let (_, errors) = validate(box_cargo(0.0, 4.0), &css);
+        assert_eq!(
+            errors,
+            [error(
+                "/cargo/0/stowage_level",
+                "is required by css_annex13 load cases"
+            )]
+        );
+        let mut item = points_cargo();
+        item["stowage_level"] = json!("on_deck_high");
+        let (_, errors) = validate(item, &css);
+        assert_eq!(
+            errors,
+            [error(
+                "/cargo/0/exposed_areas_m2",
+                "is required for a points geometry on deck (wind and sloshing act on its areas)"
+            )]
+        );
+        // Below deck nothing is exposed, so points need no areas there.
+        let mut item = points_cargo();
+        item["stowage_level"] = json!("lower_hold");
+        assert_eq!(validate(item, &css).1, []);
+    }
+
+    #[test]
+    fn exposed_areas_default_to_the_bounding_box_on_deck() {
+        let mut item = box_cargo(0.0, 4.0);
+        item["stowage_level"] = json!("on_deck_low");
+        let (cargo, errors) = validate(item, &direct_only());
+        assert_eq!(errors, []);
+        let cargo = cargo.expect("a valid box");
+        let stowage = cargo.stowage().expect("stowed");
+        // 4 m × 2 m × 3 m: wind on 4·3 and 2·3 m², sloshing up to 2 m: 4·2 and 2·2 m².
+        assert_eq!(
+            stowage.exposed_areas,
+            ExposedAreas {
+                wind_side: 12.0,
+                wind_end: 6.0,
+                sloshing_side: 8.0,
+                sloshing_end: 4.0,
+            }
+        );
+        let mut item = box_cargo(0.0, 4.0);
+        item["stowage_level"] = json!("on_deck_low");
+        item["exposed_areas_m2"] = json!({"wind_side": -1.0, "wind_end": 1.0,
+            "sloshing_side": 1.0, "sloshing_end": 1.0});
+        let (_, errors) = validate(item, &direct_only());
+        assert_eq!(
+            errors,
+            [error(
+                "/cargo/0/exposed_areas_m2/wind_side",
+                "must be between 0 and 1000000"
+            )]
+        );
+    }
+
+    #[test]
+    fn a_css_cargo_item_must_lie_on_the_ship() {
+        // L = 100 m from x = 0: a centre at x = 110 m is at x/L = 1.1, beyond 1.05.
+        let request: AnalysisRequest = wire(json!({
+            "ship": {"length_pp_m": 100.0, "aft_perpendicular_x_m": 0.0},
+            "cargo": [box_cargo(50.0, 4.0), box_cargo(110.0, 4.0)],
+            "load_cases": [{"type": "css_annex13", "id": "c"}],
+        }));
+        let (cargo, _) = run(|errors| {
+            let root = Pointer::root();
+            let pointer = root.key("cargo");
+            request
+                .cargo
+                .iter()
+                .enumerate()
+                .map(|(index, item)| {
+                    cargo_item(errors, &pointer.index(index), item, &direct_only())
+                })
+                .collect::<Vec<_>>()
+        });
+        let root = Pointer::root();
+        let (_, errors) = run(|errors| css_positions(errors, &root.key("cargo"), &request, &cargo));
+        assert_eq!(errors.len(), 1);
+        assert_eq!(errors[0].0, "/cargo/1/geometry/center_m/x");
+        assert!(
+            errors[0]
+                .1
+                .starts_with("puts the centre of gravity at x/L = 1.100 ")
+        );
+    }
+}

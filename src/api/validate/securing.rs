@@ -195,3 +195,206 @@ pub(super) fn device_template(
         },
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use serde_json::{Value, json};
+
+    use seafast_engine::ShipPoint;
+    use seafast_engine::quantities::Dimension;
+
+    use super::super::testing::{error, run, wire};
+    use super::*;
+
+    /// The 2 m × 2 m footprint of a cargo item centred on the origin, on the deck at z = 0.
+    fn footprint() -> Footprint {
+        let side = Dimension::new(2.0).unwrap();
+        Footprint::new(ShipPoint::origin(), side, side)
+    }
+
+    /// A device given by angles, pulling toward port, with `strength` merged in.
+    fn by_angles(strength: Value) -> Value {
+        let mut device = json!({"id": "l1", "angles": {"vertical_deg": 30.0, "horizontal_deg": 0.0,
+            "pulls_toward": {"transverse": "port"}}});
+        device
+            .as_object_mut()
+            .unwrap()
+            .extend(strength.as_object().unwrap().clone());
+        device
+    }
+
+    /// The device validated as `/devices/0`.
+    fn validate(device: Value) -> (Option<Device>, Vec<(String, String)>) {
+        let device: DeviceInput = wire(device);
+        run(|errors| {
+            let root = Pointer::root();
+            let devices = root.key("devices");
+            securing_device(errors, &devices.index(0), &device, &footprint())
+        })
+    }
+
+    #[test]
+    fn the_safety_factor_is_between_1_and_10() {
+        let root = Pointer::root();
+        let pointer = root.key("safety_factor");
+        let (factor, errors) = run(|errors| safety_factor(errors, &pointer, 1.5));
+        assert_eq!((factor, errors), (Some(1.5), vec![]));
+        let (factor, errors) = run(|errors| safety_factor(errors, &pointer, 0.5));
+        assert_eq!(factor, None);
+        assert_eq!(errors, [error("/safety_factor", "must be at least 1")]);
+        let (_, errors) = run(|errors| safety_factor(errors, &pointer, 11.0));
+        assert_eq!(
+            errors,
+            [error("/safety_factor", "must be between -10 and 10")]
+        );
+    }
+
+    #[test]
+    fn a_cargo_item_holds_at_most_200_devices() {
+        let devices = |count: usize| -> SecuringInput {
+            wire(json!({"devices": vec![json!({"id": "d"}); count]}))
+        };
+        let root = Pointer::root();
+        let pointer = root.key("securing");
+        let (within, errors) =
+            run(|errors| within_device_cap(errors, &pointer, &devices(MAX_DEVICES_PER_CARGO)));
+        assert!(within);
+        assert_eq!(errors, []);
+        let (within, errors) =
+            run(|errors| within_device_cap(errors, &pointer, &devices(MAX_DEVICES_PER_CARGO + 1)));
+        assert!(!within);
+        assert_eq!(
+            errors,
+            [error("/securing/devices", "must hold at most 200 devices")]
+        );
+    }
+
+    #[test]
+    fn a_device_needs_a_strength_and_a_geometry() {
+        let (device, errors) = validate(json!({"id": "l1"}));
+        assert!(device.is_none());
+        assert_eq!(
+            errors,
+            [
+                error(
+                    "/devices/0",
+                    "needs its geometry: cargo_point_m with deck_point_m, or angles"
+                ),
+                error(
+                    "/devices/0",
+                    "needs its strength: msl_kn, or breaking_strength_kn with kind"
+                ),
+            ]
+        );
+    }
+
+    #[test]
+    fn half_a_pair_points_at_the_missing_half() {
+        let point = json!({"x": 0.0, "y": 1.0, "z": 1.0});
+        let (_, errors) =
+            validate(json!({"id": "l1", "cargo_point_m": point, "breaking_strength_kn": 100.0}));
+        assert_eq!(
+            errors,
+            [
+                error("/devices/0/deck_point_m", "is required with cargo_point_m"),
+                error("/devices/0/kind", "is required with breaking_strength_kn"),
+            ]
+        );
+        let (_, errors) = validate(json!({"id": "l1", "deck_point_m": point, "kind": "chains"}));
+        assert_eq!(
+            errors,
+            [
+                error("/devices/0/cargo_point_m", "is required with deck_point_m"),
+                error("/devices/0/breaking_strength_kn", "is required with kind"),
+            ]
+        );
+    }
+
+    #[test]
+    fn two_ways_of_giving_one_thing_are_refused() {
+        let mut device = by_angles(json!({"msl_kn": 50.0, "breaking_strength_kn": 100.0}));
+        device["cargo_point_m"] = json!({"x": 0.0, "y": 1.0, "z": 1.0});
+        device["deck_point_m"] = json!({"x": 0.0, "y": 3.0, "z": 0.0});
+        let (_, errors) = validate(device);
+        assert_eq!(
+            errors,
+            [
+                error(
+                    "/devices/0/angles",
+                    "give either angles or cargo_point_m with deck_point_m, not both"
+                ),
+                error(
+                    "/devices/0/msl_kn",
+                    "give either msl_kn or breaking_strength_kn with kind, not both"
+                ),
+            ]
+        );
+    }
+
+    #[test]
+    fn a_device_by_msl_or_by_breaking_strength_passes() {
+        let (device, errors) = validate(by_angles(json!({"msl_kn": 50.0})));
+        assert_eq!(errors, []);
+        assert_eq!(device.expect("a valid device").msl(), 50.0);
+        // Table 1: chains are rated at 50 % of their breaking strength.
+        let (device, errors) = validate(by_angles(
+            json!({"breaking_strength_kn": 200.0, "kind": "chains"}),
+        ));
+        assert_eq!(errors, []);
+        assert_eq!(device.expect("a valid device").msl(), 100.0);
+    }
+
+    #[test]
+    fn a_device_by_points_passes() {
+        // From the port edge of the footprint's top down to the deck 2 m further to port.
+        let (device, errors) = validate(json!({"id": "l1", "msl_kn": 50.0,
+            "cargo_point_m": {"x": 0.0, "y": 1.0, "z": 2.0},
+            "deck_point_m": {"x": 0.0, "y": 3.0, "z": 0.0}}));
+        assert_eq!(errors, []);
+        let device = device.expect("a valid device");
+        // 2 m down over 2 m across: 45° to the deck, in a transverse plane.
+        assert!((device.vertical_angle() - std::f64::consts::FRAC_PI_4).abs() < 1e-12);
+        assert!(device.horizontal_angle().abs() < 1e-12);
+        assert_eq!(device.pulls_transverse(), Some(Transverse::Port));
+    }
+
+    #[test]
+    fn the_engine_angles_follow_the_wire_angles() {
+        let angles: DeviceAnglesInput = wire(json!({"vertical_deg": 30.0, "horizontal_deg": 20.0,
+            "pulls_toward": {"transverse": "starboard", "longitudinal": "aft"},
+            "tipping_lever_m": 1.5}));
+        assert_eq!(
+            device_angles(&angles),
+            DeviceAngles {
+                vertical_deg: 30.0,
+                horizontal_deg: 20.0,
+                pulls_transverse: Some(Transverse::Starboard),
+                pulls_longitudinal: Some(Longitudinal::Aft),
+                tipping_lever_m: Some(1.5),
+            }
+        );
+    }
+
+    #[test]
+    fn device_ids_are_unique_within_a_cargo_item() {
+        let device = by_angles(json!({"msl_kn": 50.0}));
+        let given: SecuringInput = wire(json!({"devices": [device, device]}));
+        let root = Pointer::root();
+        let pointer = root.key("securing");
+        let (built, errors) =
+            run(|errors| securing(errors, &pointer, &given, &footprint(), Some(1.5)));
+        assert!(built.is_some());
+        assert_eq!(
+            errors,
+            [error(
+                "/securing/devices/1/id",
+                "duplicates the id of /securing/devices/0/id"
+            )]
+        );
+        // A rejected safety factor (already reported) leaves no securing to build.
+        let given: SecuringInput = wire(json!({"devices": [by_angles(json!({"msl_kn": 50.0}))]}));
+        let (built, errors) = run(|errors| securing(errors, &pointer, &given, &footprint(), None));
+        assert!(built.is_none());
+        assert_eq!(errors, []);
+    }
+}
