@@ -236,6 +236,19 @@ mod tests {
         json!([{"type": "instant", "id": "still"}])
     }
 
+    /// The errors of a request that `caps` reject (and that they do reject it).
+    fn rejected(request: &AnalysisRequest, caps: &RequestCaps) -> Vec<(String, String)> {
+        let (within, errors) = run(|errors| analysis_within_caps(errors, request, caps));
+        assert!(!within);
+        errors
+    }
+
+    /// Whether `caps` let a request through without a word.
+    fn passes(request: &AnalysisRequest, caps: &RequestCaps) -> bool {
+        let (within, errors) = run(|errors| analysis_within_caps(errors, request, caps));
+        within && errors.is_empty()
+    }
+
     #[test]
     fn mass_points_are_counted_from_the_request() {
         let item = |json| wire::<CargoInput>(json);
@@ -282,10 +295,7 @@ mod tests {
     #[test]
     fn a_request_within_the_caps_passes() {
         let request = request(vec![box_cargo("a", Some([2, 2, 2]))], still_water());
-        let (within, errors) =
-            run(|errors| analysis_within_caps(errors, &request, &RequestCaps::default()));
-        assert!(within);
-        assert!(errors.is_empty());
+        assert!(passes(&request, &RequestCaps::default()));
     }
 
     #[test]
@@ -298,8 +308,7 @@ mod tests {
             max_evaluations: 1,
             ..RequestCaps::default()
         };
-        let (within, errors) = run(|errors| analysis_within_caps(errors, &request, &caps));
-        assert!(!within);
+        let errors = rejected(&request, &caps);
         assert_eq!(
             errors,
             [error(
@@ -317,8 +326,7 @@ mod tests {
             max_work_units: 1,
             ..RequestCaps::default()
         };
-        let (within, errors) = run(|errors| analysis_within_caps(errors, &request, &caps));
-        assert!(!within);
+        let errors = rejected(&request, &caps);
         assert_eq!(
             errors,
             [error(
@@ -338,11 +346,9 @@ mod tests {
             max_mass_point_rows: 50,
             ..RequestCaps::default()
         };
-        let (within, _) = run(|errors| analysis_within_caps(errors, &request, &caps));
-        assert!(within);
+        assert!(passes(&request, &caps));
         request.options.include_mass_points = true;
-        let (within, errors) = run(|errors| analysis_within_caps(errors, &request, &caps));
-        assert!(!within);
+        let errors = rejected(&request, &caps);
         // 27 points × 2 extremes.
         assert_eq!(
             errors,
@@ -363,8 +369,7 @@ mod tests {
             max_work_units: 2_699,
             ..RequestCaps::default()
         };
-        let (within, errors) = run(|errors| analysis_within_caps(errors, &request, &caps));
-        assert!(!within);
+        let errors = rejected(&request, &caps);
         assert_eq!(
             errors,
             [error(
@@ -376,6 +381,6 @@ mod tests {
             max_work_units: 2_700,
             ..RequestCaps::default()
         };
-        assert!(run(|errors| analysis_within_caps(errors, &request, &caps)).0);
+        assert!(passes(&request, &caps));
     }
 }

@@ -283,6 +283,9 @@ pub struct CheckComparisonOutput {
     pub direct: Option<GoverningCheckOutput>,
 }
 
+// The same fields as `GoverningCheckOutput`, kept apart because one type would change the
+// OpenAPI document: the schemas differ in name and in what `occurs` says (a trend occurs, a check
+// fails), and this one is inlined in `TrendTable_GoverningOutput` where the other is a component.
 /// The governing result of one trend.
 #[derive(Debug, Clone, Serialize, ToSchema)]
 pub struct GoverningOutput {

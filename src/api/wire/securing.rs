@@ -149,6 +149,8 @@ pub struct BreakdownOutput {
     pub capacity_factor: f64,
 }
 
+// Not built on `TrendOutput`: a check has no direction, its capacity counts the devices (and
+// says so), and a flattened `TrendOutput` would be an `allOf` in the OpenAPI document.
 /// One securing check: the trend shape plus its breakdown.
 #[derive(Debug, Clone, Serialize, ToSchema)]
 pub struct SecuringCheckOutput {
