@@ -1,9 +1,13 @@
 //! The HTTP API: one function builds the whole router, with its layers, for `main` and for
 //! the tests alike.
 //!
-//! Routes: `POST /v1/analyses`, `POST /v1/accelerations`, `GET /healthz`, `GET /openapi.json`,
-//! `GET /docs` (Swagger UI, served from the binary). Every rejection is an RFC 9457 problem
-//! document (see [`error`]).
+//! Routes: `POST /v1/analyses`, `POST /v1/accelerations`, `POST /v1/limits`,
+//! `GET /v1/rule-sets`, `GET /healthz`, `GET /openapi.json`, `GET /metrics`, `GET /docs`
+//! (Swagger UI, served from the binary). Every rejection is an RFC 9457 problem document (see
+//! [`error`]).
+//!
+//! A request goes [`parse`] → [`validate`] → the engine → the handler's answer (for analyses,
+//! `analyses::respond`) → [`body`]; its JSON shapes are in [`wire`].
 
 pub mod accelerations;
 pub mod analyses;
