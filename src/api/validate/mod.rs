@@ -1,0 +1,463 @@
+//! Validating constructors: wire types in, engine types out, every error collected with the
+//! JSON pointer of its field ("parse, don't validate": the engine never sees a bad value).
+//!
+//! The entry points, one per request, are here with the helpers every part shares; the parts
+//! are [`caps`] (the work a request asks for, counted before any is done), [`ship`],
+//! [`load_case`] (one function per variant), [`cargo`] and [`securing`].
+
+mod caps;
+mod cargo;
+mod load_case;
+mod securing;
+mod ship;
+
+use std::collections::HashMap;
+
+use seafast_engine::cargo::Cargo;
+use seafast_engine::css::limits::DeviceTemplate;
+use seafast_engine::load_case::{LabelledField, LoadCase, expand};
+use seafast_engine::quantities::{Coordinate, Gravity, InvalidQuantity};
+use seafast_engine::{ShipPoint, ShipVector};
+
+pub use caps::{CONTINUUM_PART_WORK, DEVICE_WORK, RequestCaps};
+
+use super::error::{ApiError, Errors, Pointer};
+use super::wire::{
+    AccelerationRequest, AnalysisOptions, AnalysisRequest, Coordinates, LimitsRequest,
+    LoadCaseInput, ResultsDetail, ShipInput,
+};
+use caps::within_evaluation_cap;
+use cargo::CargoNeeds;
+
+/// Longest accepted id, in characters.
+const MAX_ID_CHARS: usize = 256;
+
+/// The validated load cases of a request, with what they need from the ship and options.
+#[derive(Debug)]
+pub struct LoadCaseSet {
+    /// The ship's motion reference point, in m.
+    pub motion_reference: ShipPoint,
+    /// Load cases, in request order.
+    pub load_cases: Vec<LoadCase>,
+    /// Gravity.
+    pub gravity: Gravity,
+}
+
+impl LoadCaseSet {
+    /// The fields the load cases produce, labelled, in request order.
+    pub fn fields(&self) -> Vec<LabelledField> {
+        expand(&self.load_cases, self.motion_reference, self.gravity)
+    }
+
+    /// The id of the load case a field comes from.
+    pub fn load_case_id(&self, field: &LabelledField) -> &str {
+        &self.load_cases[field.load_case].id
+    }
+}
+
+/// A validated analysis request.
+#[derive(Debug)]
+pub struct ValidAnalysis {
+    /// Cargo ids, in request order.
+    pub cargo_ids: Vec<String>,
+    /// Cargo items, in request order.
+    pub cargo: Vec<Cargo>,
+    /// The ids of each cargo item's securing devices, in request order.
+    pub device_ids: Vec<Vec<String>>,
+    /// Load cases and what they need.
+    pub motions: LoadCaseSet,
+    /// Whether to return per-point loads.
+    pub include_mass_points: bool,
+    /// Whether to return every result (else only the summary).
+    pub full_results: bool,
+}
+
+/// A validated acceleration request.
+#[derive(Debug)]
+pub struct Accelerations {
+    /// Point ids and positions, in request order.
+    pub points: Vec<(String, ShipPoint)>,
+    /// Load cases and what they need.
+    pub motions: LoadCaseSet,
+}
+
+/// Validates an analysis request against `limits`.
+pub fn analysis(
+    request: &AnalysisRequest,
+    limits: &RequestCaps,
+) -> Result<ValidAnalysis, ApiError> {
+    let mut errors = Errors::default();
+    let root = Pointer::root();
+    let motions = motions(
+        &mut errors,
+        &request.ship,
+        &request.load_cases,
+        request.options.gravity_m_s2,
+    );
+    let include_mass_points = request.options.include_mass_points;
+    let safety_factor = securing::safety_factor(
+        &mut errors,
+        &root.key("options").key("safety_factor"),
+        request.options.safety_factor,
+    );
+    let needs = CargoNeeds {
+        include_mass_points,
+        stowage: request
+            .load_cases
+            .iter()
+            .any(|case| matches!(case, LoadCaseInput::CssAnnex13(_))),
+        safety_factor,
+    };
+
+    let cargo_pointer = root.key("cargo");
+    non_empty(&mut errors, &cargo_pointer, &request.cargo);
+    unique_ids(
+        &mut errors,
+        &cargo_pointer,
+        request.cargo.iter().map(|item| item.id.as_str()),
+    );
+    let within_caps = caps::analysis_within_caps(&mut errors, request, limits);
+    let cargo: Vec<Option<Cargo>> = if within_caps {
+        request
+            .cargo
+            .iter()
+            .enumerate()
+            .map(|(index, item)| {
+                cargo::cargo_item(&mut errors, &cargo_pointer.index(index), item, &needs)
+            })
+            .collect()
+    } else {
+        vec![None]
+    };
+    if needs.stowage {
+        cargo::css_positions(&mut errors, &cargo_pointer, request, &cargo);
+    }
+
+    let valid = (|| {
+        Some(ValidAnalysis {
+            cargo_ids: request.cargo.iter().map(|item| item.id.clone()).collect(),
+            device_ids: request
+                .cargo
+                .iter()
+                .map(|item| {
+                    item.securing
+                        .iter()
+                        .flat_map(|securing| &securing.devices)
+                        .map(|device| device.id.clone())
+                        .collect()
+                })
+                .collect(),
+            cargo: cargo.into_iter().collect::<Option<Vec<_>>>()?,
+            motions: motions?,
+            include_mass_points,
+            full_results: request.options.results == ResultsDetail::Full,
+        })
+    })();
+    errors.finish(valid)
+}
+
+/// Validates an acceleration request against `limits`.
+pub fn accelerations(
+    request: &AccelerationRequest,
+    limits: &RequestCaps,
+) -> Result<Accelerations, ApiError> {
+    let mut errors = Errors::default();
+    let root = Pointer::root();
+    let motions = motions(
+        &mut errors,
+        &request.ship,
+        &request.load_cases,
+        request.options.gravity_m_s2,
+    );
+    let points_pointer = root.key("points");
+    non_empty(&mut errors, &points_pointer, &request.points);
+    unique_ids(
+        &mut errors,
+        &points_pointer,
+        request.points.iter().map(|point| point.id.as_str()),
+    );
+    let points: Vec<Option<(String, ShipPoint)>> = request
+        .points
+        .iter()
+        .enumerate()
+        .map(|(index, point)| {
+            let position = coordinates(
+                &mut errors,
+                &points_pointer.index(index).key("position_m"),
+                &point.position_m,
+            );
+            position.map(|position| (point.id.clone(), position))
+        })
+        .collect();
+    within_evaluation_cap(
+        &mut errors,
+        (request.points.len(), "points"),
+        request.load_cases.len(),
+        limits,
+    );
+    let valid = (|| {
+        Some(Accelerations {
+            points: points.into_iter().collect::<Option<Vec<_>>>()?,
+            motions: motions?,
+        })
+    })();
+    errors.finish(valid)
+}
+
+/// A validated `POST /v1/limits` request.
+#[derive(Debug)]
+pub struct LimitsQuestion {
+    /// The cargo items and the assessment as a one-case analysis.
+    pub analysis: ValidAnalysis,
+    /// The device to add, if any.
+    pub added_device: Option<DeviceTemplate>,
+    /// Most added devices per side to try.
+    pub max_devices_per_side: u32,
+}
+
+/// Most added devices per side a limits request may ask to try.
+const MAX_DEVICES_PER_SIDE: u32 = 500;
+
+/// Validates a limits request: the assessment is checked as the only load case of an analysis
+/// (its errors point at `/assessment`), the added device as a device given by angles.
+pub fn limits(request: &LimitsRequest, limits: &RequestCaps) -> Result<LimitsQuestion, ApiError> {
+    let as_analysis = AnalysisRequest {
+        ship: request.ship.clone(),
+        cargo: request.cargo.clone(),
+        load_cases: vec![LoadCaseInput::CssAnnex13(request.assessment.clone())],
+        options: AnalysisOptions {
+            gravity_m_s2: request.options.gravity_m_s2,
+            ..AnalysisOptions::default()
+        },
+    };
+    let mut errors = Errors::default();
+    let root = Pointer::root();
+    let analysis = match analysis(&as_analysis, limits) {
+        Ok(valid) => Some(valid),
+        Err(ApiError::InvalidRequest(found)) => {
+            for error in found {
+                let pointer = match error.pointer.strip_prefix("/load_cases/0") {
+                    Some(rest) => format!("/assessment{rest}"),
+                    None => error.pointer,
+                };
+                errors.push_raw(pointer, error.message);
+            }
+            None
+        }
+        Err(other) => return Err(other),
+    };
+    let max_devices_per_side = request.options.max_devices_per_side;
+    if max_devices_per_side > MAX_DEVICES_PER_SIDE {
+        errors.push(
+            &root.key("options").key("max_devices_per_side"),
+            format!("must be at most {MAX_DEVICES_PER_SIDE}"),
+        );
+    }
+    let added_pointer = root.key("added_device");
+    if let Some(device) = &request.added_device
+        && device.angles.is_none()
+    {
+        errors.push(
+            &added_pointer.key("angles"),
+            "is required: an added device is given by its angles",
+        );
+    }
+    let added_device = match (&request.added_device, &analysis) {
+        (Some(device), Some(valid)) => {
+            within_evaluation_cap(
+                &mut errors,
+                (request.cargo.len(), "cargo items"),
+                max_devices_per_side as usize,
+                limits,
+            );
+            securing::device_template(&mut errors, &added_pointer, device, valid)
+        }
+        _ => None,
+    };
+    let question = match (analysis, &request.added_device, added_device) {
+        (Some(analysis), None, _) => Some((analysis, None)),
+        (Some(analysis), Some(_), Some(template)) => Some((analysis, Some(template))),
+        _ => None,
+    };
+    errors.finish(question.map(|(analysis, added_device)| LimitsQuestion {
+        analysis,
+        added_device,
+        max_devices_per_side,
+    }))
+}
+
+/// The ship, load cases and gravity, validated together (motion cases need the ship's
+/// statistics).
+fn motions(
+    errors: &mut Errors,
+    ship_input: &ShipInput,
+    cases: &[LoadCaseInput],
+    gravity_m_s2: f64,
+) -> Option<LoadCaseSet> {
+    let root = Pointer::root();
+    let context = ship::context(errors, &root.key("ship"), ship_input, cases);
+    let load_cases = load_case::load_cases(errors, &root.key("load_cases"), cases, &context);
+    let gravity = errors.check(
+        &root.key("options").key("gravity_m_s2"),
+        Gravity::new(gravity_m_s2),
+    );
+    Some(LoadCaseSet {
+        motion_reference: context.motion_reference?,
+        load_cases: load_cases?,
+        gravity: gravity?,
+    })
+}
+
+pub(super) fn non_empty<T>(errors: &mut Errors, pointer: &Pointer, items: &[T]) {
+    if items.is_empty() {
+        errors.push(pointer, "must not be empty");
+    }
+}
+
+pub(super) fn unique_ids<'a>(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    ids: impl Iterator<Item = &'a str>,
+) {
+    let mut seen: HashMap<&str, usize> = HashMap::new();
+    for (index, id) in ids.enumerate() {
+        let item_pointer = pointer.index(index);
+        let id_pointer = item_pointer.key("id");
+        if id.trim().is_empty() {
+            errors.push(&id_pointer, "must not be empty");
+        } else if id.chars().count() > MAX_ID_CHARS {
+            errors.push(
+                &id_pointer,
+                format!("must be at most {MAX_ID_CHARS} characters"),
+            );
+        } else if let Some(&first) = seen.get(id) {
+            errors.push(
+                &id_pointer,
+                format!(
+                    "duplicates the id of {}",
+                    pointer.index(first).key("id").render()
+                ),
+            );
+        } else {
+            seen.insert(id, index);
+        }
+    }
+}
+
+pub(super) fn coordinates(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    value: &Coordinates,
+) -> Option<ShipPoint> {
+    vector(
+        errors,
+        pointer,
+        [("x", value.x), ("y", value.y), ("z", value.z)],
+        |component| Coordinate::new(component).map(Coordinate::get),
+    )
+    .map(ShipPoint::from)
+}
+
+/// Three components of `object`, each validated by `parse`, as one vector.
+pub(super) fn vector(
+    errors: &mut Errors,
+    object: &Pointer,
+    components: [(&str, f64); 3],
+    parse: impl Fn(f64) -> Result<f64, InvalidQuantity>,
+) -> Option<ShipVector> {
+    let [x, y, z] = components.map(|(name, value)| errors.check(&object.key(name), parse(value)));
+    Some(ShipVector::new(x?, y?, z?))
+}
+
+/// What the unit tests of the validating constructors share.
+#[cfg(test)]
+mod testing {
+    use serde::de::DeserializeOwned;
+
+    use super::{ApiError, Errors};
+
+    /// Runs `validate` on an empty collector: its value, and each error it recorded as
+    /// (pointer, message), in order.
+    pub(super) fn run<T>(validate: impl FnOnce(&mut Errors) -> T) -> (T, Vec<(String, String)>) {
+        let mut errors = Errors::default();
+        let value = validate(&mut errors);
+        let recorded = match errors.finish(None::<()>) {
+            Err(ApiError::InvalidRequest(found)) => found
+                .into_iter()
+                .map(|error| (error.pointer, error.message))
+                .collect(),
+            _ => Vec::new(),
+        };
+        (value, recorded)
+    }
+
+    /// A wire value read from JSON, as a request would give it.
+    pub(super) fn wire<T: DeserializeOwned>(json: serde_json::Value) -> T {
+        serde_json::from_value(json).expect("a well-formed wire value")
+    }
+
+    /// One error as the tests write it.
+    pub(super) fn error(pointer: &str, message: &str) -> (String, String) {
+        (pointer.to_owned(), message.to_owned())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::testing::{error, run};
+    use super::*;
+
+    #[test]
+    fn ids_must_be_present_short_and_unique() {
+        let long = "x".repeat(MAX_ID_CHARS + 1);
+        let ids = ["a", " ", long.as_str(), "a", "b"];
+        let (_, errors) = run(|errors| {
+            unique_ids(errors, &Pointer::root().key("cargo"), ids.into_iter());
+        });
+        assert_eq!(
+            errors,
+            [
+                error("/cargo/1/id", "must not be empty"),
+                error("/cargo/2/id", "must be at most 256 characters"),
+                error("/cargo/3/id", "duplicates the id of /cargo/0/id"),
+            ]
+        );
+    }
+
+    #[test]
+    fn a_list_must_not_be_empty() {
+        let (_, errors) = run(|errors| non_empty::<u8>(errors, &Pointer::root().key("cargo"), &[]));
+        assert_eq!(errors, [error("/cargo", "must not be empty")]);
+        let (_, errors) = run(|errors| non_empty(errors, &Pointer::root().key("cargo"), &[1]));
+        assert!(errors.is_empty());
+    }
+
+    #[test]
+    fn coordinates_are_checked_component_by_component() {
+        let root = Pointer::root();
+        let pointer = root.key("center_m");
+        // 10 km is the sanity limit of a coordinate.
+        let far = Coordinates {
+            x: 1.0,
+            y: -2.0e4,
+            z: 3.0e4,
+        };
+        let (point, errors) = run(|errors| coordinates(errors, &pointer, &far));
+        assert_eq!(point, None);
+        assert_eq!(
+            errors,
+            [
+                error("/center_m/y", "must be between -10000 and 10000"),
+                error("/center_m/z", "must be between -10000 and 10000"),
+            ]
+        );
+        let near = Coordinates {
+            x: 1.0,
+            y: -2.0,
+            z: 3.0,
+        };
+        let (point, errors) = run(|errors| coordinates(errors, &pointer, &near));
+        assert_eq!(point, Some(ShipPoint::new(1.0, -2.0, 3.0)));
+        assert!(errors.is_empty());
+    }
+}
