@@ -582,7 +582,7 @@ mod tests {
         else {
             panic!("a dnv_rules case gives its cases");
         };
-        let names: Vec<&str> = cases.iter().map(|case| case.name()).collect();
+        let names: Vec<String> = cases.iter().map(|case| case.name()).collect();
         assert_eq!(names, ["BSR-1P", "HSM-2"]);
         assert_eq!(restriction, dnv::ServiceRestriction::R2);
         assert_eq!(scenario_factor, 1.0);
