@@ -125,12 +125,16 @@ pub fn rule_sets() -> RuleSetsResponse {
             ),
             parameter(
                 "ship.roll_radius_of_gyration_m",
-                Some("0.39 × breadth"),
+                Some(&format!("{} × breadth", dnv::ROLL_RADIUS_PER_BREADTH)),
                 "k_r, m",
             ),
             parameter(
                 "ship.gm_m",
-                Some("0.07 × breadth, at least 0.05 × breadth"),
+                Some(&format!(
+                    "{} × breadth, at least {} × breadth",
+                    dnv::GM_PER_BREADTH,
+                    dnv::MIN_GM_PER_BREADTH
+                )),
                 "metacentric height, m",
             ),
             parameter(

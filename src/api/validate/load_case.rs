@@ -3,13 +3,16 @@
 use std::collections::HashMap;
 
 use seafast_engine::css::balances::CssOptions;
-use seafast_engine::load_case::{CssCase, LoadCase, LoadCaseSource, RuleCase};
+use seafast_engine::load_case::{
+    CssCase, LoadCase, LoadCaseSource, RuleCase, extreme_label, generated_label,
+};
 use seafast_engine::quantities::{
     self, AngularAcceleration, AngularVelocity, CombinationFactor, LinearAcceleration, TiltAngle,
 };
 use seafast_engine::sources::instant::RigidBodyState;
 use seafast_engine::sources::motion_case::{
-    CombinationFactors, LongitudinalFactors, TransverseFactors, VerticalFactors,
+    CombinationFactors, Extreme, LongitudinalFactors, MAX_GRAVITY_ANGLE_DEG, TransverseFactors,
+    VerticalFactors, gravity_angle_deg,
 };
 use seafast_engine::sources::rules::{dnv, noble_denton};
 
@@ -45,13 +48,14 @@ fn unique_labels(errors: &mut Errors, pointer: &Pointer, cases: &[LoadCaseInput]
     let mut labels: HashMap<String, usize> = HashMap::new();
     for (index, case) in cases.iter().enumerate() {
         let own: Vec<String> = match case {
-            LoadCaseInput::MotionCase(_) => {
-                vec![format!("{}_1", case.id()), format!("{}_2", case.id())]
-            }
+            LoadCaseInput::MotionCase(_) => Extreme::BOTH
+                .iter()
+                .map(|&extreme| extreme_label(case.id(), extreme))
+                .collect(),
             LoadCaseInput::Instant(_) | LoadCaseInput::CssAnnex13(_) => vec![case.id().to_owned()],
             LoadCaseInput::NobleDenton(_) | LoadCaseInput::DnvRules(_) => generated_names(case)
                 .iter()
-                .map(|name| format!("{}:{name}", case.id()))
+                .map(|name| generated_label(case.id(), name))
                 .collect(),
         };
         for label in own {
@@ -347,18 +351,17 @@ fn motion_case_source(
         ),
     };
     if let Some(statistics) = &statistics {
-        // θe = C_xG·Θ and φe = C_yG·Φ are angles of the gravity vector; past 90° the
-        // weight would point up.
         for (axis, factor, amplitude) in [
             ("x", longitudinal.3, statistics.pitch_amplitude),
             ("y", transverse.3, statistics.roll_amplitude),
         ] {
             let Some(factor) = factor else { continue };
-            let angle = (factor.get() * amplitude.radians()).to_degrees();
-            if angle.abs() >= 90.0 {
+            if let Err(angle) = gravity_angle_deg(factor, amplitude) {
                 errors.push(
                     &factors.key(axis).key("gravity"),
-                    format!("gives a gravity angle of {angle:.1}°; it must stay within ±90°"),
+                    format!(
+                        "gives a gravity angle of {angle:.1}°; it must stay within ±{MAX_GRAVITY_ANGLE_DEG}°"
+                    ),
                 );
             }
         }

@@ -9,7 +9,7 @@ use seafast_engine::quantities::{
 };
 use seafast_engine::sources::motion_case::MotionStatistics;
 use seafast_engine::sources::rules::RuleFrame;
-use seafast_engine::sources::rules::dnv::{DnvShip, DnvShipField};
+use seafast_engine::sources::rules::dnv::{self, DnvShip, DnvShipField};
 
 use crate::api::error::{Errors, Pointer};
 use crate::api::wire::{LoadCaseInput, MotionStatisticsInput, ShipInput};
@@ -226,11 +226,7 @@ fn dnv_particulars(
         None => Some(None),
     };
     let (length, breadth, depth, block, draught) = (length?, breadth?, depth?, block?, draught?);
-    // The rule's defaults: k_r = 0.39·B, GM = 0.07·B, and GM not below 0.05·B.
-    let gm = given_gm
-        .flatten()
-        .unwrap_or(0.07 * breadth)
-        .max(0.05 * breadth);
+    let gm = dnv::rule_gm(breadth, given_gm.flatten());
     let built = DnvShip::new(
         length,
         breadth,
@@ -238,7 +234,7 @@ fn dnv_particulars(
         block,
         ship.scantling_draught_m.unwrap_or(draught),
         draught,
-        ship.roll_radius_of_gyration_m.unwrap_or(0.39 * breadth),
+        dnv::rule_roll_radius_of_gyration(breadth, ship.roll_radius_of_gyration_m),
         gm,
         ship.bilge_keels.unwrap_or(true),
     );

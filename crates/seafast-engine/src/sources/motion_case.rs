@@ -75,6 +75,21 @@ pub struct VerticalFactors {
     pub pitch: CombinationFactor,
 }
 
+/// The gravity angles θe = C_xG·Θ and φe = C_yG·Φ of a motion case stay strictly within this,
+/// in degrees: beyond it the weight would point up.
+pub const MAX_GRAVITY_ANGLE_DEG: f64 = 90.0;
+
+/// The angle of the gravity vector that a gravity factor gives on an amplitude, in degrees:
+/// `Ok` within ±[`MAX_GRAVITY_ANGLE_DEG`], else `Err` with the angle.
+pub fn gravity_angle_deg(factor: CombinationFactor, amplitude: TiltAngle) -> Result<f64, f64> {
+    let angle = (factor.get() * amplitude.radians()).to_degrees();
+    if angle.abs() < MAX_GRAVITY_ANGLE_DEG {
+        Ok(angle)
+    } else {
+        Err(angle)
+    }
+}
+
 /// A motion case: one set of combination factors (e.g. MC1 … MC6 of Lloyd's Register).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct CombinationFactors {
@@ -196,6 +211,16 @@ mod tests {
                 pitch: factor(-1.0),
             },
         }
+    }
+
+    #[test]
+    fn gravity_angles_stay_within_a_right_angle() {
+        // 0.5 × 27.502° = 13.751°; 3.3 × 27.502° = 90.757° would tip the weight upward.
+        let roll = TiltAngle::from_degrees(27.502).unwrap();
+        let angle = gravity_angle_deg(CombinationFactor::new(0.5).unwrap(), roll).unwrap();
+        assert!((angle - 13.751).abs() < 1e-9);
+        let beyond = gravity_angle_deg(CombinationFactor::new(3.3).unwrap(), roll).unwrap_err();
+        assert!((beyond - 90.7566).abs() < 1e-9);
     }
 
     #[test]

@@ -78,8 +78,9 @@ mod ship;
 pub use cases::{DnvCase, DnvFamily, DnvSide, LoadCombinationFactors, MAX_FACTOR_LENGTH_M};
 pub use motions::{DnvMotions, MAX_PITCH_DEG, motions};
 pub use ship::{
-    DnvShip, DnvShipField, MAX_BLOCK_COEFFICIENT, MAX_RULE_LENGTH_M, MIN_BLOCK_COEFFICIENT,
-    MIN_RULE_LENGTH_M, ServiceRestriction,
+    DnvShip, DnvShipField, GM_PER_BREADTH, MAX_BLOCK_COEFFICIENT, MAX_RULE_LENGTH_M,
+    MIN_BLOCK_COEFFICIENT, MIN_GM_PER_BREADTH, MIN_RULE_LENGTH_M, ROLL_RADIUS_PER_BREADTH,
+    ServiceRestriction, rule_gm, rule_roll_radius_of_gyration,
 };
 
 use super::{GeneratedCase, Provenance, RuleFrame};
@@ -175,6 +176,17 @@ mod tests {
     use proptest::prelude::*;
 
     /// `actual` equals a value derived by hand to 7 significant digits.
+    #[test]
+    fn the_rules_default_roll_radius_and_gm_from_the_breadth() {
+        // B = 20 m: k_r = 0.39·20 = 7.8 m, GM = 0.07·20 = 1.4 m; a given GM of 0.6 m is raised
+        // to the floor 0.05·20 = 1.0 m, one of 2.5 m is kept.
+        assert_eq!(rule_roll_radius_of_gyration(20.0, None), 0.39 * 20.0);
+        assert_eq!(rule_roll_radius_of_gyration(20.0, Some(6.0)), 6.0);
+        assert_eq!(rule_gm(20.0, None), 0.07 * 20.0);
+        assert_eq!(rule_gm(20.0, Some(0.6)), 0.05 * 20.0);
+        assert_eq!(rule_gm(20.0, Some(2.5)), 2.5);
+    }
+
     fn case_named(name: &str) -> DnvCase {
         DnvCase::from_name(name).unwrap()
     }

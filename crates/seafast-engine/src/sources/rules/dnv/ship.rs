@@ -184,6 +184,26 @@ impl DnvShip {
     }
 }
 
+/// The rules' default roll radius of gyration, as a fraction of the breadth: k_r = 0.39·B.
+pub const ROLL_RADIUS_PER_BREADTH: f64 = 0.39;
+/// The rules' default metacentric height, as a fraction of the breadth: GM = 0.07·B.
+pub const GM_PER_BREADTH: f64 = 0.07;
+/// The rules' floor on the metacentric height, as a fraction of the breadth: GM ≥ 0.05·B.
+pub const MIN_GM_PER_BREADTH: f64 = 0.05;
+
+/// The roll radius of gyration the rules use, in m: the given one, else 0.39·B.
+pub fn rule_roll_radius_of_gyration(breadth_m: f64, given_m: Option<f64>) -> f64 {
+    given_m.unwrap_or(ROLL_RADIUS_PER_BREADTH * breadth_m)
+}
+
+/// The metacentric height the rules use, in m: the given one, else 0.07·B, and never below
+/// 0.05·B.
+pub fn rule_gm(breadth_m: f64, given_m: Option<f64>) -> f64 {
+    given_m
+        .unwrap_or(GM_PER_BREADTH * breadth_m)
+        .max(MIN_GM_PER_BREADTH * breadth_m)
+}
+
 /// The service restriction notation, with its factor f_r.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum ServiceRestriction {
