@@ -170,25 +170,13 @@ impl CombinationFactors {
 #[cfg(test)]
 mod tests {
     use super::*;
+    // The paper's 21000 TEU statistics (Table 2): Φ = 27.502°, Θ = 6.8755°, A_surge 0.59,
+    // A_sway 1.65, A_heave 3.33 m/s², A_roll 0.05, A_pitch 0.03, A_yaw 0.01 rad/s².
+    use crate::fixtures::paper_statistics;
     use approx::assert_relative_eq;
 
     fn factor(value: f64) -> CombinationFactor {
         CombinationFactor::new(value).unwrap()
-    }
-
-    /// The paper's 21000 TEU statistics (Table 2): Φ = 27.502°, Θ = 6.8755°, A_surge 0.59,
-    /// A_sway 1.65, A_heave 3.33 m/s², A_roll 0.05, A_pitch 0.03, A_yaw 0.01 rad/s².
-    fn paper_statistics() -> MotionStatistics {
-        MotionStatistics {
-            roll_amplitude: TiltAngle::from_degrees(27.502).unwrap(),
-            pitch_amplitude: TiltAngle::from_degrees(6.8755).unwrap(),
-            surge_acceleration: LinearAcceleration::new(0.59).unwrap(),
-            sway_acceleration: LinearAcceleration::new(1.65).unwrap(),
-            heave_acceleration: LinearAcceleration::new(3.33).unwrap(),
-            roll_acceleration: AngularAcceleration::new(0.05).unwrap(),
-            pitch_acceleration: AngularAcceleration::new(0.03).unwrap(),
-            yaw_acceleration: AngularAcceleration::new(0.01).unwrap(),
-        }
     }
 
     /// The README's MC1 factors, with yaw (0.4) and roll (0.2) terms added so that every entry
