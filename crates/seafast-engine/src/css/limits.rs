@@ -1,5 +1,5 @@
 //! Inverse questions of a CSS Annex 13 assessment: how rough a sea an arrangement passes, and
-//! how many more identical devices it needs.
+//! how many more identical devices it needs (`docs/css-annex13.md` §5).
 //!
 //! Every corrected acceleration of the Code scales with the weather factor
 //! `f_R = 1 − (Hs − 13)²/240`, which grows with the significant wave height Hs up to 13 m;

@@ -1,4 +1,5 @@
-//! Loads on a cargo item in one field (`docs/model.md` §5), from its mass moments.
+//! Loads on a cargo item in one field (`docs/model.md` §5, computed as in §7.1), from its mass
+//! moments.
 //!
 //! With `F_i = m_i·f(r_i)`, `f(r) = f(G) + J·(r − G)` and `S = Σ m·ρρᵀ` (ρ = r − G), every sum
 //! the model needs is exact in closed form:

@@ -1,4 +1,4 @@
-//! Twist friction capacity (`docs/model.md` §5): μ times the normal force weighted by its
+//! Twist friction capacity (`docs/model.md` §5, §7.2–7.3): μ times the normal force weighted by its
 //! distance from the twist axis, the vertical through the footprint centre `c`. Friction acts
 //! only where the cargo touches the deck, so which normal force counts depends on the contact:
 //!
