@@ -1,9 +1,9 @@
 //! Cargo items: mass distribution, footprint, stowage and exposed areas (their devices are
 //! [`super::securing`]'s), and the CSS rule that a cargo item lies on the ship.
 
+use seafast_engine::cargo::Cargo;
 use seafast_engine::cargo::distribution::{MassDistribution, MassPoint, UniformBox};
 use seafast_engine::cargo::footprint::Footprint;
-use seafast_engine::cargo::{Cargo, Stowage};
 use seafast_engine::css::accelerations::{self, ExposedAreas, StowageLevel};
 use seafast_engine::quantities::{
     self, Coordinate, Dimension, FrictionCoefficient, GridCounts, Mass,
@@ -63,18 +63,11 @@ pub(super) fn cargo_item(
     let cargo = cargo?;
     let cargo = match stowage {
         Some(level) => {
-            let exposed_areas = match areas {
-                Some(given) => given?,
-                None => {
-                    let (low, high) = cargo.distribution().bounds();
-                    let size = high - low;
-                    ExposedAreas::of_bounding_box(level, size.x, size.y, size.z)
-                }
+            let given = match areas {
+                Some(given) => Some(given?),
+                None => None,
             };
-            cargo.with_stowage(Stowage {
-                level,
-                exposed_areas,
-            })
+            cargo.stowed_at(level, given)
         }
         None => cargo,
     };

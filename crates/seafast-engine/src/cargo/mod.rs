@@ -82,6 +82,21 @@ impl Cargo {
         }
     }
 
+    /// The same cargo item stowed at `level`, exposed to wind and sloshing by `exposed_areas`
+    /// or, without them, by the faces of the box that bounds its parts or points
+    /// (`docs/decisions.md`, "Default exposed areas").
+    pub fn stowed_at(self, level: StowageLevel, exposed_areas: Option<ExposedAreas>) -> Self {
+        let exposed_areas = exposed_areas.unwrap_or_else(|| {
+            let (low, high) = self.distribution.bounds();
+            let size = high - low;
+            ExposedAreas::of_bounding_box(level, size.x, size.y, size.z)
+        });
+        self.with_stowage(Stowage {
+            level,
+            exposed_areas,
+        })
+    }
+
     /// The same cargo item, secured by `securing` (its devices are validated against this
     /// cargo's footprint).
     pub fn with_securing(self, securing: Securing) -> Self {
@@ -205,6 +220,29 @@ mod tests {
         assert_relative_eq!(footprint.center().x, 1.75, epsilon = 1e-12);
         assert_relative_eq!(footprint.length(), 13.5, epsilon = 1e-12);
         assert_relative_eq!(footprint.breadth(), 1.0, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn without_given_areas_a_stowed_item_exposes_its_bounding_box() {
+        // The 120 t transformer of `composite_stands_on_its_lowest_part` spans 8 × 3 × 4.5 m
+        // (base 8 × 3 × 0.5, body up to z = 4.5) on deck: the same areas as a 8 × 3 × 4.5 m
+        // box; given areas are kept as they are.
+        let distribution = MassDistribution::continuum(vec![
+            block(100.0, [0.0, 0.0, 3.0], [6.0, 2.5, 3.0]),
+            block(20.0, [0.0, 0.0, 0.25], [8.0, 3.0, 0.5]),
+        ])
+        .unwrap();
+        let friction = FrictionCoefficient::new(0.3).unwrap();
+        let level = StowageLevel::OnDeckLow;
+        let cargo = Cargo::new(distribution, None, friction).unwrap();
+        let stowed = cargo.clone().stowed_at(level, None);
+        assert_eq!(
+            stowed.stowage().unwrap().exposed_areas,
+            ExposedAreas::of_bounding_box(level, 8.0, 3.0, 4.5)
+        );
+        let given = ExposedAreas::of_bounding_box(level, 1.0, 1.0, 1.0);
+        let kept = cargo.stowed_at(level, Some(given));
+        assert_eq!(kept.stowage().unwrap().exposed_areas, given);
     }
 
     #[test]
