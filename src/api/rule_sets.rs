@@ -32,6 +32,16 @@ fn rule_set(
     }
 }
 
+/// The JSON name of a Noble Denton vessel class, as `VesselClassInput` reads it.
+fn class_name(class: noble_denton::VesselClass) -> &'static str {
+    match class {
+        noble_denton::VesselClass::SmallCargoBarge => "small_cargo_barge",
+        noble_denton::VesselClass::LargeCargoBarge => "large_cargo_barge",
+        noble_denton::VesselClass::SmallVessel => "small_vessel",
+        noble_denton::VesselClass::LargeVessel => "large_vessel",
+    }
+}
+
 /// The generators, described from the engine's own tables.
 pub fn rule_sets() -> RuleSetsResponse {
     let classes = noble_denton::VesselClass::ALL
@@ -40,7 +50,7 @@ pub fn rule_sets() -> RuleSetsResponse {
             let criteria = noble_denton::Criteria::of_class(*class);
             format!(
                 "{}: roll {}°, pitch {}°",
-                class.name(),
+                class_name(*class),
                 criteria.roll_deg,
                 criteria.pitch_deg
             )
@@ -177,4 +187,25 @@ pub fn rule_sets() -> RuleSetsResponse {
 )]
 pub async fn list() -> Json<RuleSetsResponse> {
     Json(rule_sets())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::api::wire::VesselClassInput;
+
+    #[test]
+    fn class_names_are_the_names_requests_use() {
+        // Each wire variant, converted to the engine's class, is listed by the name serde
+        // reads it from.
+        for input in [
+            VesselClassInput::SmallCargoBarge,
+            VesselClassInput::LargeCargoBarge,
+            VesselClassInput::SmallVessel,
+            VesselClassInput::LargeVessel,
+        ] {
+            let class: noble_denton::VesselClass = input.into();
+            assert_eq!(serde_json::to_value(input).unwrap(), class_name(class));
+        }
+    }
 }

@@ -144,7 +144,7 @@ fn noble_denton_source(
     )
     .map_err(|problems| {
         for (field, problem) in problems {
-            errors.push(&pointer.key(field.name()), problem.message());
+            errors.push(&pointer.key(criteria_key(field)), problem.message());
         }
     })
     .ok();
@@ -390,6 +390,17 @@ fn motion_case_source(
     })
 }
 
+/// The JSON key of an override of the Noble Denton criteria.
+fn criteria_key(field: noble_denton::CriteriaField) -> &'static str {
+    match field {
+        noble_denton::CriteriaField::RollDeg => "roll_deg",
+        noble_denton::CriteriaField::PitchDeg => "pitch_deg",
+        noble_denton::CriteriaField::RollPeriodS => "roll_period_s",
+        noble_denton::CriteriaField::PitchPeriodS => "pitch_period_s",
+        noble_denton::CriteriaField::HeaveG => "heave_g",
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use serde_json::{Value, json};
@@ -534,6 +545,30 @@ mod tests {
         assert_eq!(criteria.pitch_deg, 15.0);
         assert_eq!(rotation_center, ShipPoint::origin());
         assert_eq!(heave, noble_denton::HeaveDirection::EarthVertical);
+    }
+
+    #[test]
+    fn a_rejected_noble_denton_override_is_named_by_its_json_key() {
+        // Each of the five overrides out of its range: the engine names the criteria
+        // field, the API the key the client sent.
+        let (cases, errors) = validate(
+            json!({}),
+            json!([{"type": "noble_denton", "id": "nd", "vessel_class": "small_vessel",
+                "roll_deg": 95.0, "pitch_deg": -1.0, "roll_period_s": -1.0,
+                "pitch_period_s": -1.0, "heave_g": 2.0}]),
+        );
+        assert!(cases.is_none());
+        let keys: Vec<&str> = errors.iter().map(|(pointer, _)| pointer.as_str()).collect();
+        assert_eq!(
+            keys,
+            [
+                "/load_cases/0/roll_deg",
+                "/load_cases/0/pitch_deg",
+                "/load_cases/0/roll_period_s",
+                "/load_cases/0/pitch_period_s",
+                "/load_cases/0/heave_g",
+            ]
+        );
     }
 
     #[test]

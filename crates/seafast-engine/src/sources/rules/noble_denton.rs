@@ -89,16 +89,6 @@ impl VesselClass {
         VesselClass::SmallVessel,
         VesselClass::LargeVessel,
     ];
-
-    /// The class's name on the wire, e.g. `small_cargo_barge`.
-    pub fn name(self) -> &'static str {
-        match self {
-            VesselClass::SmallCargoBarge => "small_cargo_barge",
-            VesselClass::LargeCargoBarge => "large_cargo_barge",
-            VesselClass::SmallVessel => "small_vessel",
-            VesselClass::LargeVessel => "large_vessel",
-        }
-    }
 }
 
 /// Heave direction.
@@ -139,19 +129,6 @@ pub enum CriteriaField {
     PitchPeriodS,
     /// [`Criteria::heave_g`].
     HeaveG,
-}
-
-impl CriteriaField {
-    /// The field's name on the wire, e.g. `roll_deg`.
-    pub fn name(self) -> &'static str {
-        match self {
-            CriteriaField::RollDeg => "roll_deg",
-            CriteriaField::PitchDeg => "pitch_deg",
-            CriteriaField::RollPeriodS => "roll_period_s",
-            CriteriaField::PitchPeriodS => "pitch_period_s",
-            CriteriaField::HeaveG => "heave_g",
-        }
-    }
 }
 
 /// The full-cycle period of every class, in s.
@@ -374,8 +351,6 @@ mod tests {
             assert_eq!(Criteria::of_class(class), expected);
             assert_eq!(Criteria::new(roll, pitch, 10.0, 10.0, 0.2), Ok(expected));
         }
-        assert_eq!(VesselClass::SmallCargoBarge.name(), "small_cargo_barge");
-        assert_eq!(VesselClass::LargeVessel.name(), "large_vessel");
     }
 
     #[test]
@@ -441,7 +416,6 @@ mod tests {
             ]
         );
         assert_eq!(errors[0].1.message(), "must be a finite number");
-        assert_eq!(CriteriaField::PitchPeriodS.name(), "pitch_period_s");
     }
 
     #[test]
