@@ -44,3 +44,18 @@ pub fn heel(id: &str, degrees: f64) -> crate::load_case::LoadCase {
         ),
     }
 }
+
+/// The DNV test vector ship of `docs/rule-motions.md` §4: L 170.4, B 30.2, D 28.8, C_B 0.83,
+/// T_SC = T_LC = 8.7, k_r = 0.35·30.2 = 10.57, GM = 0.07·30.2 = 2.114, bilge keels.
+pub const DNV_TEST_VECTOR_SHIP: crate::sources::rules::dnv::DnvParticulars =
+    crate::sources::rules::dnv::DnvParticulars {
+        rule_length_m: 170.4,
+        breadth_m: 30.2,
+        depth_m: 28.8,
+        block_coefficient: 0.83,
+        scantling_draught_m: 8.7,
+        draught_m: 8.7,
+        roll_radius_of_gyration_m: 0.35 * 30.2,
+        gm_m: 0.07 * 30.2,
+        bilge_keels: true,
+    };

@@ -4,6 +4,7 @@
 //! sin 20° = 0.3420201, cos 20° = 0.9396926, sin 10° = 0.1736482, cos 10° = 0.9848078.
 
 use approx::assert_relative_eq;
+use seafast_engine::fixtures::DNV_TEST_VECTOR_SHIP;
 use seafast_engine::quantities::{CombinationFactor, Gravity, TiltAngle};
 use seafast_engine::sources::instant::RigidBodyState;
 use seafast_engine::sources::motion_case::{
@@ -86,7 +87,7 @@ fn dnv_keeps_minus_g_on_z_and_is_longer_than_g() {
     // BSR-1P: f_β = 0.8, C_YG = −1, C_XG = 0, at a rule roll φ = 20° (pitch 10°, unused):
     // (f_β·C_XG·g·sin θ, −f_β·C_YG·g·sin φ, −g) = (0, 0.8·9.81·0.3420201, −9.81)
     // = (0, 2.684174, −9.81) toward port; |·| = √(2.684174² + 9.81²) = √103.440890 = 10.170589.
-    let ship = DnvShip::new(170.4, 30.2, 28.8, 0.83, 8.7, 8.7, 10.57, 2.114, true).unwrap();
+    let ship = DnvShip::new(&DNV_TEST_VECTOR_SHIP).unwrap();
     let motions = DnvMotions {
         a0: 0.0,
         roll_axis_height_m: 11.55,

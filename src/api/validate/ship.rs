@@ -9,7 +9,7 @@ use seafast_engine::quantities::{
 };
 use seafast_engine::sources::motion_case::MotionStatistics;
 use seafast_engine::sources::rules::RuleFrame;
-use seafast_engine::sources::rules::dnv::{self, DnvShip, DnvShipField};
+use seafast_engine::sources::rules::dnv::{self, DnvParticulars, DnvShip, DnvShipField};
 
 use crate::api::error::{Errors, Pointer};
 use crate::api::wire::{LoadCaseInput, MotionStatisticsInput, ShipInput};
@@ -227,17 +227,20 @@ fn dnv_particulars(
     };
     let (length, breadth, depth, block, draught) = (length?, breadth?, depth?, block?, draught?);
     let gm = dnv::rule_gm(breadth, given_gm.flatten());
-    let built = DnvShip::new(
-        length,
-        breadth,
-        depth,
-        block,
-        ship.scantling_draught_m.unwrap_or(draught),
-        draught,
-        dnv::rule_roll_radius_of_gyration(breadth, ship.roll_radius_of_gyration_m),
-        gm,
-        ship.bilge_keels.unwrap_or(true),
-    );
+    let built = DnvShip::new(&DnvParticulars {
+        rule_length_m: length,
+        breadth_m: breadth,
+        depth_m: depth,
+        block_coefficient: block,
+        scantling_draught_m: ship.scantling_draught_m.unwrap_or(draught),
+        draught_m: draught,
+        roll_radius_of_gyration_m: dnv::rule_roll_radius_of_gyration(
+            breadth,
+            ship.roll_radius_of_gyration_m,
+        ),
+        gm_m: gm,
+        bilge_keels: ship.bilge_keels.unwrap_or(true),
+    });
     match built {
         // A rejected GM was replaced above only so that every other error is found too.
         Ok(_) if given_gm.is_none() => None,
@@ -456,17 +459,18 @@ mod tests {
         assert!(errors.is_empty());
         let (dnv_ship, frame) = dnv.expect("valid particulars");
         // B = 20 m: k_r = 0.39·B = 7.8 m, GM = 0.07·B = 1.4 m; T_SC = T = 6 m; bilge keels.
-        let expected = DnvShip::new(
-            100.0,
-            20.0,
-            10.0,
-            0.7,
-            6.0,
-            6.0,
-            0.39 * 20.0,
-            0.07 * 20.0,
-            true,
-        );
+        let defaults = DnvParticulars {
+            rule_length_m: 100.0,
+            breadth_m: 20.0,
+            depth_m: 10.0,
+            block_coefficient: 0.7,
+            scantling_draught_m: 6.0,
+            draught_m: 6.0,
+            roll_radius_of_gyration_m: 0.39 * 20.0,
+            gm_m: 0.07 * 20.0,
+            bilge_keels: true,
+        };
+        let expected = DnvShip::new(&defaults);
         assert_eq!(dnv_ship, expected.unwrap());
         assert_eq!(
             frame,
@@ -481,7 +485,10 @@ mod tests {
         given["gm_m"] = json!(0.5);
         let ship_input: ShipInput = wire(given);
         let (dnv, _) = run(|errors| dnv_particulars(errors, &pointer, &ship_input));
-        let expected = DnvShip::new(100.0, 20.0, 10.0, 0.7, 6.0, 6.0, 0.39 * 20.0, 1.0, true);
+        let expected = DnvShip::new(&DnvParticulars {
+            gm_m: 1.0,
+            ..defaults
+        });
         assert_eq!(dnv.map(|(ship, _)| ship), Some(expected.unwrap()));
     }
 

@@ -78,9 +78,9 @@ mod ship;
 pub use cases::{DnvCase, DnvFamily, DnvSide, LoadCombinationFactors, MAX_FACTOR_LENGTH_M};
 pub use motions::{DnvMotions, MAX_PITCH_DEG, motions};
 pub use ship::{
-    DnvShip, DnvShipField, GM_PER_BREADTH, MAX_BLOCK_COEFFICIENT, MAX_RULE_LENGTH_M,
-    MIN_BLOCK_COEFFICIENT, MIN_GM_PER_BREADTH, MIN_RULE_LENGTH_M, ROLL_RADIUS_PER_BREADTH,
-    ServiceRestriction, rule_gm, rule_roll_radius_of_gyration,
+    DnvParticulars, DnvShip, DnvShipField, GM_PER_BREADTH, MAX_BLOCK_COEFFICIENT,
+    MAX_RULE_LENGTH_M, MIN_BLOCK_COEFFICIENT, MIN_GM_PER_BREADTH, MIN_RULE_LENGTH_M,
+    ROLL_RADIUS_PER_BREADTH, ServiceRestriction, rule_gm, rule_roll_radius_of_gyration,
 };
 
 use super::{GeneratedCase, Provenance, RuleFrame};
@@ -204,36 +204,58 @@ mod tests {
     /// The test vector ship of `docs/rule-motions.md` §4: L 170.4, B 30.2, D 28.8, C_B 0.83, T_SC = T_LC = 8.7,
     /// k_r = 0.35·30.2 = 10.57, GM = 0.07·30.2 = 2.114, bilge keels.
     fn test_vector_ship() -> DnvShip {
-        DnvShip::new(
-            170.4,
-            30.2,
-            28.8,
-            0.83,
-            8.7,
-            8.7,
-            0.35 * 30.2,
-            0.07 * 30.2,
-            true,
-        )
-        .unwrap()
+        DnvShip::new(&crate::fixtures::DNV_TEST_VECTOR_SHIP).unwrap()
     }
-
     /// Ship A (L < 100 m): L 80, B 14, D 8, C_B 0.70, T_SC 6, T_LC 5, k_r = 0.39·14 = 5.46,
     /// GM = 0.07·14 = 0.98, no bilge keels.
     fn ship_a() -> DnvShip {
-        DnvShip::new(80.0, 14.0, 8.0, 0.7, 6.0, 5.0, 5.46, 0.98, false).unwrap()
+        DnvShip::new(&DnvParticulars {
+            rule_length_m: 80.0,
+            breadth_m: 14.0,
+            depth_m: 8.0,
+            block_coefficient: 0.7,
+            scantling_draught_m: 6.0,
+            draught_m: 5.0,
+            roll_radius_of_gyration_m: 5.46,
+            gm_m: 0.98,
+            bilge_keels: false,
+        })
+        .unwrap()
     }
 
     /// Ship B (100 ≤ L < 150 m): L 120, B 20, D 12, C_B 0.75, T_SC = T_LC = 8, k_r = 0.39·20 =
     /// 7.8, GM = 0.07·20 = 1.4, bilge keels.
+    const SHIP_B: DnvParticulars = DnvParticulars {
+        rule_length_m: 120.0,
+        breadth_m: 20.0,
+        depth_m: 12.0,
+        block_coefficient: 0.75,
+        scantling_draught_m: 8.0,
+        draught_m: 8.0,
+        roll_radius_of_gyration_m: 7.8,
+        gm_m: 1.4,
+        bilge_keels: true,
+    };
+
     fn ship_b() -> DnvShip {
-        DnvShip::new(120.0, 20.0, 12.0, 0.75, 8.0, 8.0, 7.8, 1.4, true).unwrap()
+        DnvShip::new(&SHIP_B).unwrap()
     }
 
     /// Ship C (L ≥ 150 m): L 200, B 32, D 18, C_B 0.80, T_SC 12, T_LC 5, k_r = 0.39·32 = 12.48,
     /// GM = 0.07·32 = 2.24, bilge keels.
     fn ship_c() -> DnvShip {
-        DnvShip::new(200.0, 32.0, 18.0, 0.8, 12.0, 5.0, 12.48, 2.24, true).unwrap()
+        DnvShip::new(&DnvParticulars {
+            rule_length_m: 200.0,
+            breadth_m: 32.0,
+            depth_m: 18.0,
+            block_coefficient: 0.8,
+            scantling_draught_m: 12.0,
+            draught_m: 5.0,
+            roll_radius_of_gyration_m: 12.48,
+            gm_m: 2.24,
+            bilge_keels: true,
+        })
+        .unwrap()
     }
 
     fn parameter(case: &GeneratedCase, name: &str) -> f64 {
@@ -599,9 +621,12 @@ mod tests {
     fn draught_factor_is_limited_to_a_half_and_one() {
         // T_LC/T_SC = 12/8 = 1.5 → 1; 3/8 = 0.375 → 0.5; 6/8 = 0.75 stays.
         let with_draught = |draught| {
-            DnvShip::new(120.0, 20.0, 12.0, 0.75, 8.0, draught, 7.8, 1.4, true)
-                .unwrap()
-                .draught_factor()
+            DnvShip::new(&DnvParticulars {
+                draught_m: draught,
+                ..SHIP_B
+            })
+            .unwrap()
+            .draught_factor()
         };
         assert_eq!(with_draught(12.0), 1.0);
         assert_eq!(with_draught(3.0), 0.5);
@@ -610,22 +635,42 @@ mod tests {
 
     #[test]
     fn ship_particulars_are_validated_all_at_once() {
-        let bad_cb =
-            |cb| DnvShip::new(120.0, 20.0, 12.0, cb, 8.0, 8.0, 7.8, 1.4, true).unwrap_err();
+        let bad_cb = |cb| {
+            DnvShip::new(&DnvParticulars {
+                block_coefficient: cb,
+                ..SHIP_B
+            })
+            .unwrap_err()
+        };
         let errors = bad_cb(0.2);
         assert_eq!(errors.len(), 1);
         assert_eq!(errors[0].0, DnvShipField::BlockCoefficient);
         assert_eq!(errors[0].1.message(), "must be at least 0.3");
         assert_eq!(bad_cb(1.1)[0].1.message(), "must be at most 1");
-        assert!(DnvShip::new(120.0, 20.0, 12.0, 1.0, 8.0, 8.0, 7.8, 1.4, true).is_ok());
+        assert!(
+            DnvShip::new(&DnvParticulars {
+                block_coefficient: 1.0,
+                ..SHIP_B
+            })
+            .is_ok()
+        );
         for gm in [0.0, -1.0, f64::NAN] {
-            let errors =
-                DnvShip::new(120.0, 20.0, 12.0, 0.75, 8.0, 8.0, 7.8, gm, true).unwrap_err();
+            let errors = DnvShip::new(&DnvParticulars { gm_m: gm, ..SHIP_B }).unwrap_err();
             assert_eq!(errors.len(), 1);
             assert_eq!(errors[0].0, DnvShipField::Gm);
         }
-        let errors =
-            DnvShip::new(5.0, 0.0, -1.0, 0.75, 0.0, f64::INFINITY, -2.0, 0.0, false).unwrap_err();
+        let errors = DnvShip::new(&DnvParticulars {
+            rule_length_m: 5.0,
+            breadth_m: 0.0,
+            depth_m: -1.0,
+            block_coefficient: 0.75,
+            scantling_draught_m: 0.0,
+            draught_m: f64::INFINITY,
+            roll_radius_of_gyration_m: -2.0,
+            gm_m: 0.0,
+            bilge_keels: false,
+        })
+        .unwrap_err();
         let fields: Vec<_> = errors.iter().map(|(field, _)| *field).collect();
         assert_eq!(
             fields,
@@ -640,7 +685,13 @@ mod tests {
             ]
         );
         assert_eq!(errors[0].1.message(), "must be at least 10");
-        assert!(DnvShip::new(600.0, 20.0, 12.0, 0.75, 8.0, 8.0, 7.8, 1.4, true).is_err());
+        assert!(
+            DnvShip::new(&DnvParticulars {
+                rule_length_m: 600.0,
+                ..SHIP_B
+            })
+            .is_err()
+        );
     }
 
     #[test]

@@ -52,19 +52,19 @@ impl DnvShip {
     /// Accepts the rule length L, breadth B, depth D (m), block coefficient C_B, scantling
     /// draught T_SC and draught of the loading condition T_LC (m), roll radius of gyration k_r
     /// and metacentric height GM (m), and whether the ship has bilge keels. Every bad
-    /// particular is reported, each with its field, in the order of the arguments.
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        rule_length_m: f64,
-        breadth_m: f64,
-        depth_m: f64,
-        block_coefficient: f64,
-        scantling_draught_m: f64,
-        draught_m: f64,
-        roll_radius_of_gyration_m: f64,
-        gm_m: f64,
-        bilge_keels: bool,
-    ) -> Result<Self, Vec<(DnvShipField, InvalidQuantity)>> {
+    /// particular is reported, each with its field, in the order of the fields of `DnvParticulars`.
+    pub fn new(particulars: &DnvParticulars) -> Result<Self, Vec<(DnvShipField, InvalidQuantity)>> {
+        let DnvParticulars {
+            rule_length_m,
+            breadth_m,
+            depth_m,
+            block_coefficient,
+            scantling_draught_m,
+            draught_m,
+            roll_radius_of_gyration_m,
+            gm_m,
+            bilge_keels,
+        } = *particulars;
         let mut errors = Vec::new();
         let mut check = |field, result: Result<f64, InvalidQuantity>| {
             result.map_err(|error| errors.push((field, error))).ok()
@@ -182,6 +182,30 @@ impl DnvShip {
     pub fn draught_factor(&self) -> f64 {
         (self.draught / self.scantling_draught).clamp(0.5, 1.0)
     }
+}
+
+/// The particulars a DNV ship is built from, by name (m unless stated).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DnvParticulars {
+    /// The rule length L, in m.
+    pub rule_length_m: f64,
+    /// The moulded breadth B, in m.
+    pub breadth_m: f64,
+    /// The moulded depth D, in m.
+    pub depth_m: f64,
+    /// The block coefficient C_B, dimensionless.
+    pub block_coefficient: f64,
+    /// The scantling draught T_SC, in m.
+    pub scantling_draught_m: f64,
+    /// The draught of the loading condition T_LC, in m.
+    pub draught_m: f64,
+    /// The roll radius of gyration k_r, in m ([`rule_roll_radius_of_gyration`] gives the
+    /// rules' default).
+    pub roll_radius_of_gyration_m: f64,
+    /// The metacentric height GM, in m ([`rule_gm`] gives the rules' default and floor).
+    pub gm_m: f64,
+    /// Whether the ship has bilge keels.
+    pub bilge_keels: bool,
 }
 
 /// The rules' default roll radius of gyration, as a fraction of the breadth: k_r = 0.39·B.
