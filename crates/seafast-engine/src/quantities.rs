@@ -31,6 +31,55 @@ impl fmt::Display for InvalidQuantity {
 
 impl std::error::Error for InvalidQuantity {}
 
+/// Every rejected value of a constructor that takes several, each with the field `F` it
+/// belongs to, in the order they were checked: the one shape of field-tagged engine errors.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FieldErrors<F>(Vec<(F, InvalidQuantity)>);
+
+impl<F> Default for FieldErrors<F> {
+    fn default() -> Self {
+        Self(Vec::new())
+    }
+}
+
+impl<F> FieldErrors<F> {
+    /// The value of `result`, or `None` once its error is recorded against `field`.
+    pub fn check<T>(&mut self, field: F, result: Result<T, InvalidQuantity>) -> Option<T> {
+        result.map_err(|error| self.0.push((field, error))).ok()
+    }
+
+    /// Records `error` against `field`.
+    pub fn push(&mut self, field: F, error: InvalidQuantity) {
+        self.0.push((field, error));
+    }
+
+    /// `Ok(value)` when nothing was rejected, else every error.
+    pub fn or_value<T>(self, value: impl FnOnce() -> T) -> Result<T, Self> {
+        if self.0.is_empty() {
+            Ok(value())
+        } else {
+            Err(self)
+        }
+    }
+}
+
+impl<F> std::ops::Deref for FieldErrors<F> {
+    type Target = [(F, InvalidQuantity)];
+
+    fn deref(&self) -> &Self::Target {
+        &self.0
+    }
+}
+
+impl<F> IntoIterator for FieldErrors<F> {
+    type Item = (F, InvalidQuantity);
+    type IntoIter = std::vec::IntoIter<(F, InvalidQuantity)>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        self.0.into_iter()
+    }
+}
+
 /// Smallest accepted mass of one cargo item, box part or mass point, in t (1 kg).
 pub const MIN_MASS_T: f64 = 1.0e-3;
 /// Smallest accepted dimension, in m (1 mm).
@@ -282,6 +331,29 @@ impl GridCounts {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn field_errors_keep_every_rejection_in_order() {
+        // Two of three values rejected: both recorded against their fields, in order, and no
+        // value built; with none rejected the value is built.
+        let mut errors = FieldErrors::default();
+        assert_eq!(
+            errors.check("mass", Mass::new(2.0).map(Mass::get)),
+            Some(2.0)
+        );
+        assert_eq!(
+            errors.check("length", Dimension::new(0.0).map(Dimension::get)),
+            None
+        );
+        assert_eq!(
+            errors.check("breadth", Dimension::new(-1.0).map(Dimension::get)),
+            None
+        );
+        let rejected = errors.or_value(|| 1).unwrap_err();
+        let fields: Vec<&str> = rejected.iter().map(|(field, _)| *field).collect();
+        assert_eq!(fields, ["length", "breadth"]);
+        assert_eq!(FieldErrors::<&str>::default().or_value(|| 1), Ok(1));
+    }
 
     #[test]
     fn positive_quantities_reject_zero_negative_and_excess() {

@@ -31,7 +31,7 @@
 //! example (check it against your copy of the Code).
 
 use crate::ShipVector;
-use crate::quantities::{InvalidQuantity, MAX_DIMENSION_M, MIN_DIMENSION_M, positive};
+use crate::quantities::{FieldErrors, InvalidQuantity, MAX_DIMENSION_M, MIN_DIMENSION_M, positive};
 
 /// Smallest length between perpendiculars the Code's formula is used for, in m.
 pub const MIN_LENGTH_PP_M: f64 = 50.0;
@@ -133,24 +133,21 @@ impl CssShip {
         breadth_m: f64,
         speed_knots: f64,
         gm_m: f64,
-    ) -> Result<Self, Vec<(CssShipField, InvalidQuantity)>> {
-        let mut errors = Vec::new();
-        let mut check = |field, result: Result<f64, InvalidQuantity>| {
-            result.map_err(|error| errors.push((field, error))).ok()
-        };
-        let length_pp = check(
+    ) -> Result<Self, FieldErrors<CssShipField>> {
+        let mut errors = FieldErrors::default();
+        let length_pp = errors.check(
             CssShipField::LengthPp,
             positive(length_pp_m, MIN_LENGTH_PP_M, MAX_LENGTH_PP_M),
         );
-        let breadth = check(
+        let breadth = errors.check(
             CssShipField::Breadth,
             positive(breadth_m, MIN_DIMENSION_M, MAX_DIMENSION_M),
         );
-        let speed = check(
+        let speed = errors.check(
             CssShipField::SpeedKnots,
             positive(speed_knots, f64::MIN_POSITIVE, MAX_SPEED_KNOTS),
         );
-        let gm = check(
+        let gm = errors.check(
             CssShipField::Gm,
             positive(gm_m, MIN_DIMENSION_M, MAX_DIMENSION_M),
         );
@@ -158,13 +155,13 @@ impl CssShip {
             let ratio = breadth / gm;
             if ratio < MIN_B_OVER_GM {
                 let shown = below_limit_shown(ratio, MIN_B_OVER_GM);
-                errors.push((
+                errors.push(
                     CssShipField::Gm,
                     InvalidQuantity::new(format!(
                         "must give B/GM of at least {MIN_B_OVER_GM} (the lower limit of the \
                          CSS Code's Table 4); B/GM is {shown}"
                     )),
-                ));
+                );
             }
         }
         match (length_pp, breadth, speed, gm) {

@@ -33,7 +33,7 @@ use std::f64::consts::PI;
 
 use super::{GeneratedCase, Provenance};
 use crate::field::SpecificForceField;
-use crate::quantities::{Gravity, InvalidQuantity, non_negative, positive};
+use crate::quantities::{FieldErrors, Gravity, InvalidQuantity, non_negative, positive};
 use crate::{ShipMatrix, ShipPoint, ShipVector};
 
 /// Amplitudes must be less than this, in degrees.
@@ -162,7 +162,7 @@ impl Criteria {
         roll_period_s: f64,
         pitch_period_s: f64,
         heave_g: f64,
-    ) -> Result<Self, Vec<(CriteriaField, InvalidQuantity)>> {
+    ) -> Result<Self, FieldErrors<CriteriaField>> {
         let period = |value| positive(value, MIN_PERIOD_S, MAX_PERIOD_S);
         let checks = [
             (CriteriaField::RollDeg, amplitude(roll_deg)),
@@ -171,21 +171,17 @@ impl Criteria {
             (CriteriaField::PitchPeriodS, period(pitch_period_s)),
             (CriteriaField::HeaveG, non_negative(heave_g, MAX_HEAVE_G)),
         ];
-        let errors: Vec<_> = checks
-            .into_iter()
-            .filter_map(|(field, check)| check.err().map(|error| (field, error)))
-            .collect();
-        if errors.is_empty() {
-            Ok(Self {
-                roll_deg,
-                pitch_deg,
-                roll_period_s,
-                pitch_period_s,
-                heave_g,
-            })
-        } else {
-            Err(errors)
+        let mut errors = FieldErrors::default();
+        for (field, check) in checks {
+            errors.check(field, check);
         }
+        errors.or_value(|| Self {
+            roll_deg,
+            pitch_deg,
+            roll_period_s,
+            pitch_period_s,
+            heave_g,
+        })
     }
 }
 
@@ -362,7 +358,7 @@ mod tests {
 
     #[test]
     fn criteria_reject_out_of_range_values_with_their_field() {
-        let only = |result: Result<Criteria, Vec<(CriteriaField, InvalidQuantity)>>| {
+        let only = |result: Result<Criteria, FieldErrors<CriteriaField>>| {
             let errors = result.unwrap_err();
             assert_eq!(errors.len(), 1, "{errors:?}");
             (errors[0].0, errors[0].1.message().to_owned())

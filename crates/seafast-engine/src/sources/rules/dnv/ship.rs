@@ -1,6 +1,6 @@
 //! The ship particulars and the service restriction of the DNV rule motions.
 
-use crate::quantities::{InvalidQuantity, MAX_DIMENSION_M, MIN_DIMENSION_M, positive};
+use crate::quantities::{FieldErrors, InvalidQuantity, MAX_DIMENSION_M, MIN_DIMENSION_M, positive};
 
 /// Smallest accepted rule length, in m.
 pub const MIN_RULE_LENGTH_M: f64 = 10.0;
@@ -53,7 +53,7 @@ impl DnvShip {
     /// draught T_SC and draught of the loading condition T_LC (m), roll radius of gyration k_r
     /// and metacentric height GM (m), and whether the ship has bilge keels. Every bad
     /// particular is reported, each with its field, in the order of the fields of `DnvParticulars`.
-    pub fn new(particulars: &DnvParticulars) -> Result<Self, Vec<(DnvShipField, InvalidQuantity)>> {
+    pub fn new(particulars: &DnvParticulars) -> Result<Self, FieldErrors<DnvShipField>> {
         let DnvParticulars {
             rule_length_m,
             breadth_m,
@@ -65,10 +65,8 @@ impl DnvShip {
             gm_m,
             bilge_keels,
         } = *particulars;
-        let mut errors = Vec::new();
-        let mut check = |field, result: Result<f64, InvalidQuantity>| {
-            result.map_err(|error| errors.push((field, error))).ok()
-        };
+        let mut errors = FieldErrors::default();
+        let mut check = |field, result: Result<f64, InvalidQuantity>| errors.check(field, result);
         let dimension = |value| positive(value, MIN_DIMENSION_M, MAX_DIMENSION_M);
         let rule_length = check(
             DnvShipField::RuleLength,
