@@ -532,18 +532,20 @@ mod tests {
 
     #[test]
     fn a_prepared_rectangle_gives_the_same_moments() {
-        // In the kern N·r̄ (r̄ of 4 × 20 by the model's closed form), beyond it the full
-        // solution, and nothing without N.
+        // In the kern N·r̄ (r̄ of 4 × 20 by the model's closed form); beyond it the uniaxial
+        // footing's integral (e = 1.2 > L/6 on the 4 m side; its contact crosses u = 0, where
+        // the reference's panels meet the kink of u²·asinh(B/2|u|), so 1e-7); nothing
+        // without N.
         let prepared = ContactRectangle::new(4.0, 20.0);
         assert_relative_eq!(
             prepared.distance_moment(1000.0, (0.3, 1.0)),
             1000.0 * mean_distance(4.0, 20.0),
             max_relative = 1e-12
         );
-        let beyond = ContactPressure::balancing(4.0, 20.0, 1000.0, (1.5, 5.0)).unwrap();
-        assert_eq!(
-            prepared.distance_moment(1000.0, (1.5, 5.0)),
-            beyond.distance_moment()
+        assert_relative_eq!(
+            prepared.distance_moment(1000.0, (1.2, 0.0)),
+            uniaxial_footing(4.0, 20.0, 1000.0, 1.2),
+            max_relative = 1e-7
         );
         assert_eq!(prepared.distance_moment(0.0, (0.0, 0.0)), 0.0);
     }
