@@ -81,18 +81,21 @@ impl Footprint {
     /// friction assumes (`docs/model.md` §5).
     pub fn is_whole_bottom_face_of(&self, parts: &[UniformBox]) -> bool {
         let level = lowest_bottom(parts);
-        if parts.is_empty() {
-            return false;
-        }
         let own = self.plan().grown_by(CONTACT_TOLERANCE_M);
         let in_plane = (level - self.contact_z()).abs() <= CONTACT_TOLERANCE_M;
-        let within = parts
-            .iter()
-            .all(|part| own.contains(&PlanRectangle::of(part)));
-        let bottoms: Vec<PlanRectangle> = parts_at(parts, level)
-            .map(|part| PlanRectangle::of(part).grown_by(CONTACT_TOLERANCE_M / 2.0))
-            .collect();
-        in_plane && within && covers(&bottoms, &self.plan())
+        let within = || {
+            parts
+                .iter()
+                .all(|part| own.contains(&PlanRectangle::of(part)))
+        };
+        // The coverage sweep only for a footprint that passed the cheap checks.
+        let covered = || {
+            let bottoms: Vec<PlanRectangle> = parts_at(parts, level)
+                .map(|part| PlanRectangle::of(part).grown_by(CONTACT_TOLERANCE_M / 2.0))
+                .collect();
+            covers(&bottoms, &self.plan())
+        };
+        in_plane && within() && covered()
     }
 
     fn plan(&self) -> PlanRectangle {

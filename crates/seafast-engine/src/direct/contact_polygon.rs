@@ -182,46 +182,50 @@ impl ConvexPolygon {
     /// `∫ (a + b·u + c·v)·r dA` over the polygon: by the fan's closed form, or in strips where
     /// the polygon is thin across the line p = 0 ([`THIN_CONTACT_RATIO`]).
     pub(crate) fn distance_moment(&self, plane: &Vector3<f64>) -> f64 {
-        let gradient = PlanPoint::new(plane.y, plane.z);
-        let steepness = gradient.norm();
-        if steepness > 0.0 {
-            // Each vertex's height s above the line p = 0 (p = steepness·s), from a frame on
-            // the polygon so that a sliver keeps its digits.
-            let frame = Frame::around(self);
-            let local = frame.plane_to_local(plane);
-            let heights = self.vertices().iter().map(|vertex| {
-                let at = frame.to_local(vertex);
-                (local.x + local.y * at.x + local.z * at.y) / steepness
-            });
-            let width = heights.fold(0.0, f64::max);
+        if let Some(heights) = self.heights_above_zero(plane) {
+            let width = heights[..self.count].iter().copied().fold(0.0, f64::max);
             let reach = self
                 .vertices()
                 .iter()
                 .map(|vertex| vertex.norm())
                 .fold(0.0, f64::max);
             if reach > THIN_CONTACT_RATIO * width {
-                return self.distance_moment_in_strips(plane, &frame);
+                return self.distance_moment_in_strips(plane, &heights);
             }
         }
         self.distance_moment_by_fan(plane)
     }
 
+    /// Each vertex's height `s` above the line p = 0 (`p = |∇p|·s`, clipped at 0), taken in a
+    /// frame on the polygon so that a sliver keeps its digits; `None` for a uniform pressure.
+    fn heights_above_zero(&self, plane: &Vector3<f64>) -> Option<[f64; 5]> {
+        let steepness = PlanPoint::new(plane.y, plane.z).norm();
+        if steepness == 0.0 {
+            return None;
+        }
+        let frame = Frame::around(self);
+        let local = frame.plane_to_local(plane);
+        let mut heights = [0.0; 5];
+        for (height, vertex) in heights.iter_mut().zip(self.vertices()) {
+            let at = frame.to_local(vertex);
+            *height = ((local.x + local.y * at.x + local.z * at.y) / steepness).max(0.0);
+        }
+        Some(heights)
+    }
+
     /// `∫ (a + b·u + c·v)·r dA` in strips parallel to the line p = 0: with `s` the height
-    /// above it, `p = |∇p|·s`; across each strip `∫ r dτ = [τ·ρ + σ²·asinh(τ/σ)]/2` exactly
-    /// (`σ` the strip's distance from the footprint centre, `ρ = √(τ² + σ²)`), and over `s` a
-    /// 6-point Gauss rule between consecutive vertex heights, where the chord's ends move
-    /// linearly. Every term is positive: nothing cancels.
-    fn distance_moment_in_strips(&self, plane: &Vector3<f64>, frame: &Frame) -> f64 {
+    /// above it (`heights` at the vertices), `p = |∇p|·s`; across each strip
+    /// `∫ r dτ = [τ·ρ + σ²·asinh(τ/σ)]/2` exactly (`σ` the strip's distance from the footprint
+    /// centre, `ρ = √(τ² + σ²)`), and over `s` a 6-point Gauss rule between consecutive vertex
+    /// heights, where the chord's ends move linearly. Every term is positive: nothing cancels.
+    fn distance_moment_in_strips(&self, plane: &Vector3<f64>, heights: &[f64; 5]) -> f64 {
         let gradient = PlanPoint::new(plane.y, plane.z);
         let steepness = gradient.norm();
         let normal = gradient / steepness;
         let tangent = PlanPoint::new(-normal.y, normal.x);
-        let local = frame.plane_to_local(plane);
         let mut corners = [(0.0, 0.0, 0.0); 5];
-        for (corner, vertex) in corners.iter_mut().zip(self.vertices()) {
-            let at = frame.to_local(vertex);
-            let height = ((local.x + local.y * at.x + local.z * at.y) / steepness).max(0.0);
-            *corner = (height, normal.dot(vertex), tangent.dot(vertex));
+        for ((corner, vertex), height) in corners.iter_mut().zip(self.vertices()).zip(heights) {
+            *corner = (*height, normal.dot(vertex), tangent.dot(vertex));
         }
         let corners = &corners[..self.count];
         // The footprint centre's height: s − n̂·r is the same at every vertex.
@@ -333,9 +337,9 @@ mod tests {
                 reference += 5.0 * (u - 9.9) * u.hypot(v) * du * dv;
             }
         }
-        let frame = Frame::around(&strip);
+        let heights = strip.heights_above_zero(&plane).unwrap();
         assert_relative_eq!(
-            strip.distance_moment_in_strips(&plane, &frame),
+            strip.distance_moment_in_strips(&plane, &heights),
             reference,
             max_relative = 1e-6
         );

@@ -263,9 +263,9 @@ impl TwistFriction {
         normal_force: f64,
         center_of_pressure: (f64, f64),
     ) -> (f64, TwistFrictionBasis) {
-        let center = self.footprint_center;
-        let vertical = VerticalField::new(field, center);
         if let Some(portions) = &self.mass_points {
+            let center = self.footprint_center;
+            let vertical = VerticalField::new(field, center);
             let pressed = portions
                 .iter()
                 .all(|portion| vertical.maximum_over(&portion.support, center) <= 0.0);

@@ -1,6 +1,6 @@
 //! The ship particulars and the service restriction of the DNV rule motions.
 
-use crate::quantities::{FieldErrors, InvalidQuantity, MAX_DIMENSION_M, MIN_DIMENSION_M, positive};
+use crate::quantities::{FieldErrors, MAX_DIMENSION_M, MIN_DIMENSION_M, positive};
 
 /// Smallest accepted rule length, in m.
 pub const MIN_RULE_LENGTH_M: f64 = 10.0;
@@ -66,15 +66,14 @@ impl DnvShip {
             bilge_keels,
         } = *particulars;
         let mut errors = FieldErrors::default();
-        let mut check = |field, result: Result<f64, InvalidQuantity>| errors.check(field, result);
         let dimension = |value| positive(value, MIN_DIMENSION_M, MAX_DIMENSION_M);
-        let rule_length = check(
+        let rule_length = errors.check(
             DnvShipField::RuleLength,
             positive(rule_length_m, MIN_RULE_LENGTH_M, MAX_RULE_LENGTH_M),
         );
-        let breadth = check(DnvShipField::Breadth, dimension(breadth_m));
-        let depth = check(DnvShipField::Depth, dimension(depth_m));
-        let block_coefficient = check(
+        let breadth = errors.check(DnvShipField::Breadth, dimension(breadth_m));
+        let depth = errors.check(DnvShipField::Depth, dimension(depth_m));
+        let block_coefficient = errors.check(
             DnvShipField::BlockCoefficient,
             positive(
                 block_coefficient,
@@ -82,16 +81,16 @@ impl DnvShip {
                 MAX_BLOCK_COEFFICIENT,
             ),
         );
-        let scantling_draught = check(
+        let scantling_draught = errors.check(
             DnvShipField::ScantlingDraught,
             dimension(scantling_draught_m),
         );
-        let draught = check(DnvShipField::Draught, dimension(draught_m));
-        let roll_radius_of_gyration = check(
+        let draught = errors.check(DnvShipField::Draught, dimension(draught_m));
+        let roll_radius_of_gyration = errors.check(
             DnvShipField::RollRadiusOfGyration,
             dimension(roll_radius_of_gyration_m),
         );
-        let gm = check(DnvShipField::Gm, dimension(gm_m));
+        let gm = errors.check(DnvShipField::Gm, dimension(gm_m));
         match (
             rule_length,
             breadth,
