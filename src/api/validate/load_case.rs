@@ -83,13 +83,7 @@ pub(super) fn generated_names(case: &LoadCaseInput) -> Vec<String> {
             .iter()
             .map(|name| (*name).to_owned())
             .collect(),
-        LoadCaseInput::DnvRules(dnv_case) => match &dnv_case.cases {
-            Some(names) => names.clone(),
-            None => dnv::DnvCase::ALL
-                .iter()
-                .map(|case| case.name().to_owned())
-                .collect(),
-        },
+        LoadCaseInput::DnvRules(dnv_case) => dnv_case_names(dnv_case),
         _ => Vec::new(),
     }
 }
@@ -98,10 +92,7 @@ pub(super) fn generated_names(case: &LoadCaseInput) -> Vec<String> {
 fn dnv_case_names(dnv_case: &DnvRulesInput) -> Vec<String> {
     match &dnv_case.cases {
         Some(names) => names.clone(),
-        None => dnv::DnvCase::ALL
-            .iter()
-            .map(|case| case.name().to_owned())
-            .collect(),
+        None => dnv::DnvCase::ALL.iter().map(|case| case.name()).collect(),
     }
 }
 
