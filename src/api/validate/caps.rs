@@ -273,9 +273,13 @@ mod tests {
         }));
         assert_eq!(continuum_parts(&points), 0);
         assert_eq!(requested_mass_points(&points), 2);
-        // Saturates instead of overflowing: a few bytes can ask for 10¹⁸ points.
+        // A few bytes can ask for 10¹⁸ points: counted exactly.
         let huge = item(box_cargo("a", Some([1_000_000, 1_000_000, 1_000_000])));
         assert_eq!(requested_mass_points(&huge), 1_000_000_000_000_000_000);
+        // (2³² − 1)³ ≈ 7.9·10²⁸ > u64::MAX ≈ 1.8·10¹⁹: saturates instead of overflowing (a plain
+        // product would panic in this debug build).
+        let overflowing = item(box_cargo("a", Some([u32::MAX; 3])));
+        assert_eq!(requested_mass_points(&overflowing), u64::MAX);
     }
 
     #[test]
