@@ -8,7 +8,7 @@ use seafast_engine::direct::loads::MassPointLoad;
 use seafast_engine::direct::summary::{self, CargoSummary, CheckSummary};
 use seafast_engine::direct::trends::{Trend, TrendKind};
 use seafast_engine::load_case::LabelledField;
-use seafast_engine::securing::balance::{Balance, Check};
+use seafast_engine::securing::balance::Balance;
 
 use crate::api::validate::{LoadCaseSet, ValidAnalysis};
 use crate::api::wire::{
@@ -16,7 +16,7 @@ use crate::api::wire::{
     CheckComparisonOutput, CssAnnex13Output, CssFactorsOutput, DeviceContributionOutput,
     FieldDescriptionOutput, FieldOutput, GoverningCheckOutput, GoverningOutput, Horizontal,
     MassPointOutput, SecuringCheckOutput, SecuringChecksOutput, SecuringOutput, SourceOutput,
-    TrendOutput, TrendTable, TrendUnit,
+    TrendOutput, TrendTable,
 };
 
 /// The answer: every field, every result (none when only the summary is asked for), and one
@@ -221,7 +221,7 @@ fn checks_output(
             demand: trend.demand,
             capacity: trend.capacity,
             utilization: trend.utilization(),
-            unit: check_unit(balance.check),
+            unit: balance.check.unit().into(),
             breakdown: BreakdownOutput {
                 friction: balance.friction,
                 weight: balance.weight,
@@ -241,16 +241,6 @@ fn checks_output(
         });
     }
     table
-}
-
-/// Tipping checks balance moments, the others forces.
-fn check_unit(check: Check) -> TrendUnit {
-    match check {
-        Check::TipPort | Check::TipStarboard | Check::TipForward | Check::TipAft => {
-            TrendUnit::KilonewtonMetre
-        }
-        _ => TrendUnit::Kilonewton,
-    }
 }
 
 /// The summary of one cargo item.

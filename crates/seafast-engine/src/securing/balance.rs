@@ -16,7 +16,7 @@
 //! ```
 
 use crate::ShipVector;
-use crate::direct::trends::Trend;
+use crate::direct::trends::{Trend, TrendUnit};
 use crate::securing::device::{Device, Longitudinal, TippingEdge, Transverse};
 
 /// The checks of a securing arrangement, in report order.
@@ -42,6 +42,23 @@ pub enum Check {
     RuleOfThumbPort,
     /// The rule of thumb against moving toward starboard.
     RuleOfThumbStarboard,
+}
+
+impl Check {
+    /// The unit of its demand and capacity: tipping checks balance moments, the others forces.
+    pub fn unit(self) -> TrendUnit {
+        match self {
+            Check::TipPort | Check::TipStarboard | Check::TipForward | Check::TipAft => {
+                TrendUnit::KilonewtonMetre
+            }
+            Check::SlidePort
+            | Check::SlideStarboard
+            | Check::SlideForward
+            | Check::SlideAft
+            | Check::RuleOfThumbPort
+            | Check::RuleOfThumbStarboard => TrendUnit::Kilonewton,
+        }
+    }
 }
 
 /// One device's share of a capacity.
