@@ -51,8 +51,8 @@ pub fn rule_sets() -> RuleSetsResponse {
             format!(
                 "{}: roll {}°, pitch {}°",
                 class_name(*class),
-                criteria.roll_deg,
-                criteria.pitch_deg
+                criteria.roll_deg(),
+                criteria.pitch_deg()
             )
         })
         .collect::<Vec<_>>()

@@ -127,11 +127,11 @@ fn noble_denton_source(
 ) -> Option<LoadCaseSource> {
     let defaults = noble_denton::Criteria::of_class(nd.vessel_class.into());
     let criteria = noble_denton::Criteria::new(
-        nd.roll_deg.unwrap_or(defaults.roll_deg),
-        nd.pitch_deg.unwrap_or(defaults.pitch_deg),
-        nd.roll_period_s.unwrap_or(defaults.roll_period_s),
-        nd.pitch_period_s.unwrap_or(defaults.pitch_period_s),
-        nd.heave_g.unwrap_or(defaults.heave_g),
+        nd.roll_deg.unwrap_or(defaults.roll_deg()),
+        nd.pitch_deg.unwrap_or(defaults.pitch_deg()),
+        nd.roll_period_s.unwrap_or(defaults.roll_period_s()),
+        nd.pitch_period_s.unwrap_or(defaults.pitch_period_s()),
+        nd.heave_g.unwrap_or(defaults.heave_g()),
     )
     .map_err(|problems| {
         for (field, problem) in problems {
@@ -532,8 +532,8 @@ mod tests {
         };
         // A small cargo barge: roll 25° (overridden to 22°), pitch 15°; about the motion
         // reference point, the origin by default; heave along the earth vertical.
-        assert_eq!(criteria.roll_deg, 22.0);
-        assert_eq!(criteria.pitch_deg, 15.0);
+        assert_eq!(criteria.roll_deg(), 22.0);
+        assert_eq!(criteria.pitch_deg(), 15.0);
         assert_eq!(rotation_center, ShipPoint::origin());
         assert_eq!(heave, noble_denton::HeaveDirection::EarthVertical);
     }

@@ -32,9 +32,10 @@
 use std::f64::consts::PI;
 
 use super::{GeneratedCase, Provenance};
-use crate::field::SpecificForceField;
-use crate::quantities::{FieldErrors, Gravity, InvalidQuantity, non_negative, positive};
-use crate::{ShipMatrix, ShipPoint, ShipVector};
+use crate::field::gravity_in_ship_axes;
+use crate::quantities::{FieldErrors, Gravity, InvalidQuantity, TiltAngle, non_negative, positive};
+use crate::sources::instant::RigidBodyState;
+use crate::{ShipPoint, ShipVector};
 
 /// Amplitudes must be less than this, in degrees.
 pub const MAX_AMPLITUDE_DEG: f64 = 90.0;
@@ -102,18 +103,14 @@ pub enum HeaveDirection {
 }
 
 /// Motion criteria: single amplitudes (deg), full-cycle periods (s), heave as a fraction of g.
+/// Built only by [`Criteria::of_class`] or [`Criteria::new`], so every value is within its bounds.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Criteria {
-    /// Roll single amplitude Φ, in degrees (0 ≤ Φ < 90).
-    pub roll_deg: f64,
-    /// Pitch single amplitude Θ, in degrees (0 ≤ Θ < 90).
-    pub pitch_deg: f64,
-    /// Roll full-cycle period T_r, in s.
-    pub roll_period_s: f64,
-    /// Pitch full-cycle period T_p, in s.
-    pub pitch_period_s: f64,
-    /// Heave single amplitude h₀, as a fraction of g (0 ≤ h₀ ≤ 1).
-    pub heave_g: f64,
+    roll_deg: f64,
+    pitch_deg: f64,
+    roll_period_s: f64,
+    pitch_period_s: f64,
+    heave_g: f64,
 }
 
 /// A field of [`Criteria`], to say which override was rejected.
@@ -183,6 +180,31 @@ impl Criteria {
             heave_g,
         })
     }
+
+    /// Roll single amplitude Φ, in degrees (0 ≤ Φ < 90).
+    pub fn roll_deg(&self) -> f64 {
+        self.roll_deg
+    }
+
+    /// Pitch single amplitude Θ, in degrees (0 ≤ Θ < 90).
+    pub fn pitch_deg(&self) -> f64 {
+        self.pitch_deg
+    }
+
+    /// Roll full-cycle period T_r, in s.
+    pub fn roll_period_s(&self) -> f64 {
+        self.roll_period_s
+    }
+
+    /// Pitch full-cycle period T_p, in s.
+    pub fn pitch_period_s(&self) -> f64 {
+        self.pitch_period_s
+    }
+
+    /// Heave single amplitude h₀, as a fraction of g (0 ≤ h₀ ≤ 1).
+    pub fn heave_g(&self) -> f64 {
+        self.heave_g
+    }
 }
 
 /// Checks a single amplitude in degrees: finite, 0 ≤ value < [`MAX_AMPLITUDE_DEG`].
@@ -245,7 +267,6 @@ fn case(
     heave: HeaveDirection,
     gravity: Gravity,
 ) -> GeneratedCase {
-    let g = gravity.get();
     let (rotation_name, angle_name, amplitude_deg, period_s) = match rotation {
         Rotation::Roll => (
             "roll",
@@ -261,27 +282,38 @@ fn case(
         ),
     };
     let angle_deg = angle_sign * amplitude_deg;
-    let angle = angle_deg.to_radians();
-    let angular_acceleration = -(2.0 * PI / period_s).powi(2) * angle;
+    let angle = TiltAngle::from_degrees(angle_deg)
+        .expect("Criteria holds every amplitude below 90°, so its signed angle is a tilt");
+    let angular_acceleration = -(2.0 * PI / period_s).powi(2) * angle.radians();
     let h = heave_sign * criteria.heave_g;
-    let (sin, cos) = angle.sin_cos();
-    let mut gradient = ShipMatrix::zeros();
-    // The earth's upward vertical in ship axes, u = −gravity/g.
-    let earth_vertical = match rotation {
-        Rotation::Roll => {
-            gradient[(1, 2)] = angular_acceleration;
-            gradient[(2, 1)] = -angular_acceleration;
-            ShipVector::new(0.0, sin, cos)
-        }
-        Rotation::Pitch => {
-            gradient[(0, 2)] = -angular_acceleration;
-            gradient[(2, 0)] = angular_acceleration;
-            ShipVector::new(-sin, 0.0, cos)
-        }
+    let level = TiltAngle::default();
+    let (roll, pitch, angular) = match rotation {
+        Rotation::Roll => (
+            angle,
+            level,
+            ShipVector::new(angular_acceleration, 0.0, 0.0),
+        ),
+        Rotation::Pitch => (
+            level,
+            angle,
+            ShipVector::new(0.0, angular_acceleration, 0.0),
+        ),
     };
     let heave_unit = match heave {
-        HeaveDirection::EarthVertical => earth_vertical,
+        // The earth's upward vertical in ship axes, u = −gravity/g.
+        HeaveDirection::EarthVertical => {
+            -gravity_in_ship_axes(gravity, roll, pitch) / gravity.get()
+        }
         HeaveDirection::ShipZ => ShipVector::z(),
+    };
+    // At the extreme of a harmonic motion the ship is at rest: the instant's rigid-body
+    // field with zero angular velocity and the heave as the reference point's acceleration.
+    let state = RigidBodyState {
+        roll,
+        pitch,
+        linear_acceleration: h * gravity.get() * heave_unit,
+        angular_acceleration: angular,
+        angular_velocity: ShipVector::zeros(),
     };
     let sign_char = |sign: f64| if sign > 0.0 { '+' } else { '-' };
     GeneratedCase {
@@ -290,12 +322,7 @@ fn case(
             sign_char(angle_sign),
             sign_char(heave_sign)
         ),
-        field: SpecificForceField::new(
-            rotation_center,
-            -g * earth_vertical,
-            -h * g * heave_unit,
-            gradient,
-        ),
+        field: state.field(rotation_center, gravity),
         parameters: vec![
             (angle_name, angle_deg),
             ("period_s", period_s),
@@ -308,8 +335,7 @@ fn case(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::field::gravity_in_ship_axes;
-    use crate::quantities::TiltAngle;
+    use crate::ShipMatrix;
     use approx::assert_relative_eq;
 
     /// The small cargo barge's 8 cases about `c`, heave along the earth vertical, g = 9.81.
