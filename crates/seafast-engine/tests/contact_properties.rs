@@ -12,6 +12,7 @@ use proptest::prelude::*;
 use seafast_engine::cargo::Cargo;
 use seafast_engine::cargo::distribution::{MassDistribution, MassPoint, UniformBox};
 use seafast_engine::cargo::footprint::Footprint;
+use seafast_engine::cargo::footprint::TippingEdge;
 use seafast_engine::direct::contact_pressure::ContactPressure;
 use seafast_engine::direct::loads::CargoLoads;
 use seafast_engine::direct::trends::{TrendKind, Trends};
@@ -201,7 +202,7 @@ proptest! {
         for (kind, trend) in trends.iter() {
             prop_assert!(!trend.occurs(), "{:?} occurs: {:?}", kind, trend);
         }
-        for kind in [TrendKind::TipPort, TrendKind::TipStarboard, TrendKind::TipForward, TrendKind::TipAft] {
+        for kind in [TrendKind::Tip(TippingEdge::Port), TrendKind::Tip(TippingEdge::Starboard), TrendKind::Tip(TippingEdge::Forward), TrendKind::Tip(TippingEdge::Aft)] {
             let capacity = trends.get(kind).capacity;
             prop_assert!(capacity > 0.0, "{:?} capacity {}", kind, capacity);
         }

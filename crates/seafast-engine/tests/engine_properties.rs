@@ -5,6 +5,7 @@
 use proptest::prelude::*;
 use seafast_engine::cargo::Cargo;
 use seafast_engine::cargo::distribution::MassDistribution;
+use seafast_engine::cargo::footprint::TippingEdge;
 use seafast_engine::direct::loads::{CargoLoads, mass_point_loads};
 use seafast_engine::direct::trends::{TrendKind, Trends};
 use seafast_engine::direct::twist::TwistFrictionBasis;
@@ -77,9 +78,18 @@ fn assert_mirrored(
         b.0.twist_friction_capacity
     ));
     for (left, right) in [
-        (TrendKind::TipPort, TrendKind::TipStarboard),
-        (TrendKind::TipStarboard, TrendKind::TipPort),
-        (TrendKind::TipForward, TrendKind::TipForward),
+        (
+            TrendKind::Tip(TippingEdge::Port),
+            TrendKind::Tip(TippingEdge::Starboard),
+        ),
+        (
+            TrendKind::Tip(TippingEdge::Starboard),
+            TrendKind::Tip(TippingEdge::Port),
+        ),
+        (
+            TrendKind::Tip(TippingEdge::Forward),
+            TrendKind::Tip(TippingEdge::Forward),
+        ),
         (TrendKind::SlideTransverse, TrendKind::SlideTransverse),
         (TrendKind::Lift, TrendKind::Lift),
     ] {
@@ -203,7 +213,7 @@ proptest! {
         prop_assert!((loads.force - force).norm() <= 1e-9 * scale);
         prop_assert!((loads.moment_about_cog - moment).norm() <= 1e-9 * scale);
         prop_assert!((loads.twist_moment - twist).abs() <= 1e-9 * scale);
-        let computed = [loads.tip_port, loads.tip_starboard, loads.tip_forward, loads.tip_aft];
+        let computed = TippingEdge::ALL.map(|edge| loads.tip(edge));
         for (edge, (overturning, restoring)) in computed.iter().zip(edges) {
             prop_assert!((edge.overturning - overturning).abs() <= 1e-9 * scale);
             prop_assert!((edge.restoring - restoring).abs() <= 1e-9 * scale);
@@ -231,7 +241,7 @@ proptest! {
         let item = cargo(MassDistribution::continuum(vec![block(20.0, [0.0, 0.0, h], [3.0, breadth, height])]).unwrap(), 1.5);
         let field = instant(roll, 0.0, [0.0; 3], [0.0; 3], [0.0; 3]).field(ShipPoint::origin(), Gravity::STANDARD);
         let (_, result) = trends(&item, &field);
-        prop_assert_eq!(result.get(TrendKind::TipStarboard).occurs(), roll > threshold);
+        prop_assert_eq!(result.get(TrendKind::Tip(TippingEdge::Starboard)).occurs(), roll > threshold);
     }
 
     #[test]

@@ -6,6 +6,7 @@ use seafast_engine::ShipPoint;
 use seafast_engine::cargo::Cargo;
 use seafast_engine::cargo::Stowage;
 use seafast_engine::cargo::distribution::MassDistribution;
+use seafast_engine::cargo::footprint::TippingEdge;
 use seafast_engine::css::accelerations::{
     CssShip, ExposedAreas, Rounding, StowageLevel, css_accelerations,
 };
@@ -204,7 +205,7 @@ proptest! {
         for group in 0..3 {
             for (port, starboard) in [
                 (Check::SlidePort, Check::SlideStarboard),
-                (Check::TipPort, Check::TipStarboard),
+                (Check::Tip(TippingEdge::Port), Check::Tip(TippingEdge::Starboard)),
                 (Check::RuleOfThumbPort, Check::RuleOfThumbStarboard),
             ] {
                 if let (Some(a), Some(b)) = (capacity(port, group), capacity(starboard, group)) {

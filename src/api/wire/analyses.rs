@@ -326,16 +326,17 @@ pub struct AnalysisResponse {
 impl<T> TrendTable<T> {
     /// A table with one entry per trend kind.
     pub fn from_fn(mut entry: impl FnMut(seafast_engine::direct::trends::TrendKind) -> T) -> Self {
+        use seafast_engine::cargo::footprint::TippingEdge;
         use seafast_engine::direct::trends::TrendKind;
         Self {
             slide_longitudinal: entry(TrendKind::SlideLongitudinal),
             slide_transverse: entry(TrendKind::SlideTransverse),
             slide_horizontal: entry(TrendKind::SlideHorizontal),
             lift: entry(TrendKind::Lift),
-            tip_port: entry(TrendKind::TipPort),
-            tip_starboard: entry(TrendKind::TipStarboard),
-            tip_forward: entry(TrendKind::TipForward),
-            tip_aft: entry(TrendKind::TipAft),
+            tip_port: entry(TrendKind::Tip(TippingEdge::Port)),
+            tip_starboard: entry(TrendKind::Tip(TippingEdge::Starboard)),
+            tip_forward: entry(TrendKind::Tip(TippingEdge::Forward)),
+            tip_aft: entry(TrendKind::Tip(TippingEdge::Aft)),
             twist: entry(TrendKind::Twist),
         }
     }

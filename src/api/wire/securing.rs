@@ -222,16 +222,17 @@ impl<T> Default for SecuringChecksOutput<T> {
 
 /// The JSON name of a securing check.
 pub fn check_name(check: seafast_engine::securing::balance::Check) -> &'static str {
+    use seafast_engine::cargo::footprint::TippingEdge;
     use seafast_engine::securing::balance::Check;
     match check {
         Check::SlidePort => "slide_port",
         Check::SlideStarboard => "slide_starboard",
         Check::SlideForward => "slide_forward",
         Check::SlideAft => "slide_aft",
-        Check::TipPort => "tip_port",
-        Check::TipStarboard => "tip_starboard",
-        Check::TipForward => "tip_forward",
-        Check::TipAft => "tip_aft",
+        Check::Tip(TippingEdge::Port) => "tip_port",
+        Check::Tip(TippingEdge::Starboard) => "tip_starboard",
+        Check::Tip(TippingEdge::Forward) => "tip_forward",
+        Check::Tip(TippingEdge::Aft) => "tip_aft",
         Check::RuleOfThumbPort => "rule_of_thumb_port",
         Check::RuleOfThumbStarboard => "rule_of_thumb_starboard",
     }
@@ -240,16 +241,17 @@ pub fn check_name(check: seafast_engine::securing::balance::Check) -> &'static s
 impl<T> SecuringChecksOutput<T> {
     /// The slot of one check.
     pub fn slot(&mut self, check: seafast_engine::securing::balance::Check) -> &mut Option<T> {
+        use seafast_engine::cargo::footprint::TippingEdge;
         use seafast_engine::securing::balance::Check;
         match check {
             Check::SlidePort => &mut self.slide_port,
             Check::SlideStarboard => &mut self.slide_starboard,
             Check::SlideForward => &mut self.slide_forward,
             Check::SlideAft => &mut self.slide_aft,
-            Check::TipPort => &mut self.tip_port,
-            Check::TipStarboard => &mut self.tip_starboard,
-            Check::TipForward => &mut self.tip_forward,
-            Check::TipAft => &mut self.tip_aft,
+            Check::Tip(TippingEdge::Port) => &mut self.tip_port,
+            Check::Tip(TippingEdge::Starboard) => &mut self.tip_starboard,
+            Check::Tip(TippingEdge::Forward) => &mut self.tip_forward,
+            Check::Tip(TippingEdge::Aft) => &mut self.tip_aft,
             Check::RuleOfThumbPort => &mut self.rule_of_thumb_port,
             Check::RuleOfThumbStarboard => &mut self.rule_of_thumb_starboard,
         }

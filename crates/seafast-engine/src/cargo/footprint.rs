@@ -5,10 +5,10 @@
 //! part at the lowest level: two skids under a box stand on the rectangle that spans both, not
 //! on one skid.
 
-use crate::ShipPoint;
 use crate::cargo::distribution::UniformBox;
 use crate::cargo::plan_coverage::{PlanRectangle, covers};
 use crate::quantities::Dimension;
+use crate::{ShipPoint, ShipVector};
 
 /// How far apart two bottoms (or a bottom and the contact plane, or two plan edges) may be and
 /// still count as one, in m: the 1 mm a drawing's rounding leaves.
@@ -144,6 +144,85 @@ impl Footprint {
     /// `x_aft = x_c − length/2`, in m.
     pub fn aft_edge_x(&self) -> f64 {
         self.center.x - self.length / 2.0
+    }
+}
+
+/// The edges about which a cargo item tips (`docs/model.md` §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum TippingEdge {
+    /// The port edge `y = y_port` (tipping toward port).
+    Port,
+    /// The starboard edge `y = y_stbd` (tipping toward starboard).
+    Starboard,
+    /// The forward edge `x = x_fwd` (tipping forward).
+    Forward,
+    /// The aft edge `x = x_aft` (tipping aft).
+    Aft,
+}
+
+impl TippingEdge {
+    /// Every edge, in the order of the model's tip trends.
+    pub const ALL: [TippingEdge; 4] = [
+        TippingEdge::Port,
+        TippingEdge::Starboard,
+        TippingEdge::Forward,
+        TippingEdge::Aft,
+    ];
+
+    /// Its place in [`TippingEdge::ALL`].
+    pub(crate) fn index(self) -> usize {
+        match self {
+            TippingEdge::Port => 0,
+            TippingEdge::Starboard => 1,
+            TippingEdge::Forward => 2,
+            TippingEdge::Aft => 3,
+        }
+    }
+
+    /// The point of the edge line nearest to `point` (same coordinate along the edge), in m.
+    pub(crate) fn foot(self, footprint: &Footprint, point: &ShipPoint) -> ShipPoint {
+        let z = footprint.contact_z();
+        match self {
+            TippingEdge::Port => ShipPoint::new(point.x, footprint.port_edge_y(), z),
+            TippingEdge::Starboard => ShipPoint::new(point.x, footprint.starboard_edge_y(), z),
+            TippingEdge::Forward => ShipPoint::new(footprint.forward_edge_x(), point.y, z),
+            TippingEdge::Aft => ShipPoint::new(footprint.aft_edge_x(), point.y, z),
+        }
+    }
+
+    /// The axis (0 = x, 1 = y) across which the cargo tips over this edge, the sign that turns
+    /// the moments about it into the edge's overturning sense, and the edge's coordinate on that
+    /// axis, in m.
+    pub(crate) fn lever_axis(self, footprint: &Footprint) -> (usize, f64, f64) {
+        match self {
+            TippingEdge::Port => (1, 1.0, footprint.port_edge_y()),
+            TippingEdge::Starboard => (1, -1.0, footprint.starboard_edge_y()),
+            TippingEdge::Forward => (0, 1.0, footprint.forward_edge_x()),
+            TippingEdge::Aft => (0, -1.0, footprint.aft_edge_x()),
+        }
+    }
+
+    /// The unit vector along which a moment about this edge restores, i.e. holds the cargo
+    /// down on its footprint.
+    ///
+    /// The weight `F = (0, 0, −W)` of a cargo whose centre of gravity `r` stands inside the
+    /// footprint, with `e` on the edge:
+    ///
+    /// ```text
+    /// port:      r − e = (0, y − y_port < 0, z − z_b)   ((r − e) × F)_x = (y − y_port)·(−W) > 0   → +x
+    /// starboard: r − e = (0, y − y_stbd > 0, z − z_b)   ((r − e) × F)_x = (y − y_stbd)·(−W) < 0   → −x
+    /// forward:   r − e = (x − x_fwd < 0, 0, z − z_b)    ((r − e) × F)_y = −(x − x_fwd)·(−W) < 0   → −y
+    /// aft:       r − e = (x − x_aft > 0, 0, z − z_b)    ((r − e) × F)_y = −(x − x_aft)·(−W) > 0   → +y
+    /// ```
+    ///
+    /// (`(a × b)_x = a_y·b_z − a_z·b_y`, `(a × b)_y = a_z·b_x − a_x·b_z`.)
+    pub fn restoring_sense(self) -> ShipVector {
+        match self {
+            TippingEdge::Port => ShipVector::x(),
+            TippingEdge::Starboard => -ShipVector::x(),
+            TippingEdge::Forward => -ShipVector::y(),
+            TippingEdge::Aft => ShipVector::y(),
+        }
     }
 }
 

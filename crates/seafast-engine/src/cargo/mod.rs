@@ -147,6 +147,7 @@ mod tests {
     use super::*;
     use crate::ShipPoint;
     use crate::cargo::distribution::MassPoint;
+    use crate::cargo::footprint::TippingEdge;
     use crate::direct::loads::CargoLoads;
     use crate::fixtures::block;
     use crate::quantities::{Gravity, Mass};
@@ -192,8 +193,9 @@ mod tests {
         assert_eq!(cargo.footprint().breadth(), 4.5);
         let at_rest = RigidBodyState::default().field(ShipPoint::origin(), Gravity::STANDARD);
         let loads = CargoLoads::new(&cargo, &at_rest);
-        assert_relative_eq!(loads.tip_port.restoring, 4414.5, epsilon = 1e-9);
-        assert_relative_eq!(loads.tip_starboard.restoring, 4414.5, epsilon = 1e-9);
+        for edge in [TippingEdge::Port, TippingEdge::Starboard] {
+            assert_relative_eq!(loads.tip(edge).restoring, 4414.5, epsilon = 1e-9);
+        }
     }
 
     #[test]

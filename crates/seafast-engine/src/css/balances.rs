@@ -12,10 +12,11 @@
 //! ```
 
 use crate::cargo::Cargo;
+use crate::cargo::footprint::TippingEdge;
 use crate::css::accelerations::CssAccelerations;
 use crate::quantities::Gravity;
 use crate::securing::balance::{Balance, Check, Efficiency, Slide, slides, sliding, tipping};
-use crate::securing::device::{Device, TippingEdge};
+use crate::securing::device::Device;
 
 /// The method of a CSS Annex 13 assessment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -89,7 +90,7 @@ pub fn css_balances(
     );
     balances.extend([
         tipping(
-            Check::TipPort,
+            Check::Tip(TippingEdge::Port),
             forces.y * height,
             (footprint.port_edge_y() - cog.y) * weight,
             devices,
@@ -98,7 +99,7 @@ pub fn css_balances(
             0.9,
         ),
         tipping(
-            Check::TipStarboard,
+            Check::Tip(TippingEdge::Starboard),
             forces.y * height,
             (cog.y - footprint.starboard_edge_y()) * weight,
             devices,
@@ -208,7 +209,7 @@ mod tests {
         assert!(port.trend().occurs());
         // Tip over the port edge: a = 1 m, b = 1 m: demand 121.3 kN·m;
         // capacity 1·196.2 + 0.9·66.667·2.828427 = 196.2 + 169.706 = 365.906 kN·m.
-        let tip = find(&balances, Check::TipPort);
+        let tip = find(&balances, Check::Tip(TippingEdge::Port));
         assert_relative_eq!(tip.demand, 121.3, epsilon = 1e-9);
         assert_relative_eq!(
             tip.capacity(),

@@ -15,6 +15,7 @@
 //! [`crate::direct::twist`]).
 
 use crate::cargo::Cargo;
+use crate::cargo::footprint::TippingEdge;
 use crate::direct::twist::TwistFrictionBasis;
 use crate::field::SpecificForceField;
 use crate::{ShipMatrix, ShipPoint, ShipVector};
@@ -62,14 +63,8 @@ pub struct CargoLoads {
     pub twist_friction_capacity: f64,
     /// Which normal force the twist friction capacity was integrated from.
     pub twist_friction_basis: TwistFrictionBasis,
-    /// About the port edge (y = y_port).
-    pub tip_port: EdgeMoments,
-    /// About the starboard edge (y = y_stbd).
-    pub tip_starboard: EdgeMoments,
-    /// About the forward edge (x = x_fwd).
-    pub tip_forward: EdgeMoments,
-    /// About the aft edge (x = x_aft).
-    pub tip_aft: EdgeMoments,
+    /// About each edge, in the order of [`TippingEdge::ALL`]; read with [`CargoLoads::tip`].
+    tip: [EdgeMoments; 4],
 }
 
 /// The first moments of force of a mass distribution in an affine field.
@@ -115,13 +110,17 @@ impl CargoLoads {
         let base = footprint.contact_z();
         let mu = cargo.friction().get();
         let normal_force = (-force.z).max(0.0);
-        let edge = |sign: f64, force_axis: usize, lever_axis: usize, edge: f64| EdgeMoments {
-            overturning: sign * sums.lever(force_axis, Z, base),
-            restoring: sign * sums.lever(Z, lever_axis, edge),
-        };
+        // Across the edge's axis a: overturning Σ F_a·(z − z_b), restoring Σ F_z·(r_a − edge).
+        let tip = TippingEdge::ALL.map(|edge| {
+            let (axis, sign, coordinate) = edge.lever_axis(footprint);
+            EdgeMoments {
+                overturning: sign * sums.lever(axis, Z, base),
+                restoring: sign * sums.lever(Z, axis, coordinate),
+            }
+        });
         let (tip_port, tip_forward) = (
-            edge(1.0, Y, Y, footprint.port_edge_y()),
-            edge(1.0, X, X, footprint.forward_edge_x()),
+            tip[TippingEdge::Port.index()],
+            tip[TippingEdge::Forward.index()],
         );
         // Moment balance about the port and forward edges: N at distance (restoring −
         // overturning)/N inside each edge holds the cargo.
@@ -149,11 +148,13 @@ impl CargoLoads {
             center_of_pressure,
             twist_friction_capacity: mu * weighted_normal_force,
             twist_friction_basis,
-            tip_port,
-            tip_starboard: edge(-1.0, Y, Y, footprint.starboard_edge_y()),
-            tip_forward,
-            tip_aft: edge(-1.0, X, X, footprint.aft_edge_x()),
+            tip,
         }
+    }
+
+    /// The overturning and restoring moments about `edge`, in kN·m.
+    pub fn tip(&self, edge: TippingEdge) -> EdgeMoments {
+        self.tip[edge.index()]
     }
 }
 
@@ -245,10 +246,22 @@ mod tests {
         assert_relative_eq!(loads.moment_about_cog, ShipVector::zeros(), epsilon = 1e-9);
         assert_relative_eq!(loads.twist_moment, 0.0, epsilon = 1e-9);
         // Restoring about the port edge: weight 2943 kN at 11.25 m from it = 33 108.75 kN·m.
-        assert_relative_eq!(loads.tip_port.restoring, 33_108.75, epsilon = 1e-6);
-        assert_relative_eq!(loads.tip_port.overturning, 0.0, epsilon = 1e-9);
+        assert_relative_eq!(
+            loads.tip(TippingEdge::Port).restoring,
+            33_108.75,
+            epsilon = 1e-6
+        );
+        assert_relative_eq!(
+            loads.tip(TippingEdge::Port).overturning,
+            0.0,
+            epsilon = 1e-9
+        );
         // Forward edge: 43 m lever → 126 549 kN·m.
-        assert_relative_eq!(loads.tip_forward.restoring, 126_549.0, epsilon = 1e-6);
+        assert_relative_eq!(
+            loads.tip(TippingEdge::Forward).restoring,
+            126_549.0,
+            epsilon = 1e-6
+        );
     }
 
     #[test]
@@ -350,12 +363,7 @@ mod tests {
             epsilon = 1e-6,
             max_relative = 1e-9
         );
-        let computed = [
-            loads.tip_port,
-            loads.tip_starboard,
-            loads.tip_forward,
-            loads.tip_aft,
-        ];
+        let computed = TippingEdge::ALL.map(|edge| loads.tip(edge));
         for (edge, (overturning, restoring)) in computed.iter().zip(edges) {
             assert_relative_eq!(edge.overturning, overturning, max_relative = 1e-9);
             assert_relative_eq!(edge.restoring, restoring, max_relative = 1e-9);

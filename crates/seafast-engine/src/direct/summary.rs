@@ -29,7 +29,7 @@ pub struct CargoSummary {
 impl CargoSummary {
     /// The governing result of one trend kind.
     pub fn governing(&self, kind: TrendKind) -> &Governing {
-        &self.governing[kind as usize]
+        &self.governing[kind.index()]
     }
 }
 
@@ -117,7 +117,7 @@ pub fn securing_summary(direct: &[CargoResult], css: &[CssResult]) -> Vec<CheckS
         .chain(&by_direct)
         .map(|(check, ..)| *check)
         .collect();
-    checks.sort_by_key(|check| *check as usize);
+    checks.sort_by_key(|check| check.index());
     checks.dedup();
     checks
         .into_iter()

@@ -11,6 +11,7 @@
 //!
 //! `utilization = demand / capacity` (none when capacity ≤ 0), `occurs = demand > capacity`.
 
+use crate::cargo::footprint::TippingEdge;
 use crate::direct::loads::{CargoLoads, EdgeMoments};
 use crate::quantities::Gravity;
 
@@ -123,14 +124,8 @@ pub enum TrendKind {
     SlideHorizontal,
     /// Lifting off the deck ("jump").
     Lift,
-    /// Tipping over the port edge.
-    TipPort,
-    /// Tipping over the starboard edge.
-    TipStarboard,
-    /// Tipping over the forward edge.
-    TipForward,
-    /// Tipping over the aft edge.
-    TipAft,
+    /// Tipping over an edge of the footprint.
+    Tip(TippingEdge),
     /// Twisting about the vertical.
     Twist,
 }
@@ -142,12 +137,24 @@ impl TrendKind {
         TrendKind::SlideTransverse,
         TrendKind::SlideHorizontal,
         TrendKind::Lift,
-        TrendKind::TipPort,
-        TrendKind::TipStarboard,
-        TrendKind::TipForward,
-        TrendKind::TipAft,
+        TrendKind::Tip(TippingEdge::Port),
+        TrendKind::Tip(TippingEdge::Starboard),
+        TrendKind::Tip(TippingEdge::Forward),
+        TrendKind::Tip(TippingEdge::Aft),
         TrendKind::Twist,
     ];
+
+    /// Its place in [`TrendKind::ALL`].
+    pub fn index(self) -> usize {
+        match self {
+            TrendKind::SlideLongitudinal => 0,
+            TrendKind::SlideTransverse => 1,
+            TrendKind::SlideHorizontal => 2,
+            TrendKind::Lift => 3,
+            TrendKind::Tip(edge) => 4 + edge.index(),
+            TrendKind::Twist => 8,
+        }
+    }
 
     /// The unit of its demand and capacity.
     pub fn unit(self) -> TrendUnit {
@@ -156,11 +163,7 @@ impl TrendKind {
             | TrendKind::SlideTransverse
             | TrendKind::SlideHorizontal
             | TrendKind::Lift => TrendUnit::Kilonewton,
-            TrendKind::TipPort
-            | TrendKind::TipStarboard
-            | TrendKind::TipForward
-            | TrendKind::TipAft
-            | TrendKind::Twist => TrendUnit::KilonewtonMetre,
+            TrendKind::Tip(_) | TrendKind::Twist => TrendUnit::KilonewtonMetre,
         }
     }
 }
@@ -175,36 +178,39 @@ impl Trends {
         let force = loads.force;
         let friction = loads.friction_capacity;
         let weight = loads.mass * gravity.get();
-        Self([
-            Trend::new(force.x.abs(), friction).toward(if force.x > 0.0 {
-                Direction::Forward
-            } else {
-                Direction::Aft
-            }),
-            Trend::new(force.y.abs(), friction).toward(if force.y > 0.0 {
-                Direction::Port
-            } else {
-                Direction::Starboard
-            }),
-            Trend::new(force.x.hypot(force.y), friction),
-            Trend::new(force.z + weight, weight),
-            Trend::tipping(loads.tip_port),
-            Trend::tipping(loads.tip_starboard),
-            Trend::tipping(loads.tip_forward),
-            Trend::tipping(loads.tip_aft),
-            Trend::new(loads.twist_moment.abs(), loads.twist_friction_capacity).toward(
-                if loads.twist_moment > 0.0 {
-                    Direction::Counterclockwise
+        Self(TrendKind::ALL.map(|kind| match kind {
+            TrendKind::SlideLongitudinal => {
+                Trend::new(force.x.abs(), friction).toward(if force.x > 0.0 {
+                    Direction::Forward
                 } else {
-                    Direction::Clockwise
-                },
-            ),
-        ])
+                    Direction::Aft
+                })
+            }
+            TrendKind::SlideTransverse => {
+                Trend::new(force.y.abs(), friction).toward(if force.y > 0.0 {
+                    Direction::Port
+                } else {
+                    Direction::Starboard
+                })
+            }
+            TrendKind::SlideHorizontal => Trend::new(force.x.hypot(force.y), friction),
+            TrendKind::Lift => Trend::new(force.z + weight, weight),
+            TrendKind::Tip(edge) => Trend::tipping(loads.tip(edge)),
+            TrendKind::Twist => {
+                Trend::new(loads.twist_moment.abs(), loads.twist_friction_capacity).toward(
+                    if loads.twist_moment > 0.0 {
+                        Direction::Counterclockwise
+                    } else {
+                        Direction::Clockwise
+                    },
+                )
+            }
+        }))
     }
 
     /// The trend of one kind.
     pub fn get(&self, kind: TrendKind) -> &Trend {
-        &self.0[kind as usize]
+        &self.0[kind.index()]
     }
 
     /// Each kind with its trend, in report order.
@@ -306,12 +312,15 @@ mod tests {
                 Cargo::new(distribution, None, FrictionCoefficient::new(1.5).unwrap()).unwrap();
             let below = trends_at(&cargo, heeled(18.4));
             let above = trends_at(&cargo, heeled(18.5));
-            assert!(!below.get(TrendKind::TipStarboard).occurs());
-            assert!(above.get(TrendKind::TipStarboard).occurs());
-            assert!(!above.get(TrendKind::TipPort).occurs());
+            assert!(!below.get(TrendKind::Tip(TippingEdge::Starboard)).occurs());
+            assert!(above.get(TrendKind::Tip(TippingEdge::Starboard)).occurs());
+            assert!(!above.get(TrendKind::Tip(TippingEdge::Port)).occurs());
             // Utilisation tan φ·h/(b/2) = 3·tan φ.
             assert_relative_eq!(
-                below.get(TrendKind::TipStarboard).utilization().unwrap(),
+                below
+                    .get(TrendKind::Tip(TippingEdge::Starboard))
+                    .utilization()
+                    .unwrap(),
                 3.0 * 18.4f64.to_radians().tan(),
                 max_relative = 1e-12
             );
@@ -425,7 +434,7 @@ mod tests {
     #[test]
     fn kinds_index_their_own_position_in_all() {
         for (index, kind) in TrendKind::ALL.iter().enumerate() {
-            assert_eq!(*kind as usize, index);
+            assert_eq!(kind.index(), index);
         }
     }
 

@@ -16,8 +16,9 @@
 //! ```
 
 use crate::ShipVector;
+use crate::cargo::footprint::TippingEdge;
 use crate::direct::trends::{Trend, TrendUnit};
-use crate::securing::device::{Device, Longitudinal, TippingEdge, Transverse};
+use crate::securing::device::{Device, Longitudinal, Transverse};
 
 /// The checks of a securing arrangement, in report order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -30,14 +31,8 @@ pub enum Check {
     SlideForward,
     /// Sliding aft, held by devices that pull forward.
     SlideAft,
-    /// Tipping over the port edge.
-    TipPort,
-    /// Tipping over the starboard edge.
-    TipStarboard,
-    /// Tipping over the forward edge.
-    TipForward,
-    /// Tipping over the aft edge.
-    TipAft,
+    /// Tipping over an edge of the footprint.
+    Tip(TippingEdge),
     /// The rule of thumb against moving toward port.
     RuleOfThumbPort,
     /// The rule of thumb against moving toward starboard.
@@ -45,12 +40,24 @@ pub enum Check {
 }
 
 impl Check {
+    /// Its place in report order (slides, tips in the order of [`TippingEdge::ALL`], rules of
+    /// thumb).
+    pub fn index(self) -> usize {
+        match self {
+            Check::SlidePort => 0,
+            Check::SlideStarboard => 1,
+            Check::SlideForward => 2,
+            Check::SlideAft => 3,
+            Check::Tip(edge) => 4 + edge.index(),
+            Check::RuleOfThumbPort => 8,
+            Check::RuleOfThumbStarboard => 9,
+        }
+    }
+
     /// The unit of its demand and capacity: tipping checks balance moments, the others forces.
     pub fn unit(self) -> TrendUnit {
         match self {
-            Check::TipPort | Check::TipStarboard | Check::TipForward | Check::TipAft => {
-                TrendUnit::KilonewtonMetre
-            }
+            Check::Tip(_) => TrendUnit::KilonewtonMetre,
             Check::SlidePort
             | Check::SlideStarboard
             | Check::SlideForward

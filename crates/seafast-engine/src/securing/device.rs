@@ -31,7 +31,7 @@
 
 use std::fmt;
 
-use crate::cargo::footprint::Footprint;
+use crate::cargo::footprint::{Footprint, TippingEdge};
 use crate::quantities::{
     InvalidQuantity, MAX_COORDINATE_M, MAX_DIMENSION_M, bounded, non_negative, positive,
 };
@@ -151,72 +151,6 @@ pub enum DeviceGeometry {
     },
     /// Its angles, directions and lever as read off a drawing.
     Angles(DeviceAngles),
-}
-
-/// The edges about which a cargo item tips (`docs/model.md` §6).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum TippingEdge {
-    /// The port edge `y = y_port` (tipping toward port).
-    Port,
-    /// The starboard edge `y = y_stbd` (tipping toward starboard).
-    Starboard,
-    /// The forward edge `x = x_fwd` (tipping forward).
-    Forward,
-    /// The aft edge `x = x_aft` (tipping aft).
-    Aft,
-}
-
-impl TippingEdge {
-    /// Every edge, in the order of the model's tip trends.
-    pub const ALL: [TippingEdge; 4] = [
-        TippingEdge::Port,
-        TippingEdge::Starboard,
-        TippingEdge::Forward,
-        TippingEdge::Aft,
-    ];
-
-    fn index(self) -> usize {
-        match self {
-            TippingEdge::Port => 0,
-            TippingEdge::Starboard => 1,
-            TippingEdge::Forward => 2,
-            TippingEdge::Aft => 3,
-        }
-    }
-
-    /// The point of the edge line nearest to `point` (same coordinate along the edge), in m.
-    fn foot(self, footprint: &Footprint, point: &ShipPoint) -> ShipPoint {
-        let z = footprint.contact_z();
-        match self {
-            TippingEdge::Port => ShipPoint::new(point.x, footprint.port_edge_y(), z),
-            TippingEdge::Starboard => ShipPoint::new(point.x, footprint.starboard_edge_y(), z),
-            TippingEdge::Forward => ShipPoint::new(footprint.forward_edge_x(), point.y, z),
-            TippingEdge::Aft => ShipPoint::new(footprint.aft_edge_x(), point.y, z),
-        }
-    }
-
-    /// The unit vector along which a moment about this edge restores, i.e. holds the cargo
-    /// down on its footprint.
-    ///
-    /// The weight `F = (0, 0, −W)` of a cargo whose centre of gravity `r` stands inside the
-    /// footprint, with `e` on the edge:
-    ///
-    /// ```text
-    /// port:      r − e = (0, y − y_port < 0, z − z_b)   ((r − e) × F)_x = (y − y_port)·(−W) > 0   → +x
-    /// starboard: r − e = (0, y − y_stbd > 0, z − z_b)   ((r − e) × F)_x = (y − y_stbd)·(−W) < 0   → −x
-    /// forward:   r − e = (x − x_fwd < 0, 0, z − z_b)    ((r − e) × F)_y = −(x − x_fwd)·(−W) < 0   → −y
-    /// aft:       r − e = (x − x_aft > 0, 0, z − z_b)    ((r − e) × F)_y = −(x − x_aft)·(−W) > 0   → +y
-    /// ```
-    ///
-    /// (`(a × b)_x = a_y·b_z − a_z·b_y`, `(a × b)_y = a_z·b_x − a_x·b_z`.)
-    pub fn restoring_sense(self) -> ShipVector {
-        match self {
-            TippingEdge::Port => ShipVector::x(),
-            TippingEdge::Starboard => -ShipVector::x(),
-            TippingEdge::Forward => -ShipVector::y(),
-            TippingEdge::Aft => ShipVector::y(),
-        }
-    }
 }
 
 /// The field of a device a rejection is about.

@@ -4,9 +4,10 @@
 //! direct loads.
 
 use crate::cargo::Cargo;
+use crate::cargo::footprint::TippingEdge;
 use crate::direct::loads::CargoLoads;
 use crate::securing::balance::{Balance, Check, Efficiency, Slide, slides, tipping};
-use crate::securing::device::{Device, TippingEdge};
+use crate::securing::device::Device;
 
 /// The securing checks of a cargo item on the direct method's loads.
 pub fn direct_balances(
@@ -31,29 +32,18 @@ pub fn direct_balances(
         Efficiency::Resolved,
         mu,
     );
-    balances.extend(
-        [
-            (Check::TipPort, loads.tip_port, TippingEdge::Port),
-            (
-                Check::TipStarboard,
-                loads.tip_starboard,
-                TippingEdge::Starboard,
-            ),
-            (Check::TipForward, loads.tip_forward, TippingEdge::Forward),
-            (Check::TipAft, loads.tip_aft, TippingEdge::Aft),
-        ]
-        .map(|(check, moments, edge)| {
-            tipping(
-                check,
-                moments.overturning,
-                moments.restoring,
-                devices,
-                strength,
-                edge,
-                1.0,
-            )
-        }),
-    );
+    balances.extend(TippingEdge::ALL.map(|edge| {
+        let moments = loads.tip(edge);
+        tipping(
+            Check::Tip(edge),
+            moments.overturning,
+            moments.restoring,
+            devices,
+            strength,
+            edge,
+            1.0,
+        )
+    }));
     balances
 }
 #[cfg(test)]
@@ -108,7 +98,7 @@ mod tests {
         );
         // Tip over the starboard edge: overturning 67.104·1 m, restoring N·1 m = 184.368 plus
         // the lashing's CS·c = 66.667·2.828427 = 188.562 kN·m.
-        let tip = find(&balances, Check::TipStarboard);
+        let tip = find(&balances, Check::Tip(TippingEdge::Starboard));
         assert_relative_eq!(
             tip.capacity(),
             196.2 * 20f64.to_radians().cos() + 100.0 / 1.5 * 2.0 * 2f64.sqrt(),
