@@ -35,6 +35,7 @@ pub fn run(body: &[u8], limits: &RequestCaps) -> Result<AccelerationResponse, Ap
 #[utoipa::path(
     post,
     path = "/v1/accelerations",
+    operation_id = "createAccelerations",
     tag = "analysis",
     request_body(content = AccelerationRequest, description = "Ship, points and load cases"),
     responses(

@@ -203,13 +203,18 @@ pub async fn request_id_in_problems(request: Request, next: Next) -> Response {
     Response::from_parts(parts, Body::from(text))
 }
 
-/// The problem responses of every endpoint that takes a JSON body, for the OpenAPI document.
+/// The problem responses of every endpoint that takes a JSON body, for the OpenAPI document:
+/// every status other than 200 that such an endpoint answers.
 pub struct BodyProblems;
 
 impl utoipa::IntoResponses for BodyProblems {
     fn responses() -> BTreeMap<String, RefOr<utoipa::openapi::response::Response>> {
-        [
+        problem_responses(&[
             (StatusCode::BAD_REQUEST, "The body is not JSON"),
+            (
+                StatusCode::REQUEST_TIMEOUT,
+                "The body did not arrive within the request timeout",
+            ),
             (
                 StatusCode::PAYLOAD_TOO_LARGE,
                 "The body exceeds the size limit",
@@ -222,20 +227,47 @@ impl utoipa::IntoResponses for BodyProblems {
                 StatusCode::UNPROCESSABLE_ENTITY,
                 "Wrong shape or invalid values, with a pointer to each",
             ),
-        ]
-        .into_iter()
+            INTERNAL_ERROR,
+            (
+                StatusCode::SERVICE_UNAVAILABLE,
+                "Busy (every calculation slot and the queue are taken) or the calculation passed \
+                 its deadline; retry after the Retry-After header's seconds",
+            ),
+        ])
+    }
+}
+
+/// The problem response of the endpoints without a body: only a fault of the service.
+pub struct ServiceProblems;
+
+impl utoipa::IntoResponses for ServiceProblems {
+    fn responses() -> BTreeMap<String, RefOr<utoipa::openapi::response::Response>> {
+        problem_responses(&[INTERNAL_ERROR])
+    }
+}
+
+const INTERNAL_ERROR: (StatusCode, &str) = (
+    StatusCode::INTERNAL_SERVER_ERROR,
+    "A fault of the service (a bug): the problem carries the request id to report",
+);
+
+/// Problem-document responses for the OpenAPI document, keyed by status.
+fn problem_responses(
+    statuses: &[(StatusCode, &str)],
+) -> BTreeMap<String, RefOr<utoipa::openapi::response::Response>> {
+    statuses
+        .iter()
         .map(|(status, description)| {
             let content = ContentBuilder::new()
                 .schema(Some(Ref::from_schema_name("Problem")))
                 .build();
             let response = ResponseBuilder::new()
-                .description(description)
+                .description(*description)
                 .content(PROBLEM_JSON, content)
                 .build();
             (status.as_str().to_owned(), response.into())
         })
         .collect()
-    }
 }
 
 /// A JSON Pointer (RFC 6901) to a field of the request, built as validation descends.

@@ -66,6 +66,7 @@ pub fn run(body: &[u8], limits: &RequestCaps) -> Result<LimitsResponse, ApiError
 #[utoipa::path(
     post,
     path = "/v1/limits",
+    operation_id = "createLimits",
     tag = "analysis",
     request_body(content = LimitsRequest, description = "Ship, cargo items with their stowage and devices, the assessment, and a device to add"),
     responses(

@@ -6,6 +6,7 @@ use axum::Json;
 use axum::extract::State;
 
 use super::AppState;
+use super::error::ServiceProblems;
 
 use super::wire::{Health, HealthLimits};
 
@@ -13,8 +14,12 @@ use super::wire::{Health, HealthLimits};
 #[utoipa::path(
     get,
     path = "/healthz",
+    operation_id = "getHealth",
     tag = "service",
-    responses((status = 200, description = "The service is up", body = Health))
+    responses(
+        (status = 200, description = "The service is up", body = Health),
+        ServiceProblems,
+    )
 )]
 pub async fn health(State(state): State<AppState>) -> Json<Health> {
     let config = &state.config;
@@ -41,8 +46,12 @@ pub async fn health(State(state): State<AppState>) -> Json<Health> {
 #[utoipa::path(
     get,
     path = "/openapi.json",
+    operation_id = "getOpenApiDocument",
     tag = "service",
-    responses((status = 200, description = "The OpenAPI document", content_type = "application/json"))
+    responses(
+        (status = 200, description = "The OpenAPI document", content_type = "application/json"),
+        ServiceProblems,
+    )
 )]
 pub async fn openapi_document() -> Json<&'static serde_json::Value> {
     static DOCUMENT: LazyLock<serde_json::Value> = LazyLock::new(super::openapi::document);

@@ -13,6 +13,7 @@ use prometheus::{
 };
 
 use super::AppState;
+use super::error::ServiceProblems;
 
 /// The service's metrics.
 #[derive(Debug, Clone)]
@@ -133,8 +134,12 @@ pub async fn record(State(state): State<AppState>, request: Request, next: Next)
 #[utoipa::path(
     get,
     path = "/metrics",
+    operation_id = "getMetrics",
     tag = "service",
-    responses((status = 200, description = "Prometheus text exposition format", content_type = "text/plain"))
+    responses(
+        (status = 200, description = "Prometheus text exposition format", content_type = "text/plain"),
+        ServiceProblems,
+    )
 )]
 pub async fn scrape(State(state): State<AppState>) -> impl IntoResponse {
     let text = state.metrics.render(state.gate.in_flight());

@@ -30,7 +30,6 @@ use axum::Router;
 use axum::extract::DefaultBodyLimit;
 use axum::http::{HeaderValue, Method, StatusCode, header};
 use axum::response::{IntoResponse, Response};
-use axum::routing::{get, post};
 use serde::Serialize;
 use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::compression::CompressionLayer;
@@ -40,6 +39,8 @@ use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetReques
 use tower_http::timeout::RequestBodyTimeoutLayer;
 use tower_http::trace::{DefaultOnResponse, TraceLayer};
 use tracing::Level;
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
 use utoipa_swagger_ui::SwaggerUi;
 
 use body::{AnswerEncoding, JsonBody, JsonResponse};
@@ -142,17 +143,24 @@ impl AppState {
     }
 }
 
+/// Every documented route, each written once: `routes!` reads its method and path from the
+/// handler's `#[utoipa::path]`, so the router and the OpenAPI document cannot disagree.
+pub(crate) fn documented_routes() -> OpenApiRouter<AppState> {
+    OpenApiRouter::with_openapi(openapi::base())
+        .routes(routes!(analyses::create))
+        .routes(routes!(accelerations::create))
+        .routes(routes!(limits::create))
+        .routes(routes!(rule_sets::list))
+        .routes(routes!(meta::health))
+        .routes(routes!(meta::openapi_document))
+        .routes(routes!(metrics::scrape))
+}
+
 /// The whole service: its routes wrapped in [`with_layers`].
 pub fn router(config: &ApiConfig) -> Router {
     let state = AppState::new(config);
-    let api = Router::new()
-        .route("/v1/analyses", post(analyses::create))
-        .route("/v1/accelerations", post(accelerations::create))
-        .route("/v1/limits", post(limits::create))
-        .route("/v1/rule-sets", get(rule_sets::list))
-        .route("/healthz", get(meta::health))
-        .route("/openapi.json", get(meta::openapi_document))
-        .route("/metrics", get(metrics::scrape))
+    let (api, _) = documented_routes().split_for_parts();
+    let api = api
         .route_layer(axum::middleware::from_fn_with_state(
             state.clone(),
             metrics::record,

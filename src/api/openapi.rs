@@ -5,7 +5,6 @@ use serde_json::Value;
 use utoipa::OpenApi;
 
 use super::error::{FieldError, Problem};
-use super::{accelerations, analyses, limits, meta, metrics, rule_sets};
 
 #[derive(OpenApi)]
 #[openapi(
@@ -16,15 +15,6 @@ use super::{accelerations, analyses, limits, meta, metrics, rule_sets};
             Ship axes: x forward, y to port, z up; units in every field name.",
         license(name = "Proprietary")
     ),
-    paths(
-        analyses::create,
-        accelerations::create,
-        limits::create,
-        rule_sets::list,
-        meta::health,
-        metrics::scrape,
-        meta::openapi_document
-    ),
     components(schemas(Problem, FieldError)),
     tags(
         (name = "analysis", description = "Calculations"),
@@ -32,6 +22,11 @@ use super::{accelerations, analyses, limits, meta, metrics, rule_sets};
     )
 )]
 struct ApiDoc;
+
+/// The document's info, shared schemas and tags; the paths come from the routes.
+pub(super) fn base() -> utoipa::openapi::OpenApi {
+    ApiDoc::openapi()
+}
 
 /// The paper's worked case (Han et al. 2024): nine deck positions of a 300 t cargo item on a
 /// 21000 TEU ship, two motion cases and still water.
@@ -113,7 +108,8 @@ fn merge_tagged_unions(document: &mut Value) {
 
 /// The OpenAPI document as JSON.
 pub fn document() -> Value {
-    let mut document = serde_json::to_value(ApiDoc::openapi()).unwrap_or(Value::Null);
+    let (_, api) = super::documented_routes().split_for_parts();
+    let mut document = serde_json::to_value(api).unwrap_or(Value::Null);
     merge_tagged_unions(&mut document);
     let examples: [(&str, &[NamedExample]); 3] = [
         (

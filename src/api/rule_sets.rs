@@ -5,6 +5,7 @@ use axum::Json;
 
 use seafast_engine::sources::rules::{Provenance, dnv, noble_denton};
 
+use super::error::ServiceProblems;
 use super::wire::{RuleParameterOutput, RuleSetOutput, RuleSetsResponse};
 
 fn parameter(name: &str, default: Option<&str>, description: &str) -> RuleParameterOutput {
@@ -182,8 +183,12 @@ pub fn rule_sets() -> RuleSetsResponse {
 #[utoipa::path(
     get,
     path = "/v1/rule-sets",
+    operation_id = "getRuleSets",
     tag = "analysis",
-    responses((status = 200, description = "The generators, their parameters, cases and provenance", body = RuleSetsResponse))
+    responses(
+        (status = 200, description = "The generators, their parameters, cases and provenance", body = RuleSetsResponse),
+        ServiceProblems,
+    )
 )]
 pub async fn list() -> Json<RuleSetsResponse> {
     Json(rule_sets())

@@ -5,6 +5,8 @@ use axum::body::Body;
 use axum::http::{Request, StatusCode, header};
 use http_body_util::BodyExt;
 use seafast::api::{ApiConfig, router};
+use std::sync::LazyLock;
+
 use serde_json::Value;
 use tower::ServiceExt;
 
@@ -48,10 +50,33 @@ impl Answer {
     }
 }
 
-/// Sends `request` through `app`.
+/// The statuses the OpenAPI document lists for the operation at `method` and `path`; `None`
+/// when the document has no such operation (an unknown route, `/docs`).
+pub fn documented_statuses(method: &str, path: &str) -> Option<Vec<String>> {
+    static DOCUMENT: LazyLock<Value> = LazyLock::new(seafast::api::openapi::document);
+    let pointer = format!(
+        "/paths/{}/{}/responses",
+        path.replace('~', "~0").replace('/', "~1"),
+        method.to_ascii_lowercase()
+    );
+    let responses = DOCUMENT.pointer(&pointer)?.as_object()?;
+    Some(responses.keys().cloned().collect())
+}
+
+/// Sends `request` through `app`. Every answer of a documented operation must have a status
+/// the document lists for it, so any test that provokes an undocumented status fails here.
 pub async fn send_to(app: Router, request: Request<Body>) -> Answer {
+    let method = request.method().to_string();
+    let path = request.uri().path().to_owned();
     let response = app.oneshot(request).await.unwrap();
     let status = response.status();
+    if let Some(documented) = documented_statuses(&method, &path) {
+        assert!(
+            documented.contains(&status.as_str().to_owned()),
+            "{method} {path} answered {status}, which its OpenAPI operation does not list \
+             (it lists {documented:?})"
+        );
+    }
     let headers = response.headers().clone();
     let content_type = headers
         .get(header::CONTENT_TYPE)

@@ -44,3 +44,79 @@ async fn every_example_request_is_accepted() {
         assert_eq!(answer.status, StatusCode::OK, "{name}: {}", answer.body);
     }
 }
+
+/// The operationIds that occur more than once in `document`, each once.
+fn duplicate_operation_ids(document: &serde_json::Value) -> Vec<String> {
+    let mut seen = std::collections::BTreeSet::new();
+    let mut duplicates = std::collections::BTreeSet::new();
+    let paths = document["paths"].as_object().into_iter().flatten();
+    for (_, operations) in paths {
+        for (_, operation) in operations.as_object().into_iter().flatten() {
+            if let Some(id) = operation["operationId"].as_str()
+                && !seen.insert(id.to_owned())
+            {
+                duplicates.insert(id.to_owned());
+            }
+        }
+    }
+    duplicates.into_iter().collect()
+}
+
+#[test]
+fn the_duplicate_check_finds_a_shared_operation_id() {
+    // Two operations named `create`, as the three POST endpoints once were: generators then
+    // emit one function for all of them.
+    let document = serde_json::json!({"paths": {
+        "/a": {"post": {"operationId": "create"}},
+        "/b": {"post": {"operationId": "create"}, "get": {"operationId": "getB"}},
+    }});
+    assert_eq!(duplicate_operation_ids(&document), ["create"]);
+}
+
+#[test]
+fn every_operation_has_its_own_meaningful_id() {
+    let document = seafast::api::openapi::document();
+    assert_eq!(duplicate_operation_ids(&document), Vec::<String>::new());
+    let id = |path: &str, method: &str| document["paths"][path][method]["operationId"].clone();
+    assert_eq!(id("/v1/analyses", "post"), "createAnalysis");
+    assert_eq!(id("/v1/accelerations", "post"), "createAccelerations");
+    assert_eq!(id("/v1/limits", "post"), "createLimits");
+    assert_eq!(id("/v1/rule-sets", "get"), "getRuleSets");
+    assert_eq!(id("/healthz", "get"), "getHealth");
+}
+
+#[test]
+fn every_body_endpoint_documents_every_status_it_can_answer() {
+    // 400 not JSON, 408 body too slow, 413 too large, 415 not JSON media type, 422 invalid,
+    // 500 a fault, 503 busy or past the deadline (src/api/error.rs maps each ApiError).
+    for path in ["/v1/analyses", "/v1/accelerations", "/v1/limits"] {
+        let statuses = helpers::documented_statuses("POST", path).unwrap();
+        assert_eq!(
+            statuses,
+            ["200", "400", "408", "413", "415", "422", "500", "503"],
+            "{path}"
+        );
+    }
+}
+
+#[tokio::test]
+async fn every_documented_operation_is_routed() {
+    let document = seafast::api::openapi::document();
+    for (path, operations) in document["paths"].as_object().unwrap() {
+        for method in operations.as_object().unwrap().keys() {
+            let request = axum::http::Request::builder()
+                .method(method.to_uppercase().as_str())
+                .uri(path)
+                .header("content-type", "application/json")
+                .body(axum::body::Body::from("{}"))
+                .unwrap();
+            let answer = helpers::send_to(helpers::app(), request).await;
+            assert!(
+                answer.status != StatusCode::NOT_FOUND
+                    && answer.status != StatusCode::METHOD_NOT_ALLOWED,
+                "{method} {path}: {}",
+                answer.status
+            );
+        }
+    }
+}

@@ -68,6 +68,7 @@ pub fn run(body: &[u8], limits: &RequestCaps) -> Result<Analysed, ApiError> {
 #[utoipa::path(
     post,
     path = "/v1/analyses",
+    operation_id = "createAnalysis",
     tag = "analysis",
     request_body(content = AnalysisRequest, description = "Ship, cargo items and load cases"),
     responses(
