@@ -106,14 +106,38 @@ impl LineLoad {
         if s0 == s1 {
             return q0 * s0.hypot(h);
         }
-        // ∫ ρ ds = (s·ρ + h²·asinh(s/h))/2,  ∫ s·ρ ds = ρ³/3,  ρ = √(s² + h²).
-        let antiderivative = |s: f64| {
-            let rho = s.hypot(h);
-            let asinh = if h > 0.0 { (s / h).asinh() } else { 0.0 };
-            q0 * (s * rho + h * h * asinh) / 2.0 + q1 * rho.powi(3) / 3.0
+        // ∫ ρ ds = (s·ρ + h²·asinh(s/h))/2,  ∫ s·ρ ds = ρ³/3,  ρ = √(s² + h²), each taken as a
+        // difference over [s0, s1] written without subtracting close numbers: a short, steep
+        // load far from the centre (a triangle microns wide at the end of a 45 m edge) has
+        // q0, q1 ~ 10⁸ and ρ³ ~ 10⁴, whose antiderivatives cancel to all but a few digits.
+        let (rho0, rho1) = (s0.hypot(h), s1.hypot(h));
+        let span = s1 - s0;
+        // ρ1 − ρ0 = (s1² − s0²)/(ρ1 + ρ0).
+        let rho_step = span * (s1 + s0) / (rho1 + rho0);
+        let asinh_step = if h > 0.0 {
+            asinh_difference(s1 / h, s0 / h)
+        } else {
+            0.0
         };
-        antiderivative(s1) - antiderivative(s0)
+        // s1·ρ1 − s0·ρ0 = span·ρ1 + s0·(ρ1 − ρ0).
+        let distance = (span * rho1 + s0 * rho_step + h * h * asinh_step) / 2.0;
+        // ρ1³ − ρ0³ = (ρ1 − ρ0)·(ρ1² + ρ1·ρ0 + ρ0²).
+        let first_moment = rho_step * (rho1 * rho1 + rho1 * rho0 + rho0 * rho0) / 3.0;
+        q0 * distance + q1 * first_moment
     }
+}
+
+/// `asinh(a) − asinh(b)`, accurate when `a` and `b` are close: it is `asinh(a·√(1 + b²) −
+/// b·√(1 + a²))` (`sinh(x − y) = sinh x·cosh y − cosh x·sinh y`), and for `a`, `b` of one sign
+/// that argument is `(a² − b²)/(a·√(1 + b²) + b·√(1 + a²))`.
+fn asinh_difference(a: f64, b: f64) -> f64 {
+    let (root_a, root_b) = (a.hypot(1.0), b.hypot(1.0));
+    let argument = if a * b > 0.0 {
+        (a - b) * (a + b) / (a * root_b + b * root_a)
+    } else {
+        a * root_b - b * root_a
+    };
+    argument.asinh()
 }
 
 impl ContactPressure {
@@ -344,6 +368,48 @@ mod tests {
             }
         }
         sum * du * dv
+    }
+
+    #[test]
+    fn asinh_differences_keep_their_digits() {
+        // asinh(2) − asinh(1) = ln(2 + √5) − ln(1 + √2) = 1.4436355 − 0.8813736 = 0.5622619.
+        assert_relative_eq!(asinh_difference(2.0, 1.0), 0.562_261_9, max_relative = 1e-7);
+        // Opposite signs: asinh(1) − asinh(−1) = 2·0.8813736.
+        assert_relative_eq!(
+            asinh_difference(1.0, -1.0),
+            1.762_747_2,
+            max_relative = 1e-7
+        );
+        // Close arguments: asinh(a + d) − asinh(a) = d/√(1 + a²) to first order; at a = 500,
+        // d = 10⁻⁹ that is 10⁻⁹/500.001 = 1.999996·10⁻¹², where the plain difference of two
+        // values near 6.9 keeps only about four digits.
+        assert_relative_eq!(
+            asinh_difference(500.0 + 1e-9, 500.0),
+            1e-9 / 500.0f64.hypot(1.0),
+            max_relative = 1e-6
+        );
+    }
+
+    #[test]
+    fn a_steep_triangle_at_the_end_of_a_long_edge_keeps_its_distance_moment() {
+        // The property test's case: a 44.6 × 0.077 m footprint with the centre of pressure
+        // 6·10⁻⁸ of the half length inside the aft edge and at 0.999 of the half breadth to
+        // starboard. The load is a triangle 1.2·10⁻⁴ m wide on the aft edge. ρ is convex, so
+        // (Jensen) N·ρ(e) ≤ ∫q·ρ ≤ N·d_max, and ρ changes by ~10⁻⁷ m over the triangle:
+        // ∫q·ρ = N·ρ(e) to 10⁻¹². The antiderivatives of the closed form are ~10¹¹ here.
+        let length = 10f64.powf(1.649_375_287_511_852_6);
+        let breadth = 10f64.powf(-1.113_032_855_831_125);
+        let inside = 1.0 - 10f64.powf(-7.208_748_305_514_86);
+        let e = (
+            -length / 2.0 * inside,
+            -breadth / 2.0 * 0.998_989_914_177_406_2,
+        );
+        let pressure = ContactPressure::balancing(length, breadth, 1.0, e).unwrap();
+        let moment = pressure.distance_moment();
+        let d_max = (length / 2.0).hypot(breadth / 2.0);
+        let at_e = (length / 2.0).hypot(e.1);
+        assert!(moment <= d_max, "{moment} > {d_max}");
+        assert_relative_eq!(moment, at_e, max_relative = 1e-10);
     }
 
     /// r̄ of an a × b rectangle about its centre (`docs/model.md` §5).
