@@ -10,6 +10,7 @@ use axum::http::HeaderValue;
 use clap::{Args, Parser, Subcommand};
 
 use crate::api::validate::RequestCaps;
+use crate::api::wire::{CargoSummaryOutput, Verdict};
 use crate::api::{self, ApiConfig, CorsOrigins, analyses};
 
 /// Direct calculation of the inertial loads and motion trends of heavy cargo on ships.
@@ -280,8 +281,15 @@ fn analyze(args: &AnalyzeArgs) -> ExitCode {
                     return ExitCode::FAILURE;
                 }
             }
-            let any_occurs = response.summary.iter().any(|summary| summary.any_occurs);
-            if args.fail_on_trend && any_occurs {
+            let failing: Vec<_> = response
+                .summary
+                .iter()
+                .filter(|summary| summary.verdict == Verdict::Fail)
+                .collect();
+            if args.fail_on_trend && !failing.is_empty() {
+                for summary in failing {
+                    eprintln!("seafast: {}", failure_line(summary));
+                }
                 ExitCode::from(1)
             } else {
                 ExitCode::SUCCESS
@@ -291,6 +299,35 @@ fn analyze(args: &AnalyzeArgs) -> ExitCode {
             eprintln!("{}", error.problem_text());
             ExitCode::from(2)
         }
+    }
+}
+
+/// One line on why a cargo item fails: its governing trend or check, where, and how much.
+fn failure_line(summary: &CargoSummaryOutput) -> String {
+    let Some(governing) = &summary.governing else {
+        return format!("cargo {:?} fails", summary.cargo_id);
+    };
+    let utilization = governing.utilization.map_or_else(
+        || "no capacity".to_owned(),
+        |value| format!("utilisation {value:.3}"),
+    );
+    format!(
+        "cargo {:?} fails: {} ({}) in {:?}, demand {:.1} {} against capacity {:.1}, {utilization}",
+        summary.cargo_id,
+        json_name(&governing.trend),
+        json_name(&governing.method),
+        governing.label,
+        governing.demand,
+        json_name(&governing.unit),
+        governing.capacity,
+    )
+}
+
+/// The JSON name of a wire enum value (`slide_transverse`, `kN`).
+fn json_name(value: &impl serde::Serialize) -> String {
+    match serde_json::to_value(value) {
+        Ok(serde_json::Value::String(name)) => name,
+        _ => String::new(),
     }
 }
 

@@ -52,6 +52,12 @@ fn fail_on_trend_exits_1_when_a_trend_occurs() {
     let output = seafast(&["analyze", "--fail-on-trend", PAPER], None);
     assert_eq!(output.status.code(), Some(1));
     assert!(!output.stdout.is_empty());
+    // Standard error names each failing item and what governs it.
+    let errors = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        errors.contains("cargo \"position-7\" fails: ") && errors.contains("(friction_only)"),
+        "{errors}"
+    );
 }
 
 #[test]

@@ -361,7 +361,7 @@ proptest! {
 
     #[test]
     fn analyses_match_the_schema(request in arb_analysis()) {
-        let body = answered_by_the_contract("/v1/analyses", &request, "AnalysisResponse", "/summary/0/any_occurs")?;
+        let body = answered_by_the_contract("/v1/analyses", &request, "AnalysisResponse", "/summary/0/verdict")?;
         rows_and_blocks_as_requested(&request, &body)?;
     }
 

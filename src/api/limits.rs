@@ -11,7 +11,7 @@ use super::body::{AnswerEncoding, JsonBody, JsonResponse};
 use super::error::{ApiError, BodyProblems};
 use super::parse::parse;
 use super::validate::{self, RequestCaps};
-use super::wire::{CargoLimitsOutput, LimitsRequest, LimitsResponse, check_name};
+use super::wire::{CargoLimitsOutput, LimitsRequest, LimitsResponse};
 
 /// Runs a limits request from its JSON bytes.
 pub fn run(body: &[u8], limits: &RequestCaps) -> Result<LimitsResponse, ApiError> {
@@ -55,7 +55,7 @@ pub fn run(body: &[u8], limits: &RequestCaps) -> Result<LimitsResponse, ApiError
             max_significant_wave_height_m: height,
             passes_in_any_sea: matches!(limit, WaveHeightLimit::Unlimited),
             fails_in_calm_water: matches!(limit, WaveHeightLimit::Never { .. }),
-            governing_check: governing.map(|check| check_name(check).to_owned()),
+            governing_check: governing.map(Into::into),
             devices_per_side,
         });
     }

@@ -106,11 +106,45 @@ fn merge_tagged_unions(document: &mut Value) {
     }
 }
 
+/// utoipa writes the description of an optional `$ref` field inside its `oneOf`, beside the
+/// `$ref`, where generators drop it (siblings of `$ref` are ignored by most tools); it is moved
+/// up to the property, where every reader looks.
+fn hoist_nullable_reference_descriptions(value: &mut Value) {
+    match value {
+        Value::Object(object) => {
+            let hoisted = object
+                .get_mut("oneOf")
+                .and_then(Value::as_array_mut)
+                .and_then(|members| {
+                    members.iter_mut().find_map(|member| {
+                        let member = member.as_object_mut()?;
+                        if member.contains_key("$ref") {
+                            member.remove("description")
+                        } else {
+                            None
+                        }
+                    })
+                });
+            if let Some(description) = hoisted {
+                object.entry("description").or_insert(description);
+            }
+            object
+                .values_mut()
+                .for_each(hoist_nullable_reference_descriptions);
+        }
+        Value::Array(items) => items
+            .iter_mut()
+            .for_each(hoist_nullable_reference_descriptions),
+        _ => {}
+    }
+}
+
 /// The OpenAPI document as JSON.
 pub fn document() -> Value {
     let (_, api) = super::documented_routes().split_for_parts();
     let mut document = serde_json::to_value(api).unwrap_or(Value::Null);
     merge_tagged_unions(&mut document);
+    hoist_nullable_reference_descriptions(&mut document);
     let examples: [(&str, &[NamedExample]); 3] = [
         (
             "/v1/analyses",

@@ -57,13 +57,21 @@ async fn bow_cargo_slides_forward_and_aft_in_head_seas_as_computed_by_hand() {
         .iter()
         .find(|summary| summary["cargo_id"] == "position-7")
         .unwrap();
-    assert_eq!(summary["any_occurs"], true);
+    // It slides (1.10760 > 1) with friction alone and has no securing: it fails, governed by
+    // a trend at least that severe.
+    assert_eq!(summary["verdict"], "fail");
+    assert_eq!(summary["friction_only"]["verdict"], "fail");
+    assert_eq!(summary["secured"], Value::Null);
+    assert_eq!(summary["governing"], summary["friction_only"]["governing"]);
+    assert_eq!(summary["governing"]["method"], "friction_only");
+    assert_eq!(summary["governing"]["fails"], true);
+    assert!(summary["governing"]["utilization"].as_f64().unwrap() >= 1.10760 - 1e-5);
     assert_eq!(
-        summary["governing"]["slide_longitudinal"]["label"],
+        summary["governing_per_trend"]["slide_longitudinal"]["label"],
         "head-sea-vertical_1"
     );
     close(
-        &summary["governing"]["slide_longitudinal"]["utilization"],
+        &summary["governing_per_trend"]["slide_longitudinal"]["utilization"],
         1.10760,
         1e-5,
     );
@@ -144,11 +152,11 @@ async fn summary_only_results_for_large_batches() {
     assert_eq!(summary.len(), 300);
     // position-7's governing longitudinal slide (see the hand-derived test above): 1.10760.
     assert_eq!(
-        summary[299]["governing"]["slide_longitudinal"]["label"],
+        summary[299]["governing_per_trend"]["slide_longitudinal"]["label"],
         "head-sea-vertical_1"
     );
     close(
-        &summary[299]["governing"]["slide_longitudinal"]["utilization"],
+        &summary[299]["governing_per_trend"]["slide_longitudinal"]["utilization"],
         1.10760,
         1e-5,
     );

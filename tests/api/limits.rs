@@ -40,7 +40,7 @@ async fn failing_with_chains(request: &Value, count: usize) -> Vec<String> {
         .as_object()
         .unwrap()
         .iter()
-        .filter(|(_, check)| check["occurs"] == true)
+        .filter(|(_, check)| check["fails"] == true)
         .map(|(name, _)| name.clone())
         .collect()
 }
@@ -106,7 +106,7 @@ async fn an_arrangement_that_holds_in_any_sea_has_no_wave_height_limit() {
         .as_object()
         .unwrap();
     assert!(
-        checks.values().all(|check| check["occurs"] == false),
+        checks.values().all(|check| check["fails"] == false),
         "{checks:?}"
     );
 }

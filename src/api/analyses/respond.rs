@@ -7,6 +7,7 @@ use seafast_engine::direct::analysis::{CargoResult, DirectResults};
 use seafast_engine::direct::loads::MassPointLoad;
 use seafast_engine::direct::summary::{self, CargoSummary, CheckSummary};
 use seafast_engine::direct::trends::{Trend, TrendKind};
+use seafast_engine::direct::verdict::{self, Governed, GoverningRow, ItemVerdict};
 use seafast_engine::load_case::LabelledField;
 use seafast_engine::securing::balance::Balance;
 
@@ -14,9 +15,10 @@ use crate::api::validate::{LoadCaseSet, ValidAnalysis};
 use crate::api::wire::{
     AnalysisResponse, BreakdownOutput, CargoResultOutput, CargoSummaryOutput,
     CheckComparisonOutput, CssAnnex13Output, CssFactorsOutput, DeviceContributionOutput,
-    FieldDescriptionOutput, FieldOutput, GoverningCheckOutput, GoverningOutput, Horizontal,
-    MassPointOutput, SecuringCheckOutput, SecuringChecksOutput, SecuringOutput, SourceOutput,
-    TrendOutput, TrendTable,
+    FieldDescriptionOutput, FieldOutput, GoverningCheckOutput, GoverningOutput,
+    GoverningPerTrendOutput, GoverningRowOutput, Horizontal, ItemVerdictOutput, MassPointOutput,
+    SecuringCheckComparisonsOutput, SecuringCheckOutput, SecuringChecksOutput, SecuringOutput,
+    SourceOutput, TrendName, TrendOutput, TrendsOutput, Verdict, VerdictMethod,
 };
 
 /// The answer: every field, every result (none when only the summary is asked for), and one
@@ -139,7 +141,7 @@ fn direct_result(
         twist_moment_knm: Some(loads.twist_moment),
         twist_friction_capacity_knm: Some(loads.twist_friction_capacity),
         twist_friction_basis: Some(loads.twist_friction_basis.into()),
-        trends: Some(TrendTable::from_fn(|kind| {
+        trends: Some(TrendsOutput::from_fn(|kind| {
             trend_output(kind, result.trends.get(kind))
         })),
         mass_points: result
@@ -209,15 +211,12 @@ fn css_block(result: &CssResult, device_ids: &[String]) -> CssAnnex13Output {
 }
 
 /// The securing checks of one result (direct or CSS), each with its breakdown.
-fn checks_output(
-    balances: &[Balance],
-    device_ids: &[String],
-) -> SecuringChecksOutput<SecuringCheckOutput> {
+fn checks_output(balances: &[Balance], device_ids: &[String]) -> SecuringChecksOutput {
     let mut table = SecuringChecksOutput::default();
     for balance in balances {
         let trend = balance.trend();
         *table.slot(balance.check) = Some(SecuringCheckOutput {
-            occurs: trend.occurs(),
+            fails: trend.occurs(),
             demand: trend.demand,
             capacity: trend.capacity,
             utilization: trend.utilization(),
@@ -259,26 +258,70 @@ fn cargo_summary(
         summary::of_cargo(&outcome.results, cargo, |result| result.cargo),
         summary::of_cargo(css, cargo, |result| result.cargo),
     );
+    let verdicts = verdict::verdicts(direct, &checks);
+    let verdict_output = |item: ItemVerdict| ItemVerdictOutput {
+        verdict: item.verdict.into(),
+        governing: governing_row(&item.governing, valid, fields),
+    };
     CargoSummaryOutput {
         cargo_id: cargo_id.to_owned(),
-        any_occurs: direct.is_some_and(|summary| summary.any_occurs)
-            || checks.iter().any(|check| {
-                [check.css, check.direct]
-                    .iter()
-                    .flatten()
-                    .any(|(_, trend)| trend.occurs())
-            }),
-        governing: direct.map(|summary| governing_trends(summary, fields)),
+        // An item always has a result in a valid request; without one nothing fails.
+        verdict: verdicts.map_or(Verdict::Pass, |verdicts| verdicts.overall.verdict.into()),
+        governing: verdicts
+            .map(|verdicts| governing_row(&verdicts.overall.governing, valid, fields)),
+        friction_only: verdicts
+            .and_then(|verdicts| verdicts.friction_only)
+            .map(verdict_output),
+        secured: verdicts
+            .and_then(|verdicts| verdicts.secured)
+            .map(verdict_output),
+        governing_per_trend: direct.map(|summary| governing_trends(summary, fields)),
         securing: (!checks.is_empty()).then(|| securing_comparison(&checks, valid, fields)),
     }
 }
 
-/// The governing result of each trend over the direct load cases.
-fn governing_trends(
-    summary: &CargoSummary,
+/// The row that governs a verdict, labelled by its field or (CSS) its load case.
+fn governing_row(
+    row: &GoverningRow,
+    valid: &ValidAnalysis,
     fields: &[LabelledField],
-) -> TrendTable<GoverningOutput> {
-    TrendTable::from_fn(|kind| {
+) -> GoverningRowOutput {
+    let (trend, method, unit, label) = match row.governed {
+        Governed::FrictionOnly(kind) => (
+            TrendName::from(kind),
+            VerdictMethod::FrictionOnly,
+            kind.unit(),
+            &fields[row.index].label,
+        ),
+        Governed::Css(check) => (
+            check.into(),
+            VerdictMethod::CssAnnex13,
+            check.unit(),
+            &valid.motions.load_cases[row.index].id,
+        ),
+        Governed::Direct(check) => (
+            check.into(),
+            VerdictMethod::DirectSecuring,
+            check.unit(),
+            &fields[row.index].label,
+        ),
+    };
+    GoverningRowOutput {
+        trend,
+        method,
+        label: label.clone(),
+        demand: row.trend.demand,
+        capacity: row.trend.capacity,
+        unit: unit.into(),
+        direction: row.trend.direction.map(Into::into),
+        utilization: row.trend.utilization(),
+        fails: row.trend.occurs(),
+    }
+}
+
+/// The governing result of each trend over the direct load cases.
+fn governing_trends(summary: &CargoSummary, fields: &[LabelledField]) -> GoverningPerTrendOutput {
+    GoverningPerTrendOutput::from_fn(|kind| {
         let governing = summary.governing(kind);
         GoverningOutput {
             label: fields[governing.field].label.clone(),
@@ -294,13 +337,13 @@ fn securing_comparison(
     checks: &[CheckSummary],
     valid: &ValidAnalysis,
     fields: &[LabelledField],
-) -> SecuringChecksOutput<CheckComparisonOutput> {
+) -> SecuringCheckComparisonsOutput {
     let governing = |label: String, trend: &Trend| GoverningCheckOutput {
         label,
         utilization: trend.utilization(),
-        occurs: trend.occurs(),
+        fails: trend.occurs(),
     };
-    let mut table = SecuringChecksOutput::default();
+    let mut table = SecuringCheckComparisonsOutput::default();
     for check in checks {
         *table.slot(check.check) = Some(CheckComparisonOutput {
             css: check.css.map(|(load_case, trend)| {

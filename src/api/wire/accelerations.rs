@@ -60,8 +60,12 @@ pub struct FieldPointOutput {
     /// The load case's id.
     pub load_case_id: String,
     /// 1 or 2 for a motion case's extremes; null otherwise.
+    #[schema(required = true)]
     pub extreme: Option<u8>,
-    /// `<id>_1`, `<id>_2` for motion cases, `<id>:<case>` for generated cases, `<id>` otherwise.
+    /// Names the result: `<id>_1` and `<id>_2` for a motion case's two extremes (`_1` the
+    /// combination factors as given, `_2` every dynamic term and both angles reversed, as the
+    /// paper's MC1_1, MC1_2), `<id>:<case>` for a case a rule generates (`roll+heave+`,
+    /// `dnv:r1_c1_port`, …), `<id>` for an instant or a css_annex13 case.
     pub label: String,
     /// Specific force (gravity minus acceleration), in m/s².
     pub specific_force_m_s2: Coordinates,

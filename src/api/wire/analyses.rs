@@ -4,8 +4,11 @@
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
+use seafast_engine::cargo::footprint::TippingEdge;
+use seafast_engine::direct::trends::TrendKind;
+
 use super::{
-    CargoInput, Coordinates, FieldDescriptionOutput, LoadCaseInput, SecuringCheckOutput,
+    CargoInput, Coordinates, FieldDescriptionOutput, LoadCaseInput, SecuringCheckComparisonsOutput,
     SecuringChecksOutput, SecuringOutput, ShipInput,
 };
 
@@ -109,45 +112,84 @@ pub enum TrendDirection {
     Clockwise,
 }
 
-/// One motion trend: demand against capacity.
+/// One motion trend: demand against capacity. A negative demand (lift, tips) is a margin away
+/// from the trend (`docs/model.md` §7.6).
 #[derive(Debug, Clone, Serialize, ToSchema)]
+#[schema(as = Trend)]
 pub struct TrendOutput {
     /// Whether demand exceeds capacity.
     pub occurs: bool,
     /// Which way it would move: for slide_longitudinal, slide_transverse and twist; else null.
+    #[schema(required = true)]
     pub direction: Option<TrendDirection>,
-    /// What the load asks, in `unit`.
+    /// What the load asks, in `unit`; negative for a lift or tip is a margin away from it.
     pub demand: f64,
     /// What friction or weight can give, in `unit`.
     pub capacity: f64,
-    /// demand / capacity; null when capacity ≤ 0.
+    /// demand / capacity; null when capacity ≤ 0. Above 1 the trend occurs; below 0 the load
+    /// holds the item away from it.
+    #[schema(required = true)]
     pub utilization: Option<f64>,
     /// `kN` or `kN·m`.
     pub unit: TrendUnit,
 }
 
-/// One entry per motion trend.
-#[derive(Debug, Clone, Serialize, ToSchema)]
-pub struct TrendTable<T> {
-    /// Sliding along x [P15].
-    pub slide_longitudinal: T,
-    /// Sliding along y [P16].
-    pub slide_transverse: T,
-    /// Sliding in the deck plane (isotropic friction).
-    pub slide_horizontal: T,
-    /// Lifting off the deck [P17].
-    pub lift: T,
-    /// Tipping over the port edge [P18].
-    pub tip_port: T,
-    /// Tipping over the starboard edge [P19].
-    pub tip_starboard: T,
-    /// Tipping over the forward edge [P20].
-    pub tip_forward: T,
-    /// Tipping over the aft edge [P21].
-    pub tip_aft: T,
-    /// Twisting about the vertical [P22–P24].
-    pub twist: T,
+/// Declares a table with one field per motion trend, each an `$entry`, named `$schema` in the
+/// OpenAPI document, and its constructor from a function of the trend kind.
+macro_rules! trend_table {
+    ($(#[$attr:meta])* $name:ident as $schema:ident of $entry:ty) => {
+        $(#[$attr])*
+        #[derive(Debug, Clone, Serialize, ToSchema)]
+        #[schema(as = $schema)]
+        pub struct $name {
+            /// Sliding along x [P15].
+            pub slide_longitudinal: $entry,
+            /// Sliding along y [P16].
+            pub slide_transverse: $entry,
+            /// Sliding in the deck plane (isotropic friction).
+            pub slide_horizontal: $entry,
+            /// Lifting off the deck [P17].
+            pub lift: $entry,
+            /// Tipping over the port edge [P18].
+            pub tip_port: $entry,
+            /// Tipping over the starboard edge [P19].
+            pub tip_starboard: $entry,
+            /// Tipping over the forward edge [P20].
+            pub tip_forward: $entry,
+            /// Tipping over the aft edge [P21].
+            pub tip_aft: $entry,
+            /// Twisting about the vertical [P22–P24].
+            pub twist: $entry,
+        }
+
+        impl $name {
+            /// A table with one entry per trend kind.
+            pub fn from_fn(mut entry: impl FnMut(TrendKind) -> $entry) -> Self {
+                Self {
+                    slide_longitudinal: entry(TrendKind::SlideLongitudinal),
+                    slide_transverse: entry(TrendKind::SlideTransverse),
+                    slide_horizontal: entry(TrendKind::SlideHorizontal),
+                    lift: entry(TrendKind::Lift),
+                    tip_port: entry(TrendKind::Tip(TippingEdge::Port)),
+                    tip_starboard: entry(TrendKind::Tip(TippingEdge::Starboard)),
+                    tip_forward: entry(TrendKind::Tip(TippingEdge::Forward)),
+                    tip_aft: entry(TrendKind::Tip(TippingEdge::Aft)),
+                    twist: entry(TrendKind::Twist),
+                }
+            }
+        }
+    };
 }
+
+trend_table!(
+    /// Every motion trend of one result.
+    TrendsOutput as Trends of TrendOutput
+);
+
+trend_table!(
+    /// The governing result of each trend over the direct load cases.
+    GoverningPerTrendOutput as GoverningPerTrend of GoverningOutput
+);
 
 /// The load on one mass point.
 #[derive(Debug, Clone, Serialize, ToSchema)]
@@ -171,8 +213,12 @@ pub struct CargoResultOutput {
     /// The load case's id.
     pub load_case_id: String,
     /// 1 or 2 for a motion case's extremes; null otherwise.
+    #[schema(required = true)]
     pub extreme: Option<u8>,
-    /// `<id>_1`, `<id>_2` for motion cases, `<id>:<case>` for generated cases, `<id>` otherwise.
+    /// Names the result: `<id>_1` and `<id>_2` for a motion case's two extremes (`_1` the
+    /// combination factors as given, `_2` every dynamic term and both angles reversed, as the
+    /// paper's MC1_1, MC1_2), `<id>:<case>` for a case a rule generates (`roll+heave+`,
+    /// `dnv:r1_c1_port`, …), `<id>` for an instant or a css_annex13 case.
     pub label: String,
     /// Mass, in t.
     pub mass_t: f64,
@@ -206,8 +252,9 @@ pub struct CargoResultOutput {
     pub twist_friction_basis: Option<TwistFrictionBasisOutput>,
     /// Every motion trend (direct method).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub trends: Option<TrendTable<TrendOutput>>,
+    pub trends: Option<TrendsOutput>,
     /// Per-point loads when `options.include_mass_points` is true; else null.
+    #[schema(required = true)]
     pub mass_points: Option<Vec<MassPointOutput>>,
     // Boxed, like `securing`: a result carries at most one of the two, and inline they
     // tripled the size of every result held while the answer is written.
@@ -260,56 +307,173 @@ pub struct CssAnnex13Output {
     /// F_x, F_y, F_z, in kN.
     pub external_forces_kn: Coordinates,
     /// The balances.
-    pub checks: SecuringChecksOutput<SecuringCheckOutput>,
+    pub checks: SecuringChecksOutput,
 }
 
 /// The governing result of a securing check by one method.
 #[derive(Debug, Clone, Serialize, ToSchema)]
+#[schema(as = GoverningCheck)]
 pub struct GoverningCheckOutput {
     /// The label of the governing result.
     pub label: String,
     /// Its utilisation (null when its capacity ≤ 0).
+    #[schema(required = true)]
     pub utilization: Option<f64>,
-    /// Whether the check fails there.
-    pub occurs: bool,
+    /// Whether the check fails there (demand exceeds capacity).
+    pub fails: bool,
 }
 
 /// A securing check by the CSS method and by the direct method, side by side.
 #[derive(Debug, Clone, Serialize, ToSchema)]
+#[schema(as = CheckComparison)]
 pub struct CheckComparisonOutput {
     /// By the CSS Annex 13 method (null without a css_annex13 load case).
+    #[schema(required = true)]
     pub css: Option<GoverningCheckOutput>,
     /// By the direct method (null without devices or direct load cases).
+    #[schema(required = true)]
     pub direct: Option<GoverningCheckOutput>,
 }
 
-// The same fields as `GoverningCheckOutput`, kept apart because one type would change the
-// OpenAPI document: the schemas differ in name and in what `occurs` says (a trend occurs, a check
-// fails), and this one is inlined in `TrendTable_GoverningOutput` where the other is a component.
+// The same fields as `GoverningCheckOutput` but for what the flag says: a trend occurs (the
+// paper's word), a check fails.
 /// The governing result of one trend.
 #[derive(Debug, Clone, Serialize, ToSchema)]
+#[schema(as = GoverningResult)]
 pub struct GoverningOutput {
     /// The label of the governing result.
     pub label: String,
     /// Its utilisation (null when its capacity ≤ 0).
+    #[schema(required = true)]
     pub utilization: Option<f64>,
     /// Whether the trend occurs there.
     pub occurs: bool,
 }
 
-/// The governing case of each trend for one cargo item.
+/// Pass or fail.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Verdict {
+    /// Nothing that counts occurs or fails.
+    Pass,
+    /// A trend occurs or a securing check fails.
+    Fail,
+}
+
+/// A motion trend or a securing check, by its name in `trends` and `checks`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum TrendName {
+    /// Sliding along x (friction only).
+    SlideLongitudinal,
+    /// Sliding along y (friction only).
+    SlideTransverse,
+    /// Sliding in the deck plane (friction only).
+    SlideHorizontal,
+    /// Lifting off the deck (friction only).
+    Lift,
+    /// Tipping over the port edge.
+    TipPort,
+    /// Tipping over the starboard edge.
+    TipStarboard,
+    /// Tipping over the forward edge.
+    TipForward,
+    /// Tipping over the aft edge.
+    TipAft,
+    /// Twisting about the vertical (friction only).
+    Twist,
+    /// Sliding toward port against the devices (securing check).
+    SlidePort,
+    /// Sliding toward starboard against the devices (securing check).
+    SlideStarboard,
+    /// Sliding forward against the devices (securing check).
+    SlideForward,
+    /// Sliding aft against the devices (securing check).
+    SlideAft,
+    /// The rule of thumb against moving toward port (CSS securing check).
+    RuleOfThumbPort,
+    /// The rule of thumb against moving toward starboard (CSS securing check).
+    RuleOfThumbStarboard,
+}
+
+/// Which calculation a governing row comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum VerdictMethod {
+    /// A motion trend of a direct load case with friction and weight alone (no devices).
+    FrictionOnly,
+    /// A securing check of a css_annex13 load case.
+    CssAnnex13,
+    /// A securing check on the direct loads, with the devices.
+    DirectSecuring,
+}
+
+/// The row that governs a verdict: the most severe trend or check that counts.
 #[derive(Debug, Clone, Serialize, ToSchema)]
+#[schema(as = GoverningRow)]
+pub struct GoverningRowOutput {
+    /// The trend or securing check.
+    pub trend: TrendName,
+    /// Which calculation it comes from.
+    pub method: VerdictMethod,
+    /// Where it governs: the result's label (friction_only, direct_securing) or the load
+    /// case's id (css_annex13).
+    pub label: String,
+    /// What the load asks, in `unit` (negative: a margin away from the trend).
+    pub demand: f64,
+    /// What friction, weight and (for checks) devices can give, in `unit`.
+    pub capacity: f64,
+    /// `kN` or `kN·m`.
+    pub unit: TrendUnit,
+    /// Which way it would move: for slide_longitudinal, slide_transverse and twist; else null.
+    #[schema(required = true)]
+    pub direction: Option<TrendDirection>,
+    /// demand / capacity; null when capacity ≤ 0.
+    #[schema(required = true)]
+    pub utilization: Option<f64>,
+    /// Whether it fails: the trend occurs or the check's demand exceeds its capacity.
+    pub fails: bool,
+}
+
+/// A verdict and the row that governs it.
+#[derive(Debug, Clone, Serialize, ToSchema)]
+#[schema(as = ItemVerdict)]
+pub struct ItemVerdictOutput {
+    /// Pass or fail.
+    pub verdict: Verdict,
+    /// The most severe row.
+    pub governing: GoverningRowOutput,
+}
+
+/// The verdict on one cargo item, what governs it, and the governing case of each trend and
+/// check (`docs/model.md` §7.7).
+#[derive(Debug, Clone, Serialize, ToSchema)]
+#[schema(as = CargoSummary)]
 pub struct CargoSummaryOutput {
     /// The cargo item's id.
     pub cargo_id: String,
-    /// Whether any trend occurs in any load case.
-    pub any_occurs: bool,
+    /// The verdict that counts: for an item with securing checks, those checks plus every
+    /// friction-only trend no check covers (lift, twist, an unchecked tip); else friction only.
+    pub verdict: Verdict,
+    /// What governs `verdict` (null only for an item without any result).
+    #[schema(required = true)]
+    pub governing: Option<GoverningRowOutput>,
+    /// Friction and weight alone, over the direct load cases: fails when any trend occurs in
+    /// any of them; null with only css_annex13 cases.
+    #[schema(required = true)]
+    pub friction_only: Option<ItemVerdictOutput>,
+    /// The securing checks (CSS Annex 13 and the direct balances with devices): fails when any
+    /// check fails in any load case; null when the item has no securing check.
+    #[schema(required = true)]
+    pub secured: Option<ItemVerdictOutput>,
     /// The result with the highest utilisation per trend (an occurring trend with null
     /// utilisation ranks highest), over the direct load cases; null with only CSS cases.
-    pub governing: Option<TrendTable<GoverningOutput>>,
+    #[schema(required = true)]
+    pub governing_per_trend: Option<GoverningPerTrendOutput>,
     /// Each securing check by the CSS method and by the direct method, side by side; null
     /// when neither applies.
-    pub securing: Option<SecuringChecksOutput<CheckComparisonOutput>>,
+    #[schema(required = true)]
+    pub securing: Option<SecuringCheckComparisonsOutput>,
 }
 
 /// The response of `POST /v1/analyses`.
@@ -321,23 +485,4 @@ pub struct AnalysisResponse {
     pub results: Vec<CargoResultOutput>,
     /// One per cargo item.
     pub summary: Vec<CargoSummaryOutput>,
-}
-
-impl<T> TrendTable<T> {
-    /// A table with one entry per trend kind.
-    pub fn from_fn(mut entry: impl FnMut(seafast_engine::direct::trends::TrendKind) -> T) -> Self {
-        use seafast_engine::cargo::footprint::TippingEdge;
-        use seafast_engine::direct::trends::TrendKind;
-        Self {
-            slide_longitudinal: entry(TrendKind::SlideLongitudinal),
-            slide_transverse: entry(TrendKind::SlideTransverse),
-            slide_horizontal: entry(TrendKind::SlideHorizontal),
-            lift: entry(TrendKind::Lift),
-            tip_port: entry(TrendKind::Tip(TippingEdge::Port)),
-            tip_starboard: entry(TrendKind::Tip(TippingEdge::Starboard)),
-            tip_forward: entry(TrendKind::Tip(TippingEdge::Forward)),
-            tip_aft: entry(TrendKind::Tip(TippingEdge::Aft)),
-            twist: entry(TrendKind::Twist),
-        }
-    }
 }

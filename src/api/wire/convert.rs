@@ -5,10 +5,13 @@
 //! their JSON names and schema documentation are the contract's, and the engine does not depend
 //! on serde or utoipa.
 
+use seafast_engine::cargo::footprint::TippingEdge;
 use seafast_engine::css::accelerations::{Rounding, StowageLevel};
 use seafast_engine::css::balances::CssMethod;
-use seafast_engine::direct::trends::{self, Direction};
+use seafast_engine::direct::trends::{self, Direction, TrendKind};
 use seafast_engine::direct::twist::TwistFrictionBasis;
+use seafast_engine::direct::verdict;
+use seafast_engine::securing::balance::Check;
 use seafast_engine::securing::device::{DeviceKind, Longitudinal, Transverse};
 use seafast_engine::sources::rules::{dnv, noble_denton};
 use seafast_engine::{ShipPoint, ShipVector};
@@ -16,7 +19,7 @@ use seafast_engine::{ShipPoint, ShipVector};
 use super::{
     Coordinates, CssMethodInput, DeviceKindInput, HeaveDirectionInput, LongitudinalWayInput,
     RoundingInput, ServiceRestrictionInput, StowageLevelInput, TransverseSideInput, TrendDirection,
-    TrendUnit, TwistFrictionBasisOutput, VesselClassInput,
+    TrendName, TrendUnit, TwistFrictionBasisOutput, Verdict, VesselClassInput,
 };
 
 /// `impl From<from> for to`, variant by variant. The match is on the source, so a variant
@@ -114,6 +117,45 @@ enum_conversion!(Direction => TrendDirection {
 enum_conversion!(trends::TrendUnit => TrendUnit {
     Kilonewton => Kilonewton,
     KilonewtonMetre => KilonewtonMetre,
+});
+
+impl From<TrendKind> for TrendName {
+    fn from(kind: TrendKind) -> Self {
+        match kind {
+            TrendKind::SlideLongitudinal => Self::SlideLongitudinal,
+            TrendKind::SlideTransverse => Self::SlideTransverse,
+            TrendKind::SlideHorizontal => Self::SlideHorizontal,
+            TrendKind::Lift => Self::Lift,
+            TrendKind::Tip(edge) => edge.into(),
+            TrendKind::Twist => Self::Twist,
+        }
+    }
+}
+
+impl From<Check> for TrendName {
+    fn from(check: Check) -> Self {
+        match check {
+            Check::SlidePort => Self::SlidePort,
+            Check::SlideStarboard => Self::SlideStarboard,
+            Check::SlideForward => Self::SlideForward,
+            Check::SlideAft => Self::SlideAft,
+            Check::Tip(edge) => edge.into(),
+            Check::RuleOfThumbPort => Self::RuleOfThumbPort,
+            Check::RuleOfThumbStarboard => Self::RuleOfThumbStarboard,
+        }
+    }
+}
+
+enum_conversion!(verdict::Verdict => Verdict {
+    Pass => Pass,
+    Fail => Fail,
+});
+
+enum_conversion!(TippingEdge => TrendName {
+    Port => TipPort,
+    Starboard => TipStarboard,
+    Forward => TipForward,
+    Aft => TipAft,
 });
 
 impl From<ShipVector> for Coordinates {

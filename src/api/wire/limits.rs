@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::{CargoInput, CssCaseInput, DeviceInput, ShipInput};
+use super::{CargoInput, CssCaseInput, DeviceInput, ShipInput, TrendName};
 
 from_objects_only!(LimitsOptions, LimitsRequest);
 
@@ -57,17 +57,20 @@ pub struct CargoLimitsOutput {
     pub cargo_id: String,
     /// The largest significant wave height for which every balance passes, in m (within
     /// 1e-4 m); null when it passes in any sea or fails even in calm water.
+    #[schema(required = true)]
     pub max_significant_wave_height_m: Option<f64>,
     /// Every balance passes with f_R = 1 (any sea).
     pub passes_in_any_sea: bool,
     /// Some balance fails even as Hs → 0 (or one that does not depend on the sea fails).
     pub fails_in_calm_water: bool,
     /// The check that fails first beyond the limit (or in calm water); null when it passes in any sea.
-    pub governing_check: Option<String>,
+    #[schema(required = true)]
+    pub governing_check: Option<TrendName>,
     /// The smallest number of `added_device` copies per side (n pulling toward port and n
     /// toward starboard, 2n added in all; with a lengthwise pull ⌈n/2⌉ of each side's pull
     /// its way and ⌊n/2⌋ the other) that makes every balance pass at the assessment's wave
     /// height; null without `added_device` or when `max_devices_per_side` do not suffice.
+    #[schema(required = true)]
     pub devices_per_side: Option<u32>,
 }
 

@@ -3,7 +3,10 @@
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::{Coordinates, TrendUnit};
+use seafast_engine::cargo::footprint::TippingEdge;
+use seafast_engine::securing::balance::Check;
+
+use super::{CheckComparisonOutput, Coordinates, TrendUnit};
 
 from_objects_only!(
     SecuringInput,
@@ -129,8 +132,10 @@ pub struct DeviceContributionOutput {
     /// Its calculated strength CS (MSL for the rule of thumb), in kN.
     pub cs_kn: f64,
     /// Its efficiency f (sliding checks); null for tipping checks.
+    #[schema(required = true)]
     pub efficiency: Option<f64>,
     /// Its lever arm about the tipping edge, in m (tipping checks); null for sliding checks.
+    #[schema(required = true)]
     pub lever_m: Option<f64>,
     /// What it adds to the capacity, in the check's unit.
     pub contribution: f64,
@@ -140,8 +145,10 @@ pub struct DeviceContributionOutput {
 #[derive(Debug, Clone, Serialize, ToSchema)]
 pub struct BreakdownOutput {
     /// Friction part (sliding checks), in kN.
+    #[schema(required = true)]
     pub friction: Option<f64>,
     /// Weight part (tipping checks: the restoring moment, in kN·m).
+    #[schema(required = true)]
     pub weight: Option<f64>,
     /// Each counted device.
     pub devices: Vec<DeviceContributionOutput>,
@@ -153,14 +160,16 @@ pub struct BreakdownOutput {
 // says so), and a flattened `TrendOutput` would be an `allOf` in the OpenAPI document.
 /// One securing check: the trend shape plus its breakdown.
 #[derive(Debug, Clone, Serialize, ToSchema)]
+#[schema(as = SecuringCheck)]
 pub struct SecuringCheckOutput {
-    /// Whether demand exceeds capacity.
-    pub occurs: bool,
+    /// Whether the check fails: demand exceeds capacity.
+    pub fails: bool,
     /// What the load asks, in `unit`.
     pub demand: f64,
     /// What friction, weight and devices can give, in `unit`.
     pub capacity: f64,
     /// demand / capacity; null when capacity ≤ 0.
+    #[schema(required = true)]
     pub utilization: Option<f64>,
     /// `kN` or `kN·m`.
     pub unit: TrendUnit,
@@ -168,95 +177,75 @@ pub struct SecuringCheckOutput {
     pub breakdown: BreakdownOutput,
 }
 
-/// Securing checks by name; a check that does not apply is absent.
-#[derive(Debug, Clone, Serialize, ToSchema)]
-pub struct SecuringChecksOutput<T> {
-    /// Sliding toward port (held by devices pulling to starboard).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub slide_port: Option<T>,
-    /// Sliding toward starboard.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub slide_starboard: Option<T>,
-    /// Sliding forward.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub slide_forward: Option<T>,
-    /// Sliding aft.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub slide_aft: Option<T>,
-    /// Tipping over the port edge.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub tip_port: Option<T>,
-    /// Tipping over the starboard edge.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub tip_starboard: Option<T>,
-    /// Tipping over the forward edge (direct method only).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub tip_forward: Option<T>,
-    /// Tipping over the aft edge (direct method only).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub tip_aft: Option<T>,
-    /// Rule of thumb against moving to port (CSS only).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub rule_of_thumb_port: Option<T>,
-    /// Rule of thumb against moving to starboard (CSS only).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub rule_of_thumb_starboard: Option<T>,
-}
-
-impl<T> Default for SecuringChecksOutput<T> {
-    fn default() -> Self {
-        Self {
-            slide_port: None,
-            slide_starboard: None,
-            slide_forward: None,
-            slide_aft: None,
-            tip_port: None,
-            tip_starboard: None,
-            tip_forward: None,
-            tip_aft: None,
-            rule_of_thumb_port: None,
-            rule_of_thumb_starboard: None,
+/// Declares a table of securing checks by name, each an optional `$entry` (a check that does
+/// not apply is absent), named `$schema` in the OpenAPI document.
+macro_rules! check_table {
+    ($(#[$attr:meta])* $name:ident as $schema:ident of $entry:ty) => {
+        $(#[$attr])*
+        #[derive(Debug, Clone, Default, Serialize, ToSchema)]
+        #[schema(as = $schema)]
+        pub struct $name {
+            /// Sliding toward port (held by devices pulling to starboard).
+            #[serde(skip_serializing_if = "Option::is_none")]
+            pub slide_port: Option<$entry>,
+            /// Sliding toward starboard.
+            #[serde(skip_serializing_if = "Option::is_none")]
+            pub slide_starboard: Option<$entry>,
+            /// Sliding forward.
+            #[serde(skip_serializing_if = "Option::is_none")]
+            pub slide_forward: Option<$entry>,
+            /// Sliding aft.
+            #[serde(skip_serializing_if = "Option::is_none")]
+            pub slide_aft: Option<$entry>,
+            /// Tipping over the port edge.
+            #[serde(skip_serializing_if = "Option::is_none")]
+            pub tip_port: Option<$entry>,
+            /// Tipping over the starboard edge.
+            #[serde(skip_serializing_if = "Option::is_none")]
+            pub tip_starboard: Option<$entry>,
+            /// Tipping over the forward edge (direct method only).
+            #[serde(skip_serializing_if = "Option::is_none")]
+            pub tip_forward: Option<$entry>,
+            /// Tipping over the aft edge (direct method only).
+            #[serde(skip_serializing_if = "Option::is_none")]
+            pub tip_aft: Option<$entry>,
+            /// Rule of thumb against moving to port (CSS only).
+            #[serde(skip_serializing_if = "Option::is_none")]
+            pub rule_of_thumb_port: Option<$entry>,
+            /// Rule of thumb against moving to starboard (CSS only).
+            #[serde(skip_serializing_if = "Option::is_none")]
+            pub rule_of_thumb_starboard: Option<$entry>,
         }
-    }
-}
 
-/// The JSON name of a securing check.
-pub fn check_name(check: seafast_engine::securing::balance::Check) -> &'static str {
-    use seafast_engine::cargo::footprint::TippingEdge;
-    use seafast_engine::securing::balance::Check;
-    match check {
-        Check::SlidePort => "slide_port",
-        Check::SlideStarboard => "slide_starboard",
-        Check::SlideForward => "slide_forward",
-        Check::SlideAft => "slide_aft",
-        Check::Tip(TippingEdge::Port) => "tip_port",
-        Check::Tip(TippingEdge::Starboard) => "tip_starboard",
-        Check::Tip(TippingEdge::Forward) => "tip_forward",
-        Check::Tip(TippingEdge::Aft) => "tip_aft",
-        Check::RuleOfThumbPort => "rule_of_thumb_port",
-        Check::RuleOfThumbStarboard => "rule_of_thumb_starboard",
-    }
-}
-
-impl<T> SecuringChecksOutput<T> {
-    /// The slot of one check.
-    pub fn slot(&mut self, check: seafast_engine::securing::balance::Check) -> &mut Option<T> {
-        use seafast_engine::cargo::footprint::TippingEdge;
-        use seafast_engine::securing::balance::Check;
-        match check {
-            Check::SlidePort => &mut self.slide_port,
-            Check::SlideStarboard => &mut self.slide_starboard,
-            Check::SlideForward => &mut self.slide_forward,
-            Check::SlideAft => &mut self.slide_aft,
-            Check::Tip(TippingEdge::Port) => &mut self.tip_port,
-            Check::Tip(TippingEdge::Starboard) => &mut self.tip_starboard,
-            Check::Tip(TippingEdge::Forward) => &mut self.tip_forward,
-            Check::Tip(TippingEdge::Aft) => &mut self.tip_aft,
-            Check::RuleOfThumbPort => &mut self.rule_of_thumb_port,
-            Check::RuleOfThumbStarboard => &mut self.rule_of_thumb_starboard,
+        impl $name {
+            /// The slot of one check.
+            pub fn slot(&mut self, check: Check) -> &mut Option<$entry> {
+                match check {
+                    Check::SlidePort => &mut self.slide_port,
+                    Check::SlideStarboard => &mut self.slide_starboard,
+                    Check::SlideForward => &mut self.slide_forward,
+                    Check::SlideAft => &mut self.slide_aft,
+                    Check::Tip(TippingEdge::Port) => &mut self.tip_port,
+                    Check::Tip(TippingEdge::Starboard) => &mut self.tip_starboard,
+                    Check::Tip(TippingEdge::Forward) => &mut self.tip_forward,
+                    Check::Tip(TippingEdge::Aft) => &mut self.tip_aft,
+                    Check::RuleOfThumbPort => &mut self.rule_of_thumb_port,
+                    Check::RuleOfThumbStarboard => &mut self.rule_of_thumb_starboard,
+                }
+            }
         }
-    }
+    };
 }
+
+check_table!(
+    /// The securing checks of one result.
+    SecuringChecksOutput as SecuringChecks of SecuringCheckOutput
+);
+
+check_table!(
+    /// Each securing check's governing result by the CSS and the direct method.
+    SecuringCheckComparisonsOutput as SecuringCheckComparisons of CheckComparisonOutput
+);
 
 /// The securing checks of a cargo item on one direct result.
 #[derive(Debug, Clone, Serialize, ToSchema)]
@@ -264,5 +253,5 @@ pub struct SecuringOutput {
     /// CS = MSL / safety_factor.
     pub safety_factor: f64,
     /// The checks.
-    pub checks: SecuringChecksOutput<SecuringCheckOutput>,
+    pub checks: SecuringChecksOutput,
 }

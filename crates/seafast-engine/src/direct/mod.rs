@@ -6,7 +6,8 @@
 //!   from the no-tension pressure over the footprint;
 //! - [`trends`]: each trend as demand, capacity and utilisation;
 //! - [`analysis`]: every cargo item in every field;
-//! - [`summary`]: the governing case of each trend, and the securing checks side by side.
+//! - [`summary`]: the governing case of each trend, and the securing checks side by side;
+//! - [`verdict`]: pass or fail per cargo item, friction only and secured, and what governs.
 
 pub mod analysis;
 pub mod contact_polygon;
@@ -15,3 +16,4 @@ pub mod loads;
 pub mod summary;
 pub mod trends;
 pub mod twist;
+pub mod verdict;
