@@ -5,6 +5,8 @@ use serde_json::Value;
 use utoipa::OpenApi;
 
 use super::error::{FieldError, Problem};
+use super::validate::RequestCaps;
+use super::{accelerations, analyses, limits};
 
 #[derive(OpenApi)]
 #[openapi(
@@ -155,7 +157,7 @@ pub fn document() -> Value {
                     PAPER_EXAMPLE,
                 ),
                 (
-                    "css_annex13",
+                    "secured_transformer",
                     "CSS Annex 13 with lashings, and a direct heel case",
                     CSS_EXAMPLE,
                 ),
@@ -196,8 +198,37 @@ pub fn document() -> Value {
         if let Some(Value::Object(media)) = document.pointer_mut(&content) {
             media.insert("examples".to_owned(), Value::Object(values));
         }
+        let answers: serde_json::Map<String, Value> = named
+            .iter()
+            .filter_map(|(name, summary, text)| {
+                Some((
+                    (*name).to_owned(),
+                    serde_json::json!({"summary": summary, "value": answer(path, text)?}),
+                ))
+            })
+            .collect();
+        let answer_content = format!(
+            "/paths/{}/post/responses/200/content/application~1json",
+            path.replace('/', "~1")
+        );
+        if let Some(Value::Object(media)) = document.pointer_mut(&answer_content) {
+            media.insert("examples".to_owned(), Value::Object(answers));
+        }
     }
     document
+}
+
+/// The service's own answer to an example request, so that the document's response examples
+/// are real answers and the drift test of the committed document fails when they change.
+fn answer(path: &str, request: &str) -> Option<Value> {
+    let caps = RequestCaps::default();
+    let body = request.as_bytes();
+    match path {
+        "/v1/analyses" => serde_json::to_value(analyses::run(body, &caps).ok()?.response).ok(),
+        "/v1/accelerations" => serde_json::to_value(accelerations::run(body, &caps).ok()?).ok(),
+        "/v1/limits" => serde_json::to_value(limits::run(body, &caps).ok()?).ok(),
+        _ => None,
+    }
 }
 
 /// The document as the text committed at `openapi/openapi.json`.

@@ -25,9 +25,32 @@ async fn served_document_is_openapi_3_1_with_the_paper_example() {
         ["examples"];
     assert_eq!(examples["paper"]["value"]["ship"]["length_pp_m"], 386.0);
     assert_eq!(
-        examples["css_annex13"]["value"]["load_cases"][0]["type"],
+        examples["secured_transformer"]["value"]["load_cases"][0]["type"],
         "css_annex13"
     );
+}
+
+#[test]
+fn the_paper_case_is_the_default_example_and_each_answer_is_documented() {
+    // Swagger UI preselects the first example of a media type.
+    let document = seafast::api::openapi::document();
+    let operation = &document["paths"]["/v1/analyses"]["post"];
+    let requests = operation["requestBody"]["content"]["application/json"]["examples"]
+        .as_object()
+        .unwrap();
+    assert_eq!(requests.keys().next().unwrap(), "paper");
+    // The answer to each example request is its response example: the paper case has
+    // 9 positions × (2 motion cases × 2 extremes + still water) = 45 results.
+    let answers = operation["responses"]["200"]["content"]["application/json"]["examples"]
+        .as_object()
+        .unwrap();
+    assert_eq!(
+        answers.keys().collect::<Vec<_>>(),
+        requests.keys().collect::<Vec<_>>()
+    );
+    let paper = &answers["paper"]["value"];
+    assert_eq!(paper["results"].as_array().unwrap().len(), 45);
+    assert_eq!(paper["summary"].as_array().unwrap().len(), 9);
 }
 
 #[tokio::test]
