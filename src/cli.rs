@@ -1,6 +1,6 @@
 //! The command line: `seafast serve`, `seafast analyze FILE|-`, `seafast openapi`.
 
-use std::io::Read;
+use std::io::{IsTerminal, Read};
 use std::net::SocketAddr;
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -135,8 +135,10 @@ fn cors_origins(origins: &[String]) -> Result<CorsOrigins, String> {
 fn serve(args: ServeArgs) -> ExitCode {
     let filter = tracing_subscriber::EnvFilter::try_from_default_env()
         .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info,tower_http=info"));
+    // Colour codes only for a person at a terminal, never into a log file or a pipe.
     let logs = tracing_subscriber::fmt()
         .with_writer(std::io::stderr)
+        .with_ansi(std::io::stderr().is_terminal())
         .with_env_filter(filter);
     // One JSON object per line for log collectors; readable text otherwise.
     if std::env::var("SEAFAST_LOG_FORMAT").is_ok_and(|format| format == "json") {
@@ -222,7 +224,8 @@ async fn listen(
     drain_timeout: Duration,
 ) -> std::io::Result<()> {
     let listener = tokio::net::TcpListener::bind(address).await?;
-    tracing::info!(address = %listener.local_addr()?, "seafast listening");
+    let address = listener.local_addr()?;
+    tracing::info!("listening on http://{address} — docs at http://{address}/docs/");
     let stopping = Arc::new(tokio::sync::Notify::new());
     let signalled = stopping.clone();
     let server = axum::serve(listener, api::router(config)).with_graceful_shutdown(async move {

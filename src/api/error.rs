@@ -86,6 +86,12 @@ pub enum ApiError {
     /// The body was not received within the time limit (408).
     #[error("the body was not received within the time limit")]
     BodyTimedOut,
+    /// A browser's CORS preflight from an origin the server does not allow (403).
+    #[error(
+        "cross-origin calls from {0} are not allowed; start the server with \
+         --cors-allowed-origins {0} (or SEAFAST_CORS_ALLOWED_ORIGINS={0}) to allow them"
+    )]
+    OriginNotAllowed(String),
     /// A bug: details are logged, not sent (500).
     #[error("an internal error occurred")]
     Internal,
@@ -104,6 +110,7 @@ impl ApiError {
             ApiError::Internal => StatusCode::INTERNAL_SERVER_ERROR,
             ApiError::Overloaded | ApiError::TimedOut(_) => StatusCode::SERVICE_UNAVAILABLE,
             ApiError::BodyTimedOut => StatusCode::REQUEST_TIMEOUT,
+            ApiError::OriginNotAllowed(_) => StatusCode::FORBIDDEN,
         }
     }
 
@@ -122,6 +129,7 @@ impl ApiError {
             ApiError::Overloaded => ("overloaded", "Service at capacity"),
             ApiError::TimedOut(_) => ("timed-out", "Calculation timed out"),
             ApiError::BodyTimedOut => ("body-timed-out", "Body not received in time"),
+            ApiError::OriginNotAllowed(_) => ("origin-not-allowed", "Origin not allowed"),
         }
     }
 

@@ -28,8 +28,8 @@ use std::time::Duration;
 
 use axum::Router;
 use axum::extract::DefaultBodyLimit;
-use axum::http::{HeaderValue, Method, StatusCode, header};
-use axum::response::{IntoResponse, Response};
+use axum::http::{HeaderName, HeaderValue, Method, StatusCode, header};
+use axum::response::{IntoResponse, Redirect, Response};
 use serde::Serialize;
 use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::compression::CompressionLayer;
@@ -168,6 +168,11 @@ pub fn router(config: &ApiConfig) -> Router {
         .with_state(state)
         // The UI reads the document from our own route, so it is served once, as documented.
         .merge(SwaggerUi::new("/docs").config(utoipa_swagger_ui::Config::from("/openapi.json")))
+        // A person who opens the server's address finds the documentation.
+        .route(
+            "/",
+            axum::routing::get(|| async { Redirect::temporary("/docs/") }),
+        )
         .fallback(|| async { ApiError::NotFound });
     with_layers(api, config)
 }
@@ -197,6 +202,11 @@ pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
         Some(cors) => api.layer(cors),
         None => api,
     };
+    // Outside the CORS layer, so that it sees every preflight first.
+    let origins = config.cors_origins.clone();
+    let api = api.layer(axum::middleware::from_fn(move |request, next| {
+        refuse_unknown_origins(origins.clone(), request, next)
+    }));
     api.layer(CompressionLayer::new().gzip(true))
         .layer(PropagateRequestIdLayer::x_request_id())
         .layer(
@@ -223,6 +233,38 @@ pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
 /// The request-id header, generated when a client sends none and echoed in every response.
 pub const REQUEST_ID: &str = "x-request-id";
 
+/// A browser's preflight (OPTIONS with `Origin` and `Access-Control-Request-Method`) from an
+/// origin that is not allowed gets a 403 problem that says how to allow it, instead of a bare
+/// 405 (CORS off) or a 200 without CORS headers that the browser reports as a network error.
+async fn refuse_unknown_origins(
+    origins: CorsOrigins,
+    request: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    let headers = request.headers();
+    let is_preflight = request.method() == Method::OPTIONS
+        && headers.contains_key(header::ACCESS_CONTROL_REQUEST_METHOD);
+    let origin = headers.get(header::ORIGIN).cloned();
+    match origin {
+        Some(origin) if is_preflight && !origins.allows(&origin) => {
+            ApiError::OriginNotAllowed(String::from_utf8_lossy(origin.as_bytes()).into_owned())
+                .into_response()
+        }
+        _ => next.run(request).await,
+    }
+}
+
+impl CorsOrigins {
+    /// Whether a browser page from `origin` may call the API.
+    fn allows(&self, origin: &HeaderValue) -> bool {
+        match self {
+            CorsOrigins::None => false,
+            CorsOrigins::Any => true,
+            CorsOrigins::List(origins) => origins.contains(origin),
+        }
+    }
+}
+
 fn cors_layer(origins: &CorsOrigins) -> Option<CorsLayer> {
     let allow = match origins {
         CorsOrigins::None => return None,
@@ -233,7 +275,9 @@ fn cors_layer(origins: &CorsOrigins) -> Option<CorsLayer> {
         CorsLayer::new()
             .allow_origin(allow)
             .allow_methods([Method::GET, Method::POST])
-            .allow_headers([header::CONTENT_TYPE])
+            // A client may send its own request id and read the one it gets back.
+            .allow_headers([header::CONTENT_TYPE, HeaderName::from_static(REQUEST_ID)])
+            .expose_headers([HeaderName::from_static(REQUEST_ID)])
             .max_age(Duration::from_secs(3600)),
     )
 }

@@ -14,8 +14,12 @@ use super::{accelerations, analyses, limits};
         title = "Seafast",
         description = "Direct calculation of the inertial forces, moments and motion trends \
             (sliding, tipping, lifting, twisting) of heavy cargo on ships, after Han et al. (2024). \
-            Ship axes: x forward, y to port, z up; units in every field name.",
-        license(name = "Proprietary")
+            Ship axes: x forward, y to port, z up; units in every field name. \
+            Every error is an RFC 9457 problem document (application/problem+json); besides the \
+            statuses listed per operation, any path answers 404 when it does not exist, 405 for \
+            a method it does not take, and 403 to a browser's CORS preflight from an origin the \
+            server does not allow (the detail says how to allow it).",
+        license(name = "MIT OR Apache-2.0", identifier = "MIT OR Apache-2.0")
     ),
     components(schemas(Problem, FieldError)),
     tags(

@@ -9,7 +9,7 @@ use seafast::api::{ApiConfig, CorsOrigins, router, with_layers};
 use std::io::Read;
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 
-use crate::helpers::{self, paper_example, send_to};
+use crate::helpers::{self, app, paper_example, send_to};
 
 #[tokio::test]
 async fn health_reports_status_and_version() {
@@ -98,36 +98,85 @@ async fn responses_are_gzipped_when_the_client_accepts_it() {
     assert!(refused_headers.get(header::CONTENT_ENCODING).is_none());
 }
 
+/// A browser's CORS preflight for a POST from `origin`.
+fn preflight(origin: &'static str) -> Request<Body> {
+    Request::builder()
+        .method("OPTIONS")
+        .uri("/v1/analyses")
+        .header(header::ORIGIN, origin)
+        .header(header::ACCESS_CONTROL_REQUEST_METHOD, "POST")
+        .header(
+            header::ACCESS_CONTROL_REQUEST_HEADERS,
+            "content-type,x-request-id",
+        )
+        .body(Body::empty())
+        .unwrap()
+}
+
 #[tokio::test]
 async fn cors_allows_only_the_configured_origins() {
     let config = ApiConfig {
         cors_origins: CorsOrigins::List(vec![HeaderValue::from_static("http://planner.example")]),
         ..ApiConfig::default()
     };
-    let preflight = |origin: &'static str| {
-        Request::builder()
-            .method("OPTIONS")
-            .uri("/v1/analyses")
-            .header(header::ORIGIN, origin)
-            .header(header::ACCESS_CONTROL_REQUEST_METHOD, "POST")
-            .body(Body::empty())
-            .unwrap()
-    };
     let allowed = send_to(router(&config), preflight("http://planner.example")).await;
+    assert_eq!(allowed.status, StatusCode::OK);
+    let header_of = |name| allowed.headers.get(name).unwrap().to_str().unwrap();
     assert_eq!(
-        allowed
-            .headers
-            .get(header::ACCESS_CONTROL_ALLOW_ORIGIN)
-            .unwrap(),
+        header_of(header::ACCESS_CONTROL_ALLOW_ORIGIN),
         "http://planner.example"
     );
+    assert!(header_of(header::ACCESS_CONTROL_ALLOW_HEADERS).contains("x-request-id"));
+    // An actual call exposes the request id to the page's script.
+    let call = Request::get("/healthz")
+        .header(header::ORIGIN, "http://planner.example")
+        .body(Body::empty())
+        .unwrap();
+    let answer = send_to(router(&config), call).await;
+    assert_eq!(
+        answer.headers[header::ACCESS_CONTROL_EXPOSE_HEADERS],
+        "x-request-id"
+    );
+    // Another origin is told why, and how to allow it.
     let other = send_to(router(&config), preflight("http://elsewhere.example")).await;
+    assert_eq!(other.status, StatusCode::FORBIDDEN);
     assert!(
         other
             .headers
             .get(header::ACCESS_CONTROL_ALLOW_ORIGIN)
             .is_none()
     );
+    assert_eq!(other.body["type"], "urn:seafast:problem:origin-not-allowed");
+    assert!(
+        other.body["detail"]
+            .as_str()
+            .unwrap()
+            .contains("--cors-allowed-origins http://elsewhere.example"),
+        "{}",
+        other.body
+    );
+}
+
+#[tokio::test]
+async fn without_cors_a_preflight_is_told_how_to_allow_its_origin() {
+    // The default server allows no origin: a page on localhost:3000 gets a 403 that names the
+    // option, not a 405.
+    let answer = send_to(app(), preflight("http://localhost:3000")).await;
+    assert_eq!(answer.status, StatusCode::FORBIDDEN);
+    assert_eq!(answer.content_type, "application/problem+json");
+    assert!(
+        answer.body["detail"]
+            .as_str()
+            .unwrap()
+            .contains("--cors-allowed-origins http://localhost:3000")
+    );
+}
+
+#[tokio::test]
+async fn the_root_sends_a_person_to_the_documentation() {
+    let answer = helpers::get("/").await;
+    assert_eq!(answer.status, StatusCode::TEMPORARY_REDIRECT);
+    assert_eq!(answer.headers[header::LOCATION], "/docs/");
 }
 
 #[tokio::test]
