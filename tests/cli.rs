@@ -155,3 +155,67 @@ fn sigterm_lets_the_request_in_flight_finish_then_exits_0() {
     );
     assert_eq!(server.wait().unwrap().code(), Some(0));
 }
+
+#[test]
+fn the_table_names_each_item_its_verdict_and_what_governs_it() {
+    let output = seafast(&["analyze", "--format", "table", PAPER], None);
+    assert_eq!(output.status.code(), Some(0));
+    let text = String::from_utf8(output.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    // A header and the nine positions.
+    assert_eq!(lines.len(), 10, "{text}");
+    assert!(lines[0].starts_with("cargo") && lines[0].contains("verdict"));
+    // position-7 slides aft in the head-sea case at 1.108 with friction alone (API tests).
+    let bow = lines
+        .iter()
+        .find(|line| line.starts_with("position-7"))
+        .unwrap();
+    let cells: Vec<&str> = bow.split_whitespace().collect();
+    assert_eq!(
+        cells,
+        [
+            "position-7",
+            "fail",
+            "slide_longitudinal",
+            "friction_only",
+            "head-sea-vertical_1",
+            "1.108"
+        ]
+    );
+}
+
+#[test]
+fn every_body_endpoint_has_its_subcommand() {
+    for (command, example) in [
+        ("limits", "openapi/examples/limits.json"),
+        ("accelerations", "openapi/examples/accelerations.json"),
+    ] {
+        let output = seafast(&[command, example], None);
+        assert_eq!(
+            output.status.code(),
+            Some(0),
+            "{command}: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        let response: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+        assert!(
+            !response["results"].as_array().unwrap().is_empty(),
+            "{command}"
+        );
+    }
+    // The limits example's question, answered in the API tests: five chains per side.
+    let output = seafast(
+        &[
+            "limits",
+            "--format",
+            "table",
+            "openapi/examples/limits.json",
+        ],
+        None,
+    );
+    let text = String::from_utf8(output.stdout).unwrap();
+    assert!(
+        text.lines().nth(1).unwrap().trim_end().ends_with(" 5"),
+        "{text}"
+    );
+}

@@ -1,4 +1,7 @@
-//! The command line: `seafast serve`, `seafast analyze FILE|-`, `seafast openapi`.
+//! The command line: `seafast serve`, one subcommand per body endpoint (`analyze`,
+//! `accelerations`, `limits`, each `FILE|-`), `seafast openapi`.
+
+mod table;
 
 use std::io::{IsTerminal, Read};
 use std::net::SocketAddr;
@@ -9,6 +12,7 @@ use std::time::Duration;
 use axum::http::HeaderValue;
 use clap::{Args, Parser, Subcommand};
 
+use crate::api::error::ApiError;
 use crate::api::validate::RequestCaps;
 use crate::api::wire::{CargoSummaryOutput, Verdict};
 use crate::api::{self, ApiConfig, CorsOrigins, analyses};
@@ -27,9 +31,17 @@ enum Command {
     Serve(ServeArgs),
     /// Analyse a request (the body of POST /v1/analyses) and print the response.
     ///
-    /// Exit status: 0 done, 1 a trend occurs (with --fail-on-trend), 2 invalid input (the
-    /// problem document goes to standard error).
+    /// Exit status: 0 done, 1 an item fails (with --fail-on-trend; each is named on standard
+    /// error), 2 invalid input (the problem document goes to standard error).
     Analyze(AnalyzeArgs),
+    /// The specific force at points (the body of POST /v1/accelerations).
+    ///
+    /// Exit status: 0 done, 2 invalid input.
+    Accelerations(BodyArgs),
+    /// The wave-height limit and the devices needed (the body of POST /v1/limits).
+    ///
+    /// Exit status: 0 done, 2 invalid input.
+    Limits(BodyArgs),
     /// Print the OpenAPI document.
     Openapi,
 }
@@ -88,15 +100,33 @@ struct ServeArgs {
     limits: LimitArgs,
 }
 
+/// What a body command prints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Format {
+    /// The response, as the API gives it.
+    Json,
+    /// A summary for a person: one row per item (or point).
+    Table,
+}
+
 #[derive(Debug, Args)]
-struct AnalyzeArgs {
+struct BodyArgs {
     /// The request file, or `-` for standard input.
     file: String,
-    /// Exit with status 1 when any trend occurs for any cargo item.
-    #[arg(long)]
-    fail_on_trend: bool,
+    /// `json`: the response as the API gives it; `table`: a summary for a person.
+    #[arg(long, value_enum, default_value_t = Format::Json)]
+    format: Format,
     #[command(flatten)]
     limits: LimitArgs,
+}
+
+#[derive(Debug, Args)]
+struct AnalyzeArgs {
+    #[command(flatten)]
+    body: BodyArgs,
+    /// Exit with status 1 when any cargo item's verdict is fail, naming each on standard error.
+    #[arg(long)]
+    fail_on_trend: bool,
 }
 
 /// Parses the command line and runs it.
@@ -104,6 +134,12 @@ pub fn run() -> ExitCode {
     match Cli::parse().command {
         Command::Serve(args) => serve(args),
         Command::Analyze(args) => analyze(&args),
+        Command::Accelerations(args) => {
+            answer(&args, api::accelerations::run, table::accelerations)
+                .map_or_else(|code| code, |_| ExitCode::SUCCESS)
+        }
+        Command::Limits(args) => answer(&args, api::limits::run, table::limits)
+            .map_or_else(|code| code, |_| ExitCode::SUCCESS),
         Command::Openapi => {
             print!("{}", api::openapi::document_text());
             ExitCode::SUCCESS
@@ -267,41 +303,52 @@ async fn shutdown_signal() {
     tracing::info!("shutting down: finishing requests in flight");
 }
 
+/// Reads the request of `args`, answers it with `run` and prints the answer in the chosen
+/// format; the answer, or the exit status of the failure.
+fn answer<R: serde::Serialize>(
+    args: &BodyArgs,
+    run: impl Fn(&[u8], &RequestCaps) -> Result<R, ApiError>,
+    table: impl Fn(&R) -> String,
+) -> Result<R, ExitCode> {
+    let body = read_input(&args.file).map_err(|error| {
+        eprintln!("seafast: cannot read {}: {error}", args.file);
+        ExitCode::from(2)
+    })?;
+    let response = run(&body, &args.limits.limits()).map_err(|error| {
+        eprintln!("{}", error.problem_text());
+        ExitCode::from(2)
+    })?;
+    match args.format {
+        Format::Json => {
+            let text = serde_json::to_string_pretty(&response).map_err(|error| {
+                eprintln!("seafast: cannot write the response: {error}");
+                ExitCode::FAILURE
+            })?;
+            println!("{text}");
+        }
+        Format::Table => print!("{}", table(&response)),
+    }
+    Ok(response)
+}
+
 fn analyze(args: &AnalyzeArgs) -> ExitCode {
-    let body = match read_input(&args.file) {
-        Ok(body) => body,
-        Err(error) => {
-            eprintln!("seafast: cannot read {}: {error}", args.file);
-            return ExitCode::from(2);
-        }
+    let run = |body: &[u8], caps: &RequestCaps| analyses::run(body, caps).map(|done| done.response);
+    let response = match answer(&args.body, run, table::analyses) {
+        Ok(response) => response,
+        Err(code) => return code,
     };
-    match analyses::run(&body, &args.limits.limits()) {
-        Ok(analyses::Analysed { response, .. }) => {
-            match serde_json::to_string_pretty(&response) {
-                Ok(text) => println!("{text}"),
-                Err(error) => {
-                    eprintln!("seafast: cannot write the response: {error}");
-                    return ExitCode::FAILURE;
-                }
-            }
-            let failing: Vec<_> = response
-                .summary
-                .iter()
-                .filter(|summary| summary.verdict == Verdict::Fail)
-                .collect();
-            if args.fail_on_trend && !failing.is_empty() {
-                for summary in failing {
-                    eprintln!("seafast: {}", failure_line(summary));
-                }
-                ExitCode::from(1)
-            } else {
-                ExitCode::SUCCESS
-            }
+    let failing: Vec<_> = response
+        .summary
+        .iter()
+        .filter(|summary| summary.verdict == Verdict::Fail)
+        .collect();
+    if args.fail_on_trend && !failing.is_empty() {
+        for summary in failing {
+            eprintln!("seafast: {}", failure_line(summary));
         }
-        Err(error) => {
-            eprintln!("{}", error.problem_text());
-            ExitCode::from(2)
-        }
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
     }
 }
 
@@ -327,7 +374,7 @@ fn failure_line(summary: &CargoSummaryOutput) -> String {
 }
 
 /// The JSON name of a wire enum value (`slide_transverse`, `kN`).
-fn json_name(value: &impl serde::Serialize) -> String {
+pub(crate) fn json_name(value: &impl serde::Serialize) -> String {
     match serde_json::to_value(value) {
         Ok(serde_json::Value::String(name)) => name,
         _ => String::new(),
