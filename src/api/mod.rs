@@ -20,6 +20,7 @@ pub mod metrics;
 pub mod openapi;
 pub mod parse;
 pub mod rule_sets;
+pub mod shape;
 pub mod validate;
 pub mod wire;
 

@@ -8,15 +8,18 @@
 
 use serde::de::DeserializeOwned;
 use serde_json::Value;
+use utoipa::ToSchema;
 
 use super::error::{ApiError, FieldError, push_key};
+use super::shape;
 use super::wire::{
     BoxInput, CompositeInput, CssCaseInput, DnvRulesInput, InstantInput, MotionCaseInput,
     NobleDentonInput, PointsInput,
 };
 
-/// Parses a request body into `T`.
-pub fn parse<T: DeserializeOwned>(body: &[u8]) -> Result<T, ApiError> {
+/// Parses a request body into `T`, whose schema in the OpenAPI document lists every shape
+/// error of a rejected body at once ([`shape`]).
+pub fn parse<T: DeserializeOwned + ToSchema>(body: &[u8]) -> Result<T, ApiError> {
     // The common case, a valid body, is read in one pass; only a failure is read again, into
     // a tree, to say exactly where it is.
     if let Ok(value) = serde_json::from_slice(body) {
@@ -27,6 +30,11 @@ pub fn parse<T: DeserializeOwned>(body: &[u8]) -> Result<T, ApiError> {
         line: error.line(),
         column: error.column(),
     })?;
+    let shape_errors = shape::errors(&T::name(), &tree);
+    if !shape_errors.is_empty() {
+        return Err(ApiError::InvalidRequest(shape_errors));
+    }
+    // The schema is looser than serde somewhere: say what serde says, where it says it.
     deserialize(&tree).map_err(|error| ApiError::InvalidRequest(vec![error]))
 }
 
@@ -114,11 +122,11 @@ mod tests {
         parse::<AnalysisRequest>(body.as_bytes()).unwrap_err()
     }
 
+    /// The error of serde's own reading, which answers when the schema check finds nothing
+    /// (see [`shape`]); these tests pin where it points.
     fn only_field_error(body: &str) -> FieldError {
-        match error_of(body) {
-            ApiError::InvalidRequest(errors) if errors.len() == 1 => errors[0].clone(),
-            other => panic!("expected one field error, got {other:?}"),
-        }
+        let tree: Value = serde_json::from_str(body).unwrap();
+        deserialize::<AnalysisRequest>(&tree).unwrap_err()
     }
 
     const SHIP: &str = r#""ship": {}, "load_cases": [{"id": "a", "type": "instant"}]"#;

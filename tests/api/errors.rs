@@ -141,7 +141,8 @@ fn analysis_cases() -> Vec<Case> {
                 "/cargo/0/geometry/mass_kg",
                 json!(10.0),
             ),
-            &["/cargo/0/geometry/mass_kg"],
+            // Both at once: the unknown name, and the field it was meant to be.
+            &["/cargo/0/geometry/mass_kg", "/cargo/0/geometry/mass_t"],
         ),
         case(
             "unknown field next to the ship's particulars",
@@ -751,7 +752,7 @@ fn acceleration_cases() -> Vec<Case> {
                 "/points/0/position",
                 json!({"x": 0.0, "y": 0.0, "z": 0.0}),
             ),
-            pointers: &["/points/0/position"],
+            pointers: &["/points/0/position", "/points/0/position_m"],
         },
         Case {
             name: "motion case without ship.motion_statistics",
@@ -948,4 +949,57 @@ async fn get_on_analyses_is_a_405_naming_post() {
         .map(|value| value.to_str().unwrap().to_owned())
         .unwrap_or_default();
     assert!(allow.contains("POST"), "Allow: `{allow}`");
+}
+
+/// The (pointer, message) pairs of a problem document, sorted.
+fn sorted_errors(answer: &Answer) -> Vec<(String, String)> {
+    let mut errors: Vec<(String, String)> = answer.body["errors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|error| {
+            (
+                error["pointer"].as_str().unwrap().to_owned(),
+                error["message"].as_str().unwrap().to_owned(),
+            )
+        })
+        .collect();
+    errors.sort();
+    errors
+}
+
+#[tokio::test]
+async fn an_empty_request_names_every_missing_field_at_once_in_plain_words() {
+    // `{}` lacks the three required fields of POST /v1/analyses; a text where a number belongs
+    // says "must be a number", not serde's "invalid type: string, expected f64".
+    let answer = post_json("/v1/analyses", &json!({})).await;
+    assert_eq!(answer.status, StatusCode::UNPROCESSABLE_ENTITY);
+    let errors = sorted_errors(&answer);
+    let required = |pointer: &str| (pointer.to_owned(), "is required".to_owned());
+    assert_eq!(
+        errors,
+        [
+            required("/cargo"),
+            required("/load_cases"),
+            required("/ship")
+        ]
+    );
+    let mut request = paper_example();
+    request["cargo"][0]["geometry"]["mass_t"] = json!("heavy");
+    request["ship"]["length_pp_m"] = json!(true);
+    let answer = post_json("/v1/analyses", &request).await;
+    let errors = sorted_errors(&answer);
+    assert_eq!(
+        errors,
+        [
+            (
+                "/cargo/0/geometry/mass_t".to_owned(),
+                "must be a number".to_owned()
+            ),
+            (
+                "/ship/length_pp_m".to_owned(),
+                "must be a number or null".to_owned()
+            ),
+        ]
+    );
 }
