@@ -42,8 +42,8 @@ pub(crate) fn summarise(cargo: usize, results: &[CargoResult]) -> Option<CargoSu
         trend: *first.trends.get(kind),
     });
     for result in rest {
-        for (kind, best) in TrendKind::ALL.iter().zip(governing.iter_mut()) {
-            let candidate = result.trends.get(*kind);
+        // Both in the order of `TrendKind::ALL`: zipped, not looked up kind by kind.
+        for (best, (_, candidate)) in governing.iter_mut().zip(result.trends.iter()) {
             if candidate.more_severe_than(&best.trend) {
                 *best = Governing {
                     field: result.field,

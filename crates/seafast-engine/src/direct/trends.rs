@@ -178,34 +178,34 @@ impl Trends {
         let force = loads.force;
         let friction = loads.friction_capacity;
         let weight = loads.mass * gravity.get();
-        Self(TrendKind::ALL.map(|kind| match kind {
-            TrendKind::SlideLongitudinal => {
-                Trend::new(force.x.abs(), friction).toward(if force.x > 0.0 {
-                    Direction::Forward
+        // Written out in the order of `TrendKind::ALL` rather than mapped over it: the mapped
+        // closure was not inlined and cost 300 instructions per evaluation (callgrind).
+        let tip = |edge| Trend::tipping(loads.tip(edge));
+        Self([
+            Trend::new(force.x.abs(), friction).toward(if force.x > 0.0 {
+                Direction::Forward
+            } else {
+                Direction::Aft
+            }),
+            Trend::new(force.y.abs(), friction).toward(if force.y > 0.0 {
+                Direction::Port
+            } else {
+                Direction::Starboard
+            }),
+            Trend::new(force.x.hypot(force.y), friction),
+            Trend::new(force.z + weight, weight),
+            tip(TippingEdge::Port),
+            tip(TippingEdge::Starboard),
+            tip(TippingEdge::Forward),
+            tip(TippingEdge::Aft),
+            Trend::new(loads.twist_moment.abs(), loads.twist_friction_capacity).toward(
+                if loads.twist_moment > 0.0 {
+                    Direction::Counterclockwise
                 } else {
-                    Direction::Aft
-                })
-            }
-            TrendKind::SlideTransverse => {
-                Trend::new(force.y.abs(), friction).toward(if force.y > 0.0 {
-                    Direction::Port
-                } else {
-                    Direction::Starboard
-                })
-            }
-            TrendKind::SlideHorizontal => Trend::new(force.x.hypot(force.y), friction),
-            TrendKind::Lift => Trend::new(force.z + weight, weight),
-            TrendKind::Tip(edge) => Trend::tipping(loads.tip(edge)),
-            TrendKind::Twist => {
-                Trend::new(loads.twist_moment.abs(), loads.twist_friction_capacity).toward(
-                    if loads.twist_moment > 0.0 {
-                        Direction::Counterclockwise
-                    } else {
-                        Direction::Clockwise
-                    },
-                )
-            }
-        }))
+                    Direction::Clockwise
+                },
+            ),
+        ])
     }
 
     /// The trend of one kind.
