@@ -1,0 +1,3 @@
+# openapi-python-client settings for the generated client (scripts/check-clients.sh).
+project_name_override: seafast-client
+package_name_override: seafast_client
