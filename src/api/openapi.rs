@@ -5,6 +5,8 @@ use serde_json::Value;
 use utoipa::OpenApi;
 
 use super::error::{FieldError, Problem};
+use super::validate::RequestCaps;
+use super::{accelerations, analyses, limits};
 
 #[derive(OpenApi)]
 #[openapi(
@@ -12,8 +14,12 @@ use super::error::{FieldError, Problem};
         title = "Seafast",
         description = "Direct calculation of the inertial forces, moments and motion trends \
             (sliding, tipping, lifting, twisting) of heavy cargo on ships, after Han et al. (2024). \
-            Ship axes: x forward, y to port, z up; units in every field name.",
-        license(name = "Proprietary")
+            Ship axes: x forward, y to port, z up; units in every field name. \
+            Every error is an RFC 9457 problem document (application/problem+json); besides the \
+            statuses listed per operation, any path answers 404 when it does not exist, 405 for \
+            a method it does not take, and 403 to a browser's CORS preflight from an origin the \
+            server does not allow (the detail says how to allow it).",
+        license(name = "MIT OR Apache-2.0", identifier = "MIT OR Apache-2.0")
     ),
     components(schemas(Problem, FieldError)),
     tags(
@@ -106,11 +112,45 @@ fn merge_tagged_unions(document: &mut Value) {
     }
 }
 
+/// utoipa writes the description of an optional `$ref` field inside its `oneOf`, beside the
+/// `$ref`, where generators drop it (siblings of `$ref` are ignored by most tools); it is moved
+/// up to the property, where every reader looks.
+fn hoist_nullable_reference_descriptions(value: &mut Value) {
+    match value {
+        Value::Object(object) => {
+            let hoisted = object
+                .get_mut("oneOf")
+                .and_then(Value::as_array_mut)
+                .and_then(|members| {
+                    members.iter_mut().find_map(|member| {
+                        let member = member.as_object_mut()?;
+                        if member.contains_key("$ref") {
+                            member.remove("description")
+                        } else {
+                            None
+                        }
+                    })
+                });
+            if let Some(description) = hoisted {
+                object.entry("description").or_insert(description);
+            }
+            object
+                .values_mut()
+                .for_each(hoist_nullable_reference_descriptions);
+        }
+        Value::Array(items) => items
+            .iter_mut()
+            .for_each(hoist_nullable_reference_descriptions),
+        _ => {}
+    }
+}
+
 /// The OpenAPI document as JSON.
 pub fn document() -> Value {
     let (_, api) = super::documented_routes().split_for_parts();
     let mut document = serde_json::to_value(api).unwrap_or(Value::Null);
     merge_tagged_unions(&mut document);
+    hoist_nullable_reference_descriptions(&mut document);
     let examples: [(&str, &[NamedExample]); 3] = [
         (
             "/v1/analyses",
@@ -121,7 +161,7 @@ pub fn document() -> Value {
                     PAPER_EXAMPLE,
                 ),
                 (
-                    "css_annex13",
+                    "secured_transformer",
                     "CSS Annex 13 with lashings, and a direct heel case",
                     CSS_EXAMPLE,
                 ),
@@ -162,8 +202,37 @@ pub fn document() -> Value {
         if let Some(Value::Object(media)) = document.pointer_mut(&content) {
             media.insert("examples".to_owned(), Value::Object(values));
         }
+        let answers: serde_json::Map<String, Value> = named
+            .iter()
+            .filter_map(|(name, summary, text)| {
+                Some((
+                    (*name).to_owned(),
+                    serde_json::json!({"summary": summary, "value": answer(path, text)?}),
+                ))
+            })
+            .collect();
+        let answer_content = format!(
+            "/paths/{}/post/responses/200/content/application~1json",
+            path.replace('/', "~1")
+        );
+        if let Some(Value::Object(media)) = document.pointer_mut(&answer_content) {
+            media.insert("examples".to_owned(), Value::Object(answers));
+        }
     }
     document
+}
+
+/// The service's own answer to an example request, so that the document's response examples
+/// are real answers and the drift test of the committed document fails when they change.
+fn answer(path: &str, request: &str) -> Option<Value> {
+    let caps = RequestCaps::default();
+    let body = request.as_bytes();
+    match path {
+        "/v1/analyses" => serde_json::to_value(analyses::run(body, &caps).ok()?.response).ok(),
+        "/v1/accelerations" => serde_json::to_value(accelerations::run(body, &caps).ok()?).ok(),
+        "/v1/limits" => serde_json::to_value(limits::run(body, &caps).ok()?).ok(),
+        _ => None,
+    }
 }
 
 /// The document as the text committed at `openapi/openapi.json`.
