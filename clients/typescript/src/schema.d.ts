@@ -196,7 +196,7 @@ export interface components {
             /** @description One per cargo × load case × extreme, cargo-major, in request order. */
             results: components["schemas"]["CargoResultOutput"][];
             /** @description One per cargo item. */
-            summary: components["schemas"]["CargoSummaryOutput"][];
+            summary: components["schemas"]["CargoSummary"][];
         };
         /** @description Angular velocity at one instant. */
         AngularVelocityInput: {
@@ -257,16 +257,24 @@ export interface components {
              * Format: double
              * @description Friction part (sliding checks), in kN.
              */
-            friction?: number | null;
+            friction: number | null;
             /**
              * Format: double
              * @description Weight part (tipping checks: the restoring moment, in kN·m).
              */
-            weight?: number | null;
+            weight: number | null;
         };
         /** @description A cargo item. */
         CargoInput: {
+            /**
+             * @description Areas exposed to wind and sea sloshing (CSS Annex 13); default from the bounding box
+             *     on deck (sloshing up to 2 m above its base), none below deck.
+             */
             exposed_areas_m2?: components["schemas"]["ExposedAreasInput"] | null;
+            /**
+             * @description The rectangle it stands on; default the rectangle spanning the bottoms of every box at
+             *     the lowest level (within 1 mm); required for points.
+             */
             footprint?: components["schemas"]["FootprintInput"] | null;
             /**
              * Format: double
@@ -275,10 +283,13 @@ export interface components {
             friction_coefficient: number;
             /** @description Its mass distribution. */
             geometry: components["schemas"]["GeometryInput"];
+            /** @description Split each box into a grid of mass points; absent: exact continuum integration. */
             grid?: components["schemas"]["GridInput"] | null;
             /** @description Unique, non-empty id. */
             id: string;
+            /** @description Its securing devices. */
             securing?: components["schemas"]["SecuringInput"] | null;
+            /** @description Where it is stowed; required by CSS Annex 13 load cases. */
             stowage_level?: components["schemas"]["StowageLevelInput"] | null;
         };
         /** @description The answers for one cargo item. */
@@ -292,17 +303,17 @@ export interface components {
              *     its way and ⌊n/2⌋ the other) that makes every balance pass at the assessment's wave
              *     height; null without `added_device` or when `max_devices_per_side` do not suffice.
              */
-            devices_per_side?: number | null;
+            devices_per_side: number | null;
             /** @description Some balance fails even as Hs → 0 (or one that does not depend on the sea fails). */
             fails_in_calm_water: boolean;
             /** @description The check that fails first beyond the limit (or in calm water); null when it passes in any sea. */
-            governing_check?: string | null;
+            governing_check: components["schemas"]["TrendName"] | null;
             /**
              * Format: double
              * @description The largest significant wave height for which every balance passes, in m (within
              *     1e-4 m); null when it passes in any sea or fails even in calm water.
              */
-            max_significant_wave_height_m?: number | null;
+            max_significant_wave_height_m: number | null;
             /** @description Every balance passes with f_R = 1 (any sea). */
             passes_in_any_sea: boolean;
         };
@@ -315,38 +326,50 @@ export interface components {
             cargo_id: string;
             /** @description Centre of gravity, in m. */
             center_of_gravity_m: components["schemas"]["Coordinates"];
+            /** @description The CSS Annex 13 numbers and balances, for a css_annex13 case; else absent. */
             css_annex13?: components["schemas"]["CssAnnex13Output"] | null;
             /**
              * Format: int32
              * @description 1 or 2 for a motion case's extremes; null otherwise.
              */
-            extreme?: number | null;
+            extreme: number | null;
+            /** @description Resultant force, in kN (direct method). */
             force_kn?: components["schemas"]["Coordinates"] | null;
             /**
              * Format: double
              * @description μ·N, in kN (direct method).
              */
             friction_capacity_kn?: number | null;
-            /** @description `<id>_1`, `<id>_2` for motion cases, `<id>:<case>` for generated cases, `<id>` otherwise. */
+            /**
+             * @description Names the result: `<id>_1` and `<id>_2` for a motion case's two extremes (`_1` the
+             *     combination factors as given, `_2` every dynamic term and both angles reversed, as the
+             *     paper's MC1_1, MC1_2), `<id>:<case>` for a case a rule generates (`roll+heave+`,
+             *     `dnv:r1_c1_port`, …), `<id>` for an instant or a css_annex13 case.
+             */
             label: string;
             /** @description The load case's id. */
             load_case_id: string;
             /** @description Per-point loads when `options.include_mass_points` is true; else null. */
-            mass_points?: components["schemas"]["MassPointOutput"][] | null;
+            mass_points: components["schemas"]["MassPointOutput"][] | null;
             /**
              * Format: double
              * @description Mass, in t.
              */
             mass_t: number;
+            /** @description Moment about the centre of gravity, in kN·m (direct method). */
             moment_about_cog_knm?: components["schemas"]["Coordinates"] | null;
             /**
              * Format: double
              * @description Normal force on the footprint max(−F_z, 0), in kN (direct method).
              */
             normal_force_kn?: number | null;
+            /** @description Securing checks on the direct loads, when the cargo item has devices; else absent. */
             securing?: components["schemas"]["SecuringOutput"] | null;
+            /** @description Specific force at the centre of gravity, in m/s² (direct method; absent for CSS cases). */
             specific_force_at_cog_m_s2?: components["schemas"]["Coordinates"] | null;
-            trends?: components["schemas"]["TrendTable_TrendOutput"] | null;
+            /** @description Every motion trend (direct method). */
+            trends?: components["schemas"]["Trends"] | null;
+            /** @description Which normal force the twist friction capacity was integrated from (direct method). */
             twist_friction_basis?: components["schemas"]["TwistFrictionBasisOutput"] | null;
             /**
              * Format: double
@@ -361,14 +384,47 @@ export interface components {
              */
             twist_moment_knm?: number | null;
         };
-        /** @description The governing case of each trend for one cargo item. */
-        CargoSummaryOutput: {
-            /** @description Whether any trend occurs in any load case. */
-            any_occurs: boolean;
+        /**
+         * @description The verdict on one cargo item, what governs it, and the governing case of each trend and
+         *     check (`docs/model.md` §7.7).
+         */
+        CargoSummary: {
             /** @description The cargo item's id. */
             cargo_id: string;
-            governing?: components["schemas"]["TrendTable_GoverningOutput"] | null;
-            securing?: components["schemas"]["SecuringChecksOutput_CheckComparisonOutput"] | null;
+            /**
+             * @description Friction and weight alone, over the direct load cases: fails when any trend occurs in
+             *     any of them; null with only css_annex13 cases.
+             */
+            friction_only: components["schemas"]["ItemVerdict"] | null;
+            /** @description What governs `verdict` (null only for an item without any result). */
+            governing: components["schemas"]["GoverningRow"] | null;
+            /**
+             * @description The result with the highest utilisation per trend (an occurring trend with null
+             *     utilisation ranks highest), over the direct load cases; null with only CSS cases.
+             */
+            governing_per_trend: components["schemas"]["GoverningPerTrend"] | null;
+            /**
+             * @description The securing checks (CSS Annex 13 and the direct balances with devices): fails when any
+             *     check fails in any load case; null when the item has no securing check.
+             */
+            secured: components["schemas"]["ItemVerdict"] | null;
+            /**
+             * @description Each securing check by the CSS method and by the direct method, side by side; null
+             *     when neither applies.
+             */
+            securing: components["schemas"]["SecuringCheckComparisons"] | null;
+            /**
+             * @description The verdict that counts: for an item with securing checks, those checks plus every
+             *     friction-only trend no check covers (lift, twist, an unchecked tip); else friction only.
+             */
+            verdict: components["schemas"]["Verdict"];
+        };
+        /** @description A securing check by the CSS method and by the direct method, side by side. */
+        CheckComparison: {
+            /** @description By the CSS Annex 13 method (null without a css_annex13 load case). */
+            css: components["schemas"]["GoverningCheck"] | null;
+            /** @description By the direct method (null without devices or direct load cases). */
+            direct: components["schemas"]["GoverningCheck"] | null;
         };
         /** @description Combination factors per specific-force component; dimensionless. */
         CombinationFactorsInput: {
@@ -412,7 +468,7 @@ export interface components {
             /** @description Table 2: basic accelerations, in m/s². */
             basic_accelerations_m_s2: components["schemas"]["Coordinates"];
             /** @description The balances. */
-            checks: components["schemas"]["SecuringChecksOutput_SecuringCheckOutput"];
+            checks: components["schemas"]["SecuringChecks"];
             /** @description F_x, F_y, F_z, in kN. */
             external_forces_kn: components["schemas"]["Coordinates"];
             /** @description Tables 3 and 4 and the weather factor. */
@@ -515,30 +571,37 @@ export interface components {
              * Format: double
              * @description Its efficiency f (sliding checks); null for tipping checks.
              */
-            efficiency?: number | null;
+            efficiency: number | null;
             /** @description The device's id. */
             id: string;
             /**
              * Format: double
              * @description Its lever arm about the tipping edge, in m (tipping checks); null for sliding checks.
              */
-            lever_m?: number | null;
+            lever_m: number | null;
         };
         /**
          * @description A securing device: its strength (`msl_kn`, or `breaking_strength_kn` with `kind`) and its
          *     geometry (`cargo_point_m` with `deck_point_m`, or `angles`).
          */
         DeviceInput: {
+            /** @description The device's angles as read off a drawing (instead of the two points). */
             angles?: components["schemas"]["DeviceAnglesInput"] | null;
             /**
              * Format: double
              * @description Breaking strength, in kN (with `kind`: MSL by Table 1).
              */
             breaking_strength_kn?: number | null;
+            /** @description Where the device is attached to the cargo, in m (with `deck_point_m`). */
             cargo_point_m?: components["schemas"]["Coordinates"] | null;
+            /**
+             * @description Where the device is attached to the ship (on deck, or on a bulkhead for a level
+             *     lashing; not above the cargo point), in m; the device pulls the cargo toward it.
+             */
             deck_point_m?: components["schemas"]["Coordinates"] | null;
             /** @description Unique, non-empty id within the cargo item. */
             id: string;
+            /** @description Device type of Table 1 (with `breaking_strength_kn`). */
             kind?: components["schemas"]["DeviceKindInput"] | null;
             /**
              * Format: double
@@ -644,10 +707,15 @@ export interface components {
              * Format: int32
              * @description 1 or 2 for a motion case's extremes; null otherwise.
              */
-            extreme?: number | null;
+            extreme: number | null;
             /** @description Its gravity part in ship axes, in m/s²; the dynamic part is the difference. */
             gravity_m_s2: components["schemas"]["Coordinates"];
-            /** @description `<id>_1`, `<id>_2` for motion cases, `<id>:<case>` for generated cases, `<id>` otherwise. */
+            /**
+             * @description Names the result: `<id>_1` and `<id>_2` for a motion case's two extremes (`_1` the
+             *     combination factors as given, `_2` every dynamic term and both angles reversed, as the
+             *     paper's MC1_1, MC1_2), `<id>:<case>` for a case a rule generates (`roll+heave+`,
+             *     `dnv:r1_c1_port`, …), `<id>` for an instant or a css_annex13 case.
+             */
             label: string;
             /** @description The load case's id. */
             load_case_id: string;
@@ -709,16 +777,82 @@ export interface components {
             type: "points";
         };
         /** @description The governing result of a securing check by one method. */
-        GoverningCheckOutput: {
+        GoverningCheck: {
+            /** @description Whether the check fails there (demand exceeds capacity). */
+            fails: boolean;
             /** @description The label of the governing result. */
             label: string;
-            /** @description Whether the check fails there. */
+            /**
+             * Format: double
+             * @description Its utilisation (null when its capacity ≤ 0).
+             */
+            utilization: number | null;
+        };
+        /** @description The governing result of each trend over the direct load cases. */
+        GoverningPerTrend: {
+            /** @description Lifting off the deck [P17]. */
+            lift: components["schemas"]["GoverningResult"];
+            /** @description Sliding in the deck plane (isotropic friction). */
+            slide_horizontal: components["schemas"]["GoverningResult"];
+            /** @description Sliding along x [P15]. */
+            slide_longitudinal: components["schemas"]["GoverningResult"];
+            /** @description Sliding along y [P16]. */
+            slide_transverse: components["schemas"]["GoverningResult"];
+            /** @description Tipping over the aft edge [P21]. */
+            tip_aft: components["schemas"]["GoverningResult"];
+            /** @description Tipping over the forward edge [P20]. */
+            tip_forward: components["schemas"]["GoverningResult"];
+            /** @description Tipping over the port edge [P18]. */
+            tip_port: components["schemas"]["GoverningResult"];
+            /** @description Tipping over the starboard edge [P19]. */
+            tip_starboard: components["schemas"]["GoverningResult"];
+            /** @description Twisting about the vertical [P22–P24]. */
+            twist: components["schemas"]["GoverningResult"];
+        };
+        /** @description The governing result of one trend. */
+        GoverningResult: {
+            /** @description The label of the governing result. */
+            label: string;
+            /** @description Whether the trend occurs there. */
             occurs: boolean;
             /**
              * Format: double
              * @description Its utilisation (null when its capacity ≤ 0).
              */
-            utilization?: number | null;
+            utilization: number | null;
+        };
+        /** @description The row that governs a verdict: the most severe trend or check that counts. */
+        GoverningRow: {
+            /**
+             * Format: double
+             * @description What friction, weight and (for checks) devices can give, in `unit`.
+             */
+            capacity: number;
+            /**
+             * Format: double
+             * @description What the load asks, in `unit` (negative: a margin away from the trend).
+             */
+            demand: number;
+            /** @description Which way it would move: for slide_longitudinal, slide_transverse and twist; else null. */
+            direction: components["schemas"]["TrendDirection"] | null;
+            /** @description Whether it fails: the trend occurs or the check's demand exceeds its capacity. */
+            fails: boolean;
+            /**
+             * @description Where it governs: the result's label (friction_only, direct_securing) or the load
+             *     case's id (css_annex13).
+             */
+            label: string;
+            /** @description Which calculation it comes from. */
+            method: components["schemas"]["VerdictMethod"];
+            /** @description The trend or securing check. */
+            trend: components["schemas"]["TrendName"];
+            /** @description `kN` or `kN·m`. */
+            unit: components["schemas"]["TrendUnit"];
+            /**
+             * Format: double
+             * @description demand / capacity; null when capacity ≤ 0.
+             */
+            utilization: number | null;
         };
         /** @description Cell counts of a mass-point grid, applied to each box. */
         GridInput: {
@@ -864,6 +998,13 @@ export interface components {
              */
             roll_deg?: number;
         };
+        /** @description A verdict and the row that governs it. */
+        ItemVerdict: {
+            /** @description The most severe row. */
+            governing: components["schemas"]["GoverningRow"];
+            /** @description Pass or fail. */
+            verdict: components["schemas"]["Verdict"];
+        };
         /** @description Options of `POST /v1/limits`. */
         LimitsOptions: {
             /**
@@ -881,6 +1022,12 @@ export interface components {
         };
         /** @description The body of `POST /v1/limits`: the inverse questions of a CSS Annex 13 assessment. */
         LimitsRequest: {
+            /**
+             * @description A device to add in identical copies, given by `angles`: each count adds one copy
+             *     pulling toward port and one toward starboard (its `pulls_toward.transverse` is
+             *     ignored); with a lengthwise pull, the copies on each side alternate between its
+             *     `pulls_toward.longitudinal` and the opposite way, starting with its own.
+             */
             added_device?: components["schemas"]["DeviceInput"] | null;
             /** @description The assessment (a css_annex13 load case without `type`). */
             assessment: components["schemas"]["CssCaseInput"];
@@ -974,6 +1121,7 @@ export interface components {
              * @description Roll full-cycle period, in s (default 10).
              */
             roll_period_s?: number | null;
+            /** @description Centre of roll and pitch, in m (default the ship's motion reference point). */
             rotation_center_m?: components["schemas"]["Coordinates"] | null;
             /** @enum {string} */
             type: "noble_denton";
@@ -1167,6 +1315,7 @@ export interface components {
              * @description Roll full-cycle period, in s (default 10).
              */
             roll_period_s?: number | null;
+            /** @description Centre of roll and pitch, in m (default the ship's motion reference point). */
             rotation_center_m?: components["schemas"]["Coordinates"] | null;
             /** @description The vessel class whose defaults apply. */
             vessel_class: components["schemas"]["VesselClassInput"];
@@ -1196,7 +1345,9 @@ export interface components {
         };
         /** @description Which way a device pulls the cargo; null where it has no component that way. */
         PullsTowardInput: {
+            /** @description `forward` or `aft`. */
             longitudinal?: components["schemas"]["LongitudinalWayInput"] | null;
+            /** @description `port` or `starboard`. */
             transverse?: components["schemas"]["TransverseSideInput"] | null;
         };
         /**
@@ -1240,301 +1391,75 @@ export interface components {
             /** @description The generators. */
             rule_sets: components["schemas"]["RuleSetOutput"][];
         };
-        /** @description Securing checks by name; a check that does not apply is absent. */
-        SecuringChecksOutput_CheckComparisonOutput: {
-            /** @description A securing check by the CSS method and by the direct method, side by side. */
-            rule_of_thumb_port?: {
-                css?: components["schemas"]["GoverningCheckOutput"] | null;
-                direct?: components["schemas"]["GoverningCheckOutput"] | null;
-            };
-            /** @description A securing check by the CSS method and by the direct method, side by side. */
-            rule_of_thumb_starboard?: {
-                css?: components["schemas"]["GoverningCheckOutput"] | null;
-                direct?: components["schemas"]["GoverningCheckOutput"] | null;
-            };
-            /** @description A securing check by the CSS method and by the direct method, side by side. */
-            slide_aft?: {
-                css?: components["schemas"]["GoverningCheckOutput"] | null;
-                direct?: components["schemas"]["GoverningCheckOutput"] | null;
-            };
-            /** @description A securing check by the CSS method and by the direct method, side by side. */
-            slide_forward?: {
-                css?: components["schemas"]["GoverningCheckOutput"] | null;
-                direct?: components["schemas"]["GoverningCheckOutput"] | null;
-            };
-            /** @description A securing check by the CSS method and by the direct method, side by side. */
-            slide_port?: {
-                css?: components["schemas"]["GoverningCheckOutput"] | null;
-                direct?: components["schemas"]["GoverningCheckOutput"] | null;
-            };
-            /** @description A securing check by the CSS method and by the direct method, side by side. */
-            slide_starboard?: {
-                css?: components["schemas"]["GoverningCheckOutput"] | null;
-                direct?: components["schemas"]["GoverningCheckOutput"] | null;
-            };
-            /** @description A securing check by the CSS method and by the direct method, side by side. */
-            tip_aft?: {
-                css?: components["schemas"]["GoverningCheckOutput"] | null;
-                direct?: components["schemas"]["GoverningCheckOutput"] | null;
-            };
-            /** @description A securing check by the CSS method and by the direct method, side by side. */
-            tip_forward?: {
-                css?: components["schemas"]["GoverningCheckOutput"] | null;
-                direct?: components["schemas"]["GoverningCheckOutput"] | null;
-            };
-            /** @description A securing check by the CSS method and by the direct method, side by side. */
-            tip_port?: {
-                css?: components["schemas"]["GoverningCheckOutput"] | null;
-                direct?: components["schemas"]["GoverningCheckOutput"] | null;
-            };
-            /** @description A securing check by the CSS method and by the direct method, side by side. */
-            tip_starboard?: {
-                css?: components["schemas"]["GoverningCheckOutput"] | null;
-                direct?: components["schemas"]["GoverningCheckOutput"] | null;
-            };
+        /** @description One securing check: the trend shape plus its breakdown. */
+        SecuringCheck: {
+            /** @description What the capacity is made of. */
+            breakdown: components["schemas"]["BreakdownOutput"];
+            /**
+             * Format: double
+             * @description What friction, weight and devices can give, in `unit`.
+             */
+            capacity: number;
+            /**
+             * Format: double
+             * @description What the load asks, in `unit`.
+             */
+            demand: number;
+            /** @description Whether the check fails: demand exceeds capacity. */
+            fails: boolean;
+            /** @description `kN` or `kN·m`. */
+            unit: components["schemas"]["TrendUnit"];
+            /**
+             * Format: double
+             * @description demand / capacity; null when capacity ≤ 0.
+             */
+            utilization: number | null;
         };
-        /** @description Securing checks by name; a check that does not apply is absent. */
-        SecuringChecksOutput_SecuringCheckOutput: {
-            /** @description One securing check: the trend shape plus its breakdown. */
-            rule_of_thumb_port?: {
-                /** @description What the capacity is made of. */
-                breakdown: components["schemas"]["BreakdownOutput"];
-                /**
-                 * Format: double
-                 * @description What friction, weight and devices can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One securing check: the trend shape plus its breakdown. */
-            rule_of_thumb_starboard?: {
-                /** @description What the capacity is made of. */
-                breakdown: components["schemas"]["BreakdownOutput"];
-                /**
-                 * Format: double
-                 * @description What friction, weight and devices can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One securing check: the trend shape plus its breakdown. */
-            slide_aft?: {
-                /** @description What the capacity is made of. */
-                breakdown: components["schemas"]["BreakdownOutput"];
-                /**
-                 * Format: double
-                 * @description What friction, weight and devices can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One securing check: the trend shape plus its breakdown. */
-            slide_forward?: {
-                /** @description What the capacity is made of. */
-                breakdown: components["schemas"]["BreakdownOutput"];
-                /**
-                 * Format: double
-                 * @description What friction, weight and devices can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One securing check: the trend shape plus its breakdown. */
-            slide_port?: {
-                /** @description What the capacity is made of. */
-                breakdown: components["schemas"]["BreakdownOutput"];
-                /**
-                 * Format: double
-                 * @description What friction, weight and devices can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One securing check: the trend shape plus its breakdown. */
-            slide_starboard?: {
-                /** @description What the capacity is made of. */
-                breakdown: components["schemas"]["BreakdownOutput"];
-                /**
-                 * Format: double
-                 * @description What friction, weight and devices can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One securing check: the trend shape plus its breakdown. */
-            tip_aft?: {
-                /** @description What the capacity is made of. */
-                breakdown: components["schemas"]["BreakdownOutput"];
-                /**
-                 * Format: double
-                 * @description What friction, weight and devices can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One securing check: the trend shape plus its breakdown. */
-            tip_forward?: {
-                /** @description What the capacity is made of. */
-                breakdown: components["schemas"]["BreakdownOutput"];
-                /**
-                 * Format: double
-                 * @description What friction, weight and devices can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One securing check: the trend shape plus its breakdown. */
-            tip_port?: {
-                /** @description What the capacity is made of. */
-                breakdown: components["schemas"]["BreakdownOutput"];
-                /**
-                 * Format: double
-                 * @description What friction, weight and devices can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One securing check: the trend shape plus its breakdown. */
-            tip_starboard?: {
-                /** @description What the capacity is made of. */
-                breakdown: components["schemas"]["BreakdownOutput"];
-                /**
-                 * Format: double
-                 * @description What friction, weight and devices can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
+        /** @description Each securing check's governing result by the CSS and the direct method. */
+        SecuringCheckComparisons: {
+            /** @description Rule of thumb against moving to port (CSS only). */
+            rule_of_thumb_port?: components["schemas"]["CheckComparison"] | null;
+            /** @description Rule of thumb against moving to starboard (CSS only). */
+            rule_of_thumb_starboard?: components["schemas"]["CheckComparison"] | null;
+            /** @description Sliding aft. */
+            slide_aft?: components["schemas"]["CheckComparison"] | null;
+            /** @description Sliding forward. */
+            slide_forward?: components["schemas"]["CheckComparison"] | null;
+            /** @description Sliding toward port (held by devices pulling to starboard). */
+            slide_port?: components["schemas"]["CheckComparison"] | null;
+            /** @description Sliding toward starboard. */
+            slide_starboard?: components["schemas"]["CheckComparison"] | null;
+            /** @description Tipping over the aft edge (direct method only). */
+            tip_aft?: components["schemas"]["CheckComparison"] | null;
+            /** @description Tipping over the forward edge (direct method only). */
+            tip_forward?: components["schemas"]["CheckComparison"] | null;
+            /** @description Tipping over the port edge. */
+            tip_port?: components["schemas"]["CheckComparison"] | null;
+            /** @description Tipping over the starboard edge. */
+            tip_starboard?: components["schemas"]["CheckComparison"] | null;
+        };
+        /** @description The securing checks of one result. */
+        SecuringChecks: {
+            /** @description Rule of thumb against moving to port (CSS only). */
+            rule_of_thumb_port?: components["schemas"]["SecuringCheck"] | null;
+            /** @description Rule of thumb against moving to starboard (CSS only). */
+            rule_of_thumb_starboard?: components["schemas"]["SecuringCheck"] | null;
+            /** @description Sliding aft. */
+            slide_aft?: components["schemas"]["SecuringCheck"] | null;
+            /** @description Sliding forward. */
+            slide_forward?: components["schemas"]["SecuringCheck"] | null;
+            /** @description Sliding toward port (held by devices pulling to starboard). */
+            slide_port?: components["schemas"]["SecuringCheck"] | null;
+            /** @description Sliding toward starboard. */
+            slide_starboard?: components["schemas"]["SecuringCheck"] | null;
+            /** @description Tipping over the aft edge (direct method only). */
+            tip_aft?: components["schemas"]["SecuringCheck"] | null;
+            /** @description Tipping over the forward edge (direct method only). */
+            tip_forward?: components["schemas"]["SecuringCheck"] | null;
+            /** @description Tipping over the port edge. */
+            tip_port?: components["schemas"]["SecuringCheck"] | null;
+            /** @description Tipping over the starboard edge. */
+            tip_starboard?: components["schemas"]["SecuringCheck"] | null;
         };
         /** @description A cargo item's securing arrangement. */
         SecuringInput: {
@@ -1544,7 +1469,7 @@ export interface components {
         /** @description The securing checks of a cargo item on one direct result. */
         SecuringOutput: {
             /** @description The checks. */
-            checks: components["schemas"]["SecuringChecksOutput_SecuringCheckOutput"];
+            checks: components["schemas"]["SecuringChecks"];
             /**
              * Format: double
              * @description CS = MSL / safety_factor.
@@ -1606,7 +1531,12 @@ export interface components {
              * @description Length between perpendiculars, in m.
              */
             length_pp_m?: number | null;
+            /**
+             * @description The point the ship's motions refer to (its centre of gravity in Han et al.), in m;
+             *     default the origin of the request's frame.
+             */
             motion_reference_m?: components["schemas"]["Coordinates"] | null;
+            /** @description Long-term single amplitudes of motion and acceleration; required by motion cases. */
             motion_statistics?: components["schemas"]["MotionStatisticsInput"] | null;
             /** @description A name for reports. */
             name?: string | null;
@@ -1676,341 +1606,84 @@ export interface components {
          */
         TransverseSideInput: "port" | "starboard";
         /**
+         * @description One motion trend: demand against capacity. A negative demand (lift, tips) is a margin away
+         *     from the trend (`docs/model.md` §7.6).
+         */
+        Trend: {
+            /**
+             * Format: double
+             * @description What friction or weight can give, in `unit`.
+             */
+            capacity: number;
+            /**
+             * Format: double
+             * @description What the load asks, in `unit`; negative for a lift or tip is a margin away from it.
+             */
+            demand: number;
+            /** @description Which way it would move: for slide_longitudinal, slide_transverse and twist; else null. */
+            direction: components["schemas"]["TrendDirection"] | null;
+            /** @description Whether demand exceeds capacity. */
+            occurs: boolean;
+            /** @description `kN` or `kN·m`. */
+            unit: components["schemas"]["TrendUnit"];
+            /**
+             * Format: double
+             * @description demand / capacity; null when capacity ≤ 0. Above 1 the trend occurs; below 0 the load
+             *     holds the item away from it.
+             */
+            utilization: number | null;
+        };
+        /**
          * @description Which way a cargo item would move.
          * @enum {string}
          */
         TrendDirection: "forward" | "aft" | "port" | "starboard" | "counterclockwise" | "clockwise";
-        /** @description One entry per motion trend. */
-        TrendTable_GoverningOutput: {
-            /** @description The governing result of one trend. */
-            lift: {
-                /** @description The label of the governing result. */
-                label: string;
-                /** @description Whether the trend occurs there. */
-                occurs: boolean;
-                /**
-                 * Format: double
-                 * @description Its utilisation (null when its capacity ≤ 0).
-                 */
-                utilization?: number | null;
-            };
-            /** @description The governing result of one trend. */
-            slide_horizontal: {
-                /** @description The label of the governing result. */
-                label: string;
-                /** @description Whether the trend occurs there. */
-                occurs: boolean;
-                /**
-                 * Format: double
-                 * @description Its utilisation (null when its capacity ≤ 0).
-                 */
-                utilization?: number | null;
-            };
-            /** @description The governing result of one trend. */
-            slide_longitudinal: {
-                /** @description The label of the governing result. */
-                label: string;
-                /** @description Whether the trend occurs there. */
-                occurs: boolean;
-                /**
-                 * Format: double
-                 * @description Its utilisation (null when its capacity ≤ 0).
-                 */
-                utilization?: number | null;
-            };
-            /** @description The governing result of one trend. */
-            slide_transverse: {
-                /** @description The label of the governing result. */
-                label: string;
-                /** @description Whether the trend occurs there. */
-                occurs: boolean;
-                /**
-                 * Format: double
-                 * @description Its utilisation (null when its capacity ≤ 0).
-                 */
-                utilization?: number | null;
-            };
-            /** @description The governing result of one trend. */
-            tip_aft: {
-                /** @description The label of the governing result. */
-                label: string;
-                /** @description Whether the trend occurs there. */
-                occurs: boolean;
-                /**
-                 * Format: double
-                 * @description Its utilisation (null when its capacity ≤ 0).
-                 */
-                utilization?: number | null;
-            };
-            /** @description The governing result of one trend. */
-            tip_forward: {
-                /** @description The label of the governing result. */
-                label: string;
-                /** @description Whether the trend occurs there. */
-                occurs: boolean;
-                /**
-                 * Format: double
-                 * @description Its utilisation (null when its capacity ≤ 0).
-                 */
-                utilization?: number | null;
-            };
-            /** @description The governing result of one trend. */
-            tip_port: {
-                /** @description The label of the governing result. */
-                label: string;
-                /** @description Whether the trend occurs there. */
-                occurs: boolean;
-                /**
-                 * Format: double
-                 * @description Its utilisation (null when its capacity ≤ 0).
-                 */
-                utilization?: number | null;
-            };
-            /** @description The governing result of one trend. */
-            tip_starboard: {
-                /** @description The label of the governing result. */
-                label: string;
-                /** @description Whether the trend occurs there. */
-                occurs: boolean;
-                /**
-                 * Format: double
-                 * @description Its utilisation (null when its capacity ≤ 0).
-                 */
-                utilization?: number | null;
-            };
-            /** @description The governing result of one trend. */
-            twist: {
-                /** @description The label of the governing result. */
-                label: string;
-                /** @description Whether the trend occurs there. */
-                occurs: boolean;
-                /**
-                 * Format: double
-                 * @description Its utilisation (null when its capacity ≤ 0).
-                 */
-                utilization?: number | null;
-            };
-        };
-        /** @description One entry per motion trend. */
-        TrendTable_TrendOutput: {
-            /** @description One motion trend: demand against capacity. */
-            lift: {
-                /**
-                 * Format: double
-                 * @description What friction or weight can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                direction?: components["schemas"]["TrendDirection"] | null;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One motion trend: demand against capacity. */
-            slide_horizontal: {
-                /**
-                 * Format: double
-                 * @description What friction or weight can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                direction?: components["schemas"]["TrendDirection"] | null;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One motion trend: demand against capacity. */
-            slide_longitudinal: {
-                /**
-                 * Format: double
-                 * @description What friction or weight can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                direction?: components["schemas"]["TrendDirection"] | null;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One motion trend: demand against capacity. */
-            slide_transverse: {
-                /**
-                 * Format: double
-                 * @description What friction or weight can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                direction?: components["schemas"]["TrendDirection"] | null;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One motion trend: demand against capacity. */
-            tip_aft: {
-                /**
-                 * Format: double
-                 * @description What friction or weight can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                direction?: components["schemas"]["TrendDirection"] | null;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One motion trend: demand against capacity. */
-            tip_forward: {
-                /**
-                 * Format: double
-                 * @description What friction or weight can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                direction?: components["schemas"]["TrendDirection"] | null;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One motion trend: demand against capacity. */
-            tip_port: {
-                /**
-                 * Format: double
-                 * @description What friction or weight can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                direction?: components["schemas"]["TrendDirection"] | null;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One motion trend: demand against capacity. */
-            tip_starboard: {
-                /**
-                 * Format: double
-                 * @description What friction or weight can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                direction?: components["schemas"]["TrendDirection"] | null;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-            /** @description One motion trend: demand against capacity. */
-            twist: {
-                /**
-                 * Format: double
-                 * @description What friction or weight can give, in `unit`.
-                 */
-                capacity: number;
-                /**
-                 * Format: double
-                 * @description What the load asks, in `unit`.
-                 */
-                demand: number;
-                direction?: components["schemas"]["TrendDirection"] | null;
-                /** @description Whether demand exceeds capacity. */
-                occurs: boolean;
-                /** @description `kN` or `kN·m`. */
-                unit: components["schemas"]["TrendUnit"];
-                /**
-                 * Format: double
-                 * @description demand / capacity; null when capacity ≤ 0.
-                 */
-                utilization?: number | null;
-            };
-        };
+        /**
+         * @description A motion trend or a securing check, by its name in `trends` and `checks`.
+         * @enum {string}
+         */
+        TrendName: "slide_longitudinal" | "slide_transverse" | "slide_horizontal" | "lift" | "tip_port" | "tip_starboard" | "tip_forward" | "tip_aft" | "twist" | "slide_port" | "slide_starboard" | "slide_forward" | "slide_aft" | "rule_of_thumb_port" | "rule_of_thumb_starboard";
         /**
          * @description The unit of a trend's demand and capacity.
          * @enum {string}
          */
         TrendUnit: "kN" | "kN·m";
+        /** @description Every motion trend of one result. */
+        Trends: {
+            /** @description Lifting off the deck [P17]. */
+            lift: components["schemas"]["Trend"];
+            /** @description Sliding in the deck plane (isotropic friction). */
+            slide_horizontal: components["schemas"]["Trend"];
+            /** @description Sliding along x [P15]. */
+            slide_longitudinal: components["schemas"]["Trend"];
+            /** @description Sliding along y [P16]. */
+            slide_transverse: components["schemas"]["Trend"];
+            /** @description Tipping over the aft edge [P21]. */
+            tip_aft: components["schemas"]["Trend"];
+            /** @description Tipping over the forward edge [P20]. */
+            tip_forward: components["schemas"]["Trend"];
+            /** @description Tipping over the port edge [P18]. */
+            tip_port: components["schemas"]["Trend"];
+            /** @description Tipping over the starboard edge [P19]. */
+            tip_starboard: components["schemas"]["Trend"];
+            /** @description Twisting about the vertical [P22–P24]. */
+            twist: components["schemas"]["Trend"];
+        };
         /**
          * @description Which normal force the twist friction capacity was integrated from (`docs/model.md` §5).
          * @enum {string}
          */
         TwistFrictionBasisOutput: "mass_points" | "contact_pressure";
+        /**
+         * @description Pass or fail.
+         * @enum {string}
+         */
+        Verdict: "pass" | "fail";
+        /**
+         * @description Which calculation a governing row comes from.
+         * @enum {string}
+         */
+        VerdictMethod: "friction_only" | "css_annex13" | "direct_securing";
         /** @description Factors of f_z. */
         VerticalFactorsInput: {
             /**
