@@ -134,7 +134,7 @@ swagger() {
 }
 
 check ts-drift "clients/typescript/src/schema.d.ts is not what openapi/openapi.json gives: run 'npm run generate' in clients/typescript and commit it" ts_drift
-check ts-types "the typed client or its example does not compile against src/schema.d.ts (a summary without verdict/governing.trend is the document before the single governing trend)" ts_types
+check ts-types "the typed client or examples/governing.ts does not compile against src/schema.d.ts: a field they use (summary[].verdict, summary[].governing.trend, ...) was renamed or removed?" ts_types
 check ts-example "examples/governing.ts did not print '<cargo_id> <pass|fail> <trend> ...' once per cargo item of openapi/examples/paper-21000teu.json" ts_example
 check python "the Python client generated from openapi/openapi.json lacks an operation's module, or does not carry an example, or does not parse a 200" python_client
 check swagger "Swagger UI at ${base}/docs/ did not send every POST's example to its own path with a 200" swagger
