@@ -53,7 +53,8 @@ type NamedExample = (&'static str, &'static str, &'static str);
 
 /// Tagged unions are generated as `allOf [variant, {type}]`, but each variant forbids other
 /// properties (`deny_unknown_fields`), which makes the pair unsatisfiable in JSON Schema: no
-/// object could carry `type`. Each member is merged into one object schema instead.
+/// object could carry `type`. Each member is merged into one object schema instead, named as a
+/// component of its own, and the union gets a `discriminator` on `type`.
 fn merge_tagged_unions(document: &mut Value) {
     let Some(schemas) = document.pointer("/components/schemas").cloned() else {
         return;
@@ -61,7 +62,9 @@ fn merge_tagged_unions(document: &mut Value) {
     let Some(Value::Object(components)) = document.pointer_mut("/components/schemas") else {
         return;
     };
-    for schema in components.values_mut() {
+    let mut variants = Vec::new();
+    for (union_name, schema) in components.iter_mut() {
+        let mut mapping = serde_json::Map::new();
         let Some(Value::Array(members)) = schema.get_mut("oneOf") else {
             continue;
         };
@@ -107,9 +110,44 @@ fn merge_tagged_unions(document: &mut Value) {
             if let Some(description) = member.get("description").cloned() {
                 merged["description"] = description;
             }
-            *member = merged;
+            let Some(tag_value) = tag
+                .pointer("/properties/type/enum/0")
+                .and_then(Value::as_str)
+                .map(str::to_owned)
+            else {
+                continue;
+            };
+            let member_name = variant_schema_name(union_name, &tag_value);
+            mapping.insert(
+                tag_value,
+                Value::String(format!("#/components/schemas/{member_name}")),
+            );
+            *member = serde_json::json!({"$ref": format!("#/components/schemas/{member_name}")});
+            variants.push((member_name, merged));
+        }
+        if !mapping.is_empty() {
+            schema["discriminator"] =
+                serde_json::json!({"propertyName": "type", "mapping": mapping});
         }
     }
+    components.extend(variants);
+}
+
+/// The component name of a tagged union's member: its tag in PascalCase, then the union's name
+/// without `Input` (`motion_case` of `LoadCaseInput` is `MotionCaseLoadCase`), so that a
+/// generator names the class after what it is rather than its position in the union.
+fn variant_schema_name(union_name: &str, tag: &str) -> String {
+    let pascal: String = tag
+        .split('_')
+        .map(|word| {
+            let mut letters = word.chars();
+            letters
+                .next()
+                .map(|first| first.to_uppercase().chain(letters).collect::<String>())
+                .unwrap_or_default()
+        })
+        .collect();
+    format!("{pascal}{}", union_name.trim_end_matches("Input"))
 }
 
 /// utoipa writes the description of an optional `$ref` field inside its `oneOf`, beside the

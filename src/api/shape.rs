@@ -41,7 +41,8 @@ pub fn errors(schema: &str, tree: &Value) -> Vec<FieldError> {
 /// The validator of one component schema, with the document's unions made checkable.
 fn compile(schema: &str) -> Option<Validator> {
     let mut components = super::openapi::document()["components"].clone();
-    tagged_unions_as_conditions(&mut components);
+    let schemas = components["schemas"].clone();
+    tagged_unions_as_conditions(&mut components, &schemas);
     let root = json!({
         "$ref": format!("#/components/schemas/{schema}"),
         "components": components,
@@ -52,14 +53,17 @@ fn compile(schema: &str) -> Option<Validator> {
 /// Rewrites every `oneOf` whose members each fix `type` to one value into a `type` enum and one
 /// `if`/`then` per member, and every nullable reference (`oneOf` of a schema and `null`) into
 /// "if not null, then the schema".
-fn tagged_unions_as_conditions(value: &mut Value) {
+fn tagged_unions_as_conditions(value: &mut Value, schemas: &Value) {
     if let Value::Object(object) = value {
         if let Some(schema) = nullable_schema(object.get("oneOf")) {
             let condition = json!({"if": {"not": {"type": "null"}}, "then": schema});
             object.remove("oneOf");
             object.insert("allOf".to_owned(), json!([condition]));
         } else if let Some(Value::Array(members)) = object.get("oneOf")
-            && let Some(tags) = members.iter().map(tag_of).collect::<Option<Vec<_>>>()
+            && let Some(tags) = members
+                .iter()
+                .map(|member| tag_of(member, schemas))
+                .collect::<Option<Vec<_>>>()
         {
             let conditions: Vec<Value> = members
                 .iter()
@@ -83,10 +87,15 @@ fn tagged_unions_as_conditions(value: &mut Value) {
                 json!({"type": {"type": "string", "enum": tags}}),
             );
             object.insert("allOf".to_owned(), Value::Array(conditions));
+            object.remove("discriminator");
         }
-        object.values_mut().for_each(tagged_unions_as_conditions);
+        object
+            .values_mut()
+            .for_each(|child| tagged_unions_as_conditions(child, schemas));
     } else if let Value::Array(items) = value {
-        items.iter_mut().for_each(tagged_unions_as_conditions);
+        items
+            .iter_mut()
+            .for_each(|child| tagged_unions_as_conditions(child, schemas));
     }
 }
 
@@ -100,8 +109,13 @@ fn nullable_schema(one_of: Option<&Value>) -> Option<Value> {
     }
 }
 
-/// The one value a union member's `type` property may take.
-fn tag_of(member: &Value) -> Option<Value> {
+/// The one value a union member's `type` property may take; a member given as a `$ref` is
+/// looked up among the component `schemas`.
+fn tag_of(member: &Value, schemas: &Value) -> Option<Value> {
+    let member = match member.get("$ref").and_then(Value::as_str) {
+        Some(reference) => schemas.get(reference.strip_prefix("#/components/schemas/")?)?,
+        None => member,
+    };
     match member
         .pointer("/properties/type/enum")?
         .as_array()?

@@ -219,6 +219,36 @@ export interface components {
              */
             yaw_rad_s: number;
         };
+        /** @description One uniform box. */
+        BoxGeometry: {
+            /**
+             * Format: double
+             * @description Breadth along y, in m.
+             */
+            breadth_m: number;
+            /** @description Centre, which is its centre of gravity, in m. */
+            center_m: components["schemas"]["Coordinates"];
+            /**
+             * Format: double
+             * @description Height along z, in m.
+             */
+            height_m: number;
+            /**
+             * Format: double
+             * @description Length along x, in m.
+             */
+            length_m: number;
+            /**
+             * Format: double
+             * @description Mass, in t (greater than 0).
+             */
+            mass_t: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "box";
+        };
         /** @description A uniform box with edges parallel to the ship axes. */
         BoxInput: {
             /**
@@ -435,6 +465,16 @@ export interface components {
             /** @description Factors of f_z. */
             z?: components["schemas"]["VerticalFactorsInput"];
         };
+        /** @description Several uniform boxes (e.g. a transformer on a steel base). */
+        CompositeGeometry: {
+            /** @description The boxes (at least one). */
+            parts: components["schemas"]["BoxInput"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "composite";
+        };
         /** @description Several uniform boxes. */
         CompositeInput: {
             /** @description The boxes (at least one). */
@@ -460,6 +500,32 @@ export interface components {
              * @description Upward component.
              */
             z: number;
+        };
+        /** @description The IMO CSS Code Annex 13 assessment; gives one result per cargo item. */
+        CssAnnex13LoadCase: {
+            /** @description Unique, non-empty id. */
+            id: string;
+            /** @description Balance of forces (default) or the alternative method. */
+            method?: components["schemas"]["CssMethodInput"];
+            /** @description Table (default) or exact factors. */
+            rounding?: components["schemas"]["RoundingInput"];
+            /** @description A voyage of at most 72 h: capacities × 1.15 by the alternative method (Appendix 4). */
+            short_voyage?: boolean;
+            /**
+             * Format: double
+             * @description Significant wave height the voyage is planned for, in m; null: no reduction (f_R = 1).
+             */
+            significant_wave_height_m?: number | null;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "css_annex13";
+            /**
+             * Format: double
+             * @description f_z of the longitudinal balance (0–1; default 1.0).
+             */
+            vertical_factor?: number;
         };
         /** @description The CSS Annex 13 numbers of one cargo item, line by line. */
         CssAnnex13Output: {
@@ -631,6 +697,28 @@ export interface components {
             /** @description Service restriction (default R0). */
             service_restriction?: components["schemas"]["ServiceRestrictionInput"];
         };
+        /** @description DNV-RU-SHIP Pt.3 Ch.4 dynamic load cases: up to 22 generated cases. */
+        DnvRulesLoadCase: {
+            /**
+             * @description The cases to generate (default all 22): HSM-1/2, HSA-1/2, FSM-1/2, and BSR, BSP, OST,
+             *     OSA each 1P, 2P, 1S, 2S.
+             */
+            cases?: string[] | null;
+            /** @description Unique, non-empty id; cases are labelled `<id>:HSA-1` etc. */
+            id: string;
+            /**
+             * Format: double
+             * @description Load scenario factor f_ps (default 1.0, extreme sea loads).
+             */
+            scenario_factor?: number;
+            /** @description Service restriction (default R0). */
+            service_restriction?: components["schemas"]["ServiceRestrictionInput"];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "dnv_rules";
+        };
         /** @description Areas exposed to wind and sea sloshing, in m². */
         ExposedAreasInput: {
             /**
@@ -740,42 +828,7 @@ export interface components {
             length_m: number;
         };
         /** @description A mass distribution. */
-        GeometryInput: {
-            /**
-             * Format: double
-             * @description Breadth along y, in m.
-             */
-            breadth_m: number;
-            /** @description Centre, which is its centre of gravity, in m. */
-            center_m: components["schemas"]["Coordinates"];
-            /**
-             * Format: double
-             * @description Height along z, in m.
-             */
-            height_m: number;
-            /**
-             * Format: double
-             * @description Length along x, in m.
-             */
-            length_m: number;
-            /**
-             * Format: double
-             * @description Mass, in t (greater than 0).
-             */
-            mass_t: number;
-            /** @enum {string} */
-            type: "box";
-        } | {
-            /** @description The boxes (at least one). */
-            parts: components["schemas"]["BoxInput"][];
-            /** @enum {string} */
-            type: "composite";
-        } | {
-            /** @description The points (at least one). */
-            points: components["schemas"]["MassPointInput"][];
-            /** @enum {string} */
-            type: "points";
-        };
+        GeometryInput: components["schemas"]["BoxGeometry"] | components["schemas"]["CompositeGeometry"] | components["schemas"]["PointsGeometry"];
         /** @description The governing result of a securing check by one method. */
         GoverningCheck: {
             /** @description Whether the check fails there (demand exceeds capacity). */
@@ -998,6 +1051,30 @@ export interface components {
              */
             roll_deg?: number;
         };
+        /** @description A rigid-body state at one instant; gives one result. */
+        InstantLoadCase: {
+            /** @description Accelerations of the motion reference point and of the hull. */
+            acceleration?: components["schemas"]["InstantAccelerationInput"];
+            /** @description Angular velocity (adds the centripetal term). */
+            angular_velocity?: components["schemas"]["AngularVelocityInput"];
+            /** @description Unique, non-empty id. */
+            id: string;
+            /**
+             * Format: double
+             * @description Pitch, in degrees, positive bow down (|pitch| < 90).
+             */
+            pitch_deg?: number;
+            /**
+             * Format: double
+             * @description Roll, in degrees, positive starboard down (|roll| < 90).
+             */
+            roll_deg?: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "instant";
+        };
         /** @description A verdict and the row that governs it. */
         ItemVerdict: {
             /** @description The most severe row. */
@@ -1044,107 +1121,7 @@ export interface components {
             results: components["schemas"]["CargoLimitsOutput"][];
         };
         /** @description A load case. */
-        LoadCaseInput: {
-            /** @description Combination factors per specific-force component. */
-            factors?: components["schemas"]["CombinationFactorsInput"];
-            /** @description Unique, non-empty id. */
-            id: string;
-            /** @enum {string} */
-            type: "motion_case";
-        } | {
-            /** @description Accelerations of the motion reference point and of the hull. */
-            acceleration?: components["schemas"]["InstantAccelerationInput"];
-            /** @description Angular velocity (adds the centripetal term). */
-            angular_velocity?: components["schemas"]["AngularVelocityInput"];
-            /** @description Unique, non-empty id. */
-            id: string;
-            /**
-             * Format: double
-             * @description Pitch, in degrees, positive bow down (|pitch| < 90).
-             */
-            pitch_deg?: number;
-            /**
-             * Format: double
-             * @description Roll, in degrees, positive starboard down (|roll| < 90).
-             */
-            roll_deg?: number;
-            /** @enum {string} */
-            type: "instant";
-        } | {
-            /** @description Unique, non-empty id. */
-            id: string;
-            /** @description Balance of forces (default) or the alternative method. */
-            method?: components["schemas"]["CssMethodInput"];
-            /** @description Table (default) or exact factors. */
-            rounding?: components["schemas"]["RoundingInput"];
-            /** @description A voyage of at most 72 h: capacities × 1.15 by the alternative method (Appendix 4). */
-            short_voyage?: boolean;
-            /**
-             * Format: double
-             * @description Significant wave height the voyage is planned for, in m; null: no reduction (f_R = 1).
-             */
-            significant_wave_height_m?: number | null;
-            /** @enum {string} */
-            type: "css_annex13";
-            /**
-             * Format: double
-             * @description f_z of the longitudinal balance (0–1; default 1.0).
-             */
-            vertical_factor?: number;
-        } | {
-            /** @description Direction of heave (default the earth vertical). */
-            heave_direction?: components["schemas"]["HeaveDirectionInput"];
-            /**
-             * Format: double
-             * @description Heave as a fraction of g (default 0.2).
-             */
-            heave_g?: number | null;
-            /** @description Unique, non-empty id; cases are labelled `<id>:roll+heave+` etc. */
-            id: string;
-            /**
-             * Format: double
-             * @description Pitch single amplitude, in degrees (overrides the class).
-             */
-            pitch_deg?: number | null;
-            /**
-             * Format: double
-             * @description Pitch full-cycle period, in s (default 10).
-             */
-            pitch_period_s?: number | null;
-            /**
-             * Format: double
-             * @description Roll single amplitude, in degrees (overrides the class).
-             */
-            roll_deg?: number | null;
-            /**
-             * Format: double
-             * @description Roll full-cycle period, in s (default 10).
-             */
-            roll_period_s?: number | null;
-            /** @description Centre of roll and pitch, in m (default the ship's motion reference point). */
-            rotation_center_m?: components["schemas"]["Coordinates"] | null;
-            /** @enum {string} */
-            type: "noble_denton";
-            /** @description The vessel class whose defaults apply. */
-            vessel_class: components["schemas"]["VesselClassInput"];
-        } | {
-            /**
-             * @description The cases to generate (default all 22): HSM-1/2, HSA-1/2, FSM-1/2, and BSR, BSP, OST,
-             *     OSA each 1P, 2P, 1S, 2S.
-             */
-            cases?: string[] | null;
-            /** @description Unique, non-empty id; cases are labelled `<id>:HSA-1` etc. */
-            id: string;
-            /**
-             * Format: double
-             * @description Load scenario factor f_ps (default 1.0, extreme sea loads).
-             */
-            scenario_factor?: number;
-            /** @description Service restriction (default R0). */
-            service_restriction?: components["schemas"]["ServiceRestrictionInput"];
-            /** @enum {string} */
-            type: "dnv_rules";
-        };
+        LoadCaseInput: components["schemas"]["MotionCaseLoadCase"] | components["schemas"]["InstantLoadCase"] | components["schemas"]["CssAnnex13LoadCase"] | components["schemas"]["NobleDentonLoadCase"] | components["schemas"]["DnvRulesLoadCase"];
         /** @description Factors of f_x. */
         LongitudinalFactorsInput: {
             /**
@@ -1277,6 +1254,18 @@ export interface components {
             /** @description Unique, non-empty id. */
             id: string;
         };
+        /** @description Combination factors on the ship's motion statistics; gives two extremes. */
+        MotionCaseLoadCase: {
+            /** @description Combination factors per specific-force component. */
+            factors?: components["schemas"]["CombinationFactorsInput"];
+            /** @description Unique, non-empty id. */
+            id: string;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "motion_case";
+        };
         /** @description The ship's long-term (e.g. 10⁻⁸ exceedance) motion statistics. */
         MotionStatisticsInput: {
             /** @description Single amplitudes of acceleration. */
@@ -1319,6 +1308,57 @@ export interface components {
             rotation_center_m?: components["schemas"]["Coordinates"] | null;
             /** @description The vessel class whose defaults apply. */
             vessel_class: components["schemas"]["VesselClassInput"];
+        };
+        /** @description GL Noble Denton 0030/ND default motion criteria: 8 generated cases. */
+        NobleDentonLoadCase: {
+            /** @description Direction of heave (default the earth vertical). */
+            heave_direction?: components["schemas"]["HeaveDirectionInput"];
+            /**
+             * Format: double
+             * @description Heave as a fraction of g (default 0.2).
+             */
+            heave_g?: number | null;
+            /** @description Unique, non-empty id; cases are labelled `<id>:roll+heave+` etc. */
+            id: string;
+            /**
+             * Format: double
+             * @description Pitch single amplitude, in degrees (overrides the class).
+             */
+            pitch_deg?: number | null;
+            /**
+             * Format: double
+             * @description Pitch full-cycle period, in s (default 10).
+             */
+            pitch_period_s?: number | null;
+            /**
+             * Format: double
+             * @description Roll single amplitude, in degrees (overrides the class).
+             */
+            roll_deg?: number | null;
+            /**
+             * Format: double
+             * @description Roll full-cycle period, in s (default 10).
+             */
+            roll_period_s?: number | null;
+            /** @description Centre of roll and pitch, in m (default the ship's motion reference point). */
+            rotation_center_m?: components["schemas"]["Coordinates"] | null;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "noble_denton";
+            /** @description The vessel class whose defaults apply. */
+            vessel_class: components["schemas"]["VesselClassInput"];
+        };
+        /** @description Explicit mass points. */
+        PointsGeometry: {
+            /** @description The points (at least one). */
+            points: components["schemas"]["MassPointInput"][];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "points";
         };
         /** @description Explicit mass points. */
         PointsInput: {
