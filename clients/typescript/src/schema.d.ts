@@ -357,19 +357,19 @@ export interface components {
             /** @description Centre of gravity, in m. */
             center_of_gravity_m: components["schemas"]["Coordinates"];
             /** @description The CSS Annex 13 numbers and balances, for a css_annex13 case; else absent. */
-            css_annex13?: components["schemas"]["CssAnnex13Output"] | null;
+            css_annex13?: components["schemas"]["CssAnnex13Output"];
             /**
              * Format: int32
              * @description 1 or 2 for a motion case's extremes; null otherwise.
              */
             extreme: number | null;
             /** @description Resultant force, in kN (direct method). */
-            force_kn?: components["schemas"]["Coordinates"] | null;
+            force_kn?: components["schemas"]["Coordinates"];
             /**
              * Format: double
              * @description μ·N, in kN (direct method).
              */
-            friction_capacity_kn?: number | null;
+            friction_capacity_kn?: number;
             /**
              * @description Names the result: `<id>_1` and `<id>_2` for a motion case's two extremes (`_1` the
              *     combination factors as given, `_2` every dynamic term and both angles reversed, as the
@@ -387,32 +387,32 @@ export interface components {
              */
             mass_t: number;
             /** @description Moment about the centre of gravity, in kN·m (direct method). */
-            moment_about_cog_knm?: components["schemas"]["Coordinates"] | null;
+            moment_about_cog_knm?: components["schemas"]["Coordinates"];
             /**
              * Format: double
              * @description Normal force on the footprint max(−F_z, 0), in kN (direct method).
              */
-            normal_force_kn?: number | null;
+            normal_force_kn?: number;
             /** @description Securing checks on the direct loads, when the cargo item has devices; else absent. */
-            securing?: components["schemas"]["SecuringOutput"] | null;
+            securing?: components["schemas"]["SecuringOutput"];
             /** @description Specific force at the centre of gravity, in m/s² (direct method; absent for CSS cases). */
-            specific_force_at_cog_m_s2?: components["schemas"]["Coordinates"] | null;
+            specific_force_at_cog_m_s2?: components["schemas"]["Coordinates"];
             /** @description Every motion trend (direct method). */
-            trends?: components["schemas"]["Trends"] | null;
+            trends?: components["schemas"]["Trends"];
             /** @description Which normal force the twist friction capacity was integrated from (direct method). */
-            twist_friction_basis?: components["schemas"]["TwistFrictionBasisOutput"] | null;
+            twist_friction_basis?: components["schemas"]["TwistFrictionBasisOutput"];
             /**
              * Format: double
              * @description μ times the normal force weighted by its distance from the twist axis, in kN·m (direct
              *     method): where the cargo touches the deck, never more than μ·N·d_max.
              */
-            twist_friction_capacity_knm?: number | null;
+            twist_friction_capacity_knm?: number;
             /**
              * Format: double
              * @description Moment about the vertical through the footprint centre, counterclockwise positive, in
              *     kN·m (direct method).
              */
-            twist_moment_knm?: number | null;
+            twist_moment_knm?: number;
         };
         /**
          * @description The verdict on one cargo item, what governs it, and the governing case of each trend and
@@ -1458,48 +1458,48 @@ export interface components {
         /** @description Each securing check's governing result by the CSS and the direct method. */
         SecuringCheckComparisons: {
             /** @description Rule of thumb against moving to port (CSS only). */
-            rule_of_thumb_port?: components["schemas"]["CheckComparison"] | null;
+            rule_of_thumb_port?: components["schemas"]["CheckComparison"];
             /** @description Rule of thumb against moving to starboard (CSS only). */
-            rule_of_thumb_starboard?: components["schemas"]["CheckComparison"] | null;
+            rule_of_thumb_starboard?: components["schemas"]["CheckComparison"];
             /** @description Sliding aft. */
-            slide_aft?: components["schemas"]["CheckComparison"] | null;
+            slide_aft?: components["schemas"]["CheckComparison"];
             /** @description Sliding forward. */
-            slide_forward?: components["schemas"]["CheckComparison"] | null;
+            slide_forward?: components["schemas"]["CheckComparison"];
             /** @description Sliding toward port (held by devices pulling to starboard). */
-            slide_port?: components["schemas"]["CheckComparison"] | null;
+            slide_port?: components["schemas"]["CheckComparison"];
             /** @description Sliding toward starboard. */
-            slide_starboard?: components["schemas"]["CheckComparison"] | null;
+            slide_starboard?: components["schemas"]["CheckComparison"];
             /** @description Tipping over the aft edge (direct method only). */
-            tip_aft?: components["schemas"]["CheckComparison"] | null;
+            tip_aft?: components["schemas"]["CheckComparison"];
             /** @description Tipping over the forward edge (direct method only). */
-            tip_forward?: components["schemas"]["CheckComparison"] | null;
+            tip_forward?: components["schemas"]["CheckComparison"];
             /** @description Tipping over the port edge. */
-            tip_port?: components["schemas"]["CheckComparison"] | null;
+            tip_port?: components["schemas"]["CheckComparison"];
             /** @description Tipping over the starboard edge. */
-            tip_starboard?: components["schemas"]["CheckComparison"] | null;
+            tip_starboard?: components["schemas"]["CheckComparison"];
         };
         /** @description The securing checks of one result. */
         SecuringChecks: {
             /** @description Rule of thumb against moving to port (CSS only). */
-            rule_of_thumb_port?: components["schemas"]["SecuringCheck"] | null;
+            rule_of_thumb_port?: components["schemas"]["SecuringCheck"];
             /** @description Rule of thumb against moving to starboard (CSS only). */
-            rule_of_thumb_starboard?: components["schemas"]["SecuringCheck"] | null;
+            rule_of_thumb_starboard?: components["schemas"]["SecuringCheck"];
             /** @description Sliding aft. */
-            slide_aft?: components["schemas"]["SecuringCheck"] | null;
+            slide_aft?: components["schemas"]["SecuringCheck"];
             /** @description Sliding forward. */
-            slide_forward?: components["schemas"]["SecuringCheck"] | null;
+            slide_forward?: components["schemas"]["SecuringCheck"];
             /** @description Sliding toward port (held by devices pulling to starboard). */
-            slide_port?: components["schemas"]["SecuringCheck"] | null;
+            slide_port?: components["schemas"]["SecuringCheck"];
             /** @description Sliding toward starboard. */
-            slide_starboard?: components["schemas"]["SecuringCheck"] | null;
+            slide_starboard?: components["schemas"]["SecuringCheck"];
             /** @description Tipping over the aft edge (direct method only). */
-            tip_aft?: components["schemas"]["SecuringCheck"] | null;
+            tip_aft?: components["schemas"]["SecuringCheck"];
             /** @description Tipping over the forward edge (direct method only). */
-            tip_forward?: components["schemas"]["SecuringCheck"] | null;
+            tip_forward?: components["schemas"]["SecuringCheck"];
             /** @description Tipping over the port edge. */
-            tip_port?: components["schemas"]["SecuringCheck"] | null;
+            tip_port?: components["schemas"]["SecuringCheck"];
             /** @description Tipping over the starboard edge. */
-            tip_starboard?: components["schemas"]["SecuringCheck"] | null;
+            tip_starboard?: components["schemas"]["SecuringCheck"];
         };
         /** @description A cargo item's securing arrangement. */
         SecuringInput: {

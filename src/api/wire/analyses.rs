@@ -226,32 +226,41 @@ pub struct CargoResultOutput {
     pub center_of_gravity_m: Coordinates,
     /// Specific force at the centre of gravity, in m/s² (direct method; absent for CSS cases).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
     pub specific_force_at_cog_m_s2: Option<Coordinates>,
     /// Resultant force, in kN (direct method).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
     pub force_kn: Option<Coordinates>,
     /// Moment about the centre of gravity, in kN·m (direct method).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
     pub moment_about_cog_knm: Option<Coordinates>,
     /// Normal force on the footprint max(−F_z, 0), in kN (direct method).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
     pub normal_force_kn: Option<f64>,
     /// μ·N, in kN (direct method).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
     pub friction_capacity_kn: Option<f64>,
     /// Moment about the vertical through the footprint centre, counterclockwise positive, in
     /// kN·m (direct method).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
     pub twist_moment_knm: Option<f64>,
     /// μ times the normal force weighted by its distance from the twist axis, in kN·m (direct
     /// method): where the cargo touches the deck, never more than μ·N·d_max.
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
     pub twist_friction_capacity_knm: Option<f64>,
     /// Which normal force the twist friction capacity was integrated from (direct method).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
     pub twist_friction_basis: Option<TwistFrictionBasisOutput>,
     /// Every motion trend (direct method).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
     pub trends: Option<TrendsOutput>,
     /// Per-point loads when `options.include_mass_points` is true; else null.
     #[schema(required = true)]
@@ -260,9 +269,11 @@ pub struct CargoResultOutput {
     // tripled the size of every result held while the answer is written.
     /// The CSS Annex 13 numbers and balances, for a css_annex13 case; else absent.
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
     pub css_annex13: Option<Box<CssAnnex13Output>>,
     /// Securing checks on the direct loads, when the cargo item has devices; else absent.
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
     pub securing: Option<Box<SecuringOutput>>,
 }
 

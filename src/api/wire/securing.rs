@@ -187,33 +187,43 @@ macro_rules! check_table {
         pub struct $name {
             /// Sliding toward port (held by devices pulling to starboard).
             #[serde(skip_serializing_if = "Option::is_none")]
+            #[schema(nullable = false)]
             pub slide_port: Option<$entry>,
             /// Sliding toward starboard.
             #[serde(skip_serializing_if = "Option::is_none")]
+            #[schema(nullable = false)]
             pub slide_starboard: Option<$entry>,
             /// Sliding forward.
             #[serde(skip_serializing_if = "Option::is_none")]
+            #[schema(nullable = false)]
             pub slide_forward: Option<$entry>,
             /// Sliding aft.
             #[serde(skip_serializing_if = "Option::is_none")]
+            #[schema(nullable = false)]
             pub slide_aft: Option<$entry>,
             /// Tipping over the port edge.
             #[serde(skip_serializing_if = "Option::is_none")]
+            #[schema(nullable = false)]
             pub tip_port: Option<$entry>,
             /// Tipping over the starboard edge.
             #[serde(skip_serializing_if = "Option::is_none")]
+            #[schema(nullable = false)]
             pub tip_starboard: Option<$entry>,
             /// Tipping over the forward edge (direct method only).
             #[serde(skip_serializing_if = "Option::is_none")]
+            #[schema(nullable = false)]
             pub tip_forward: Option<$entry>,
             /// Tipping over the aft edge (direct method only).
             #[serde(skip_serializing_if = "Option::is_none")]
+            #[schema(nullable = false)]
             pub tip_aft: Option<$entry>,
             /// Rule of thumb against moving to port (CSS only).
             #[serde(skip_serializing_if = "Option::is_none")]
+            #[schema(nullable = false)]
             pub rule_of_thumb_port: Option<$entry>,
             /// Rule of thumb against moving to starboard (CSS only).
             #[serde(skip_serializing_if = "Option::is_none")]
+            #[schema(nullable = false)]
             pub rule_of_thumb_starboard: Option<$entry>,
         }
 
