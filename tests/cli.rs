@@ -219,3 +219,24 @@ fn every_body_endpoint_has_its_subcommand() {
         "{text}"
     );
 }
+
+#[test]
+fn a_reader_that_stops_early_ends_the_command_quietly() {
+    // `seafast analyze PAPER | head -c10`: the paper answer is ~200 kB, far more than a pipe
+    // buffers, so the writer meets the closed pipe. It used to panic and exit 101.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_seafast"))
+        .args(["analyze", PAPER])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdout = child.stdout.take().unwrap();
+    let mut first = [0u8; 10];
+    std::io::Read::read_exact(&mut stdout, &mut first).unwrap();
+    drop(stdout);
+    let output = child.wait_with_output().unwrap();
+    let errors = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(0), "{errors}");
+    assert!(!errors.contains("panicked"), "{errors}");
+}

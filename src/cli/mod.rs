@@ -140,10 +140,10 @@ pub fn run() -> ExitCode {
         }
         Command::Limits(args) => answer(&args, api::limits::run, table::limits)
             .map_or_else(|code| code, |_| ExitCode::SUCCESS),
-        Command::Openapi => {
-            print!("{}", api::openapi::document_text());
-            ExitCode::SUCCESS
-        }
+        Command::Openapi => match write_stdout(&api::openapi::document_text()) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(code) => code,
+        },
     }
 }
 
@@ -318,17 +318,38 @@ fn answer<R: serde::Serialize>(
         eprintln!("{}", error.problem_text());
         ExitCode::from(2)
     })?;
-    match args.format {
+    let text = match args.format {
         Format::Json => {
-            let text = serde_json::to_string_pretty(&response).map_err(|error| {
+            let mut text = serde_json::to_string_pretty(&response).map_err(|error| {
                 eprintln!("seafast: cannot write the response: {error}");
                 ExitCode::FAILURE
             })?;
-            println!("{text}");
+            text.push('\n');
+            text
         }
-        Format::Table => print!("{}", table(&response)),
-    }
+        Format::Table => table(&response),
+    };
+    write_stdout(&text)?;
     Ok(response)
+}
+
+/// Writes `text` to standard output. A reader that stops early (`| head`) closes the pipe:
+/// that ends the command quietly with status 0, as for any Unix filter; any other write
+/// error is exit status 2.
+fn write_stdout(text: &str) -> Result<(), ExitCode> {
+    use std::io::Write;
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Ok(()) => Ok(()),
+        Err(error) if error.kind() == std::io::ErrorKind::BrokenPipe => Err(ExitCode::SUCCESS),
+        Err(error) => {
+            eprintln!("seafast: cannot write the response: {error}");
+            Err(ExitCode::from(2))
+        }
+    }
 }
 
 fn analyze(args: &AnalyzeArgs) -> ExitCode {
