@@ -38,13 +38,21 @@ pub struct Problem {
     pub status: u16,
     /// What went wrong with this request.
     pub detail: String,
-    /// Each offending field, when the problem is about fields.
+    /// Each offending field, when the problem is about fields: the first
+    /// [`MAX_LISTED_ERRORS`] (100), in request order.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub errors: Vec<FieldError>,
+    /// How many more offending fields there are beyond those listed (absent when none).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
+    pub omitted_errors: Option<usize>,
     /// The request's `x-request-id`, to quote when reporting the problem.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub request_id: Option<String>,
 }
+
+/// The most field errors a problem document lists; the rest are counted in `omitted_errors`.
+pub const MAX_LISTED_ERRORS: usize = 100;
 
 /// Everything a request can fail with.
 #[derive(Debug, thiserror::Error)]
@@ -136,15 +144,20 @@ impl ApiError {
     /// The problem document of this error.
     pub fn problem(&self) -> Problem {
         let (slug, title) = self.slug_and_title();
+        let all: &[FieldError] = match self {
+            ApiError::InvalidRequest(errors) => errors,
+            _ => &[],
+        };
+        // A body of a million bad fields gets a small answer: the first hundred say what is
+        // wrong, and the count says how much more there is.
+        let listed = &all[..all.len().min(MAX_LISTED_ERRORS)];
         Problem {
             problem_type: format!("urn:seafast:problem:{slug}"),
             title: title.to_owned(),
             status: self.status().as_u16(),
             detail: self.to_string(),
-            errors: match self {
-                ApiError::InvalidRequest(errors) => errors.clone(),
-                _ => Vec::new(),
-            },
+            errors: listed.to_vec(),
+            omitted_errors: (all.len() > listed.len()).then(|| all.len() - listed.len()),
             // Filled in by the request-id layer, which knows the request.
             request_id: None,
         }

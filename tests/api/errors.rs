@@ -1003,3 +1003,28 @@ async fn an_empty_request_names_every_missing_field_at_once_in_plain_words() {
         ]
     );
 }
+
+#[tokio::test]
+async fn a_huge_error_list_stays_a_small_422_with_its_request_id() {
+    // 30 000 items of negative mass: 30 000 field errors of ~70 bytes, over 2 MB of problem,
+    // which the request-id layer (1 MiB buffer) turned into a bare 500. The first 100 are
+    // listed and the other 29 900 counted.
+    let mut request = paper_example();
+    let mut item = request["cargo"][0].clone();
+    item["geometry"]["mass_t"] = json!(-1.0);
+    request["cargo"] = (0..30_000)
+        .map(|index| {
+            let mut copy = item.clone();
+            copy["id"] = json!(format!("item-{index}"));
+            copy
+        })
+        .collect();
+    request["load_cases"] = json!([{"id": "still", "type": "instant"}]);
+    let answer = post_json("/v1/analyses", &request).await;
+    assert_eq!(answer.status, StatusCode::UNPROCESSABLE_ENTITY);
+    let errors = answer.body["errors"].as_array().unwrap();
+    assert_eq!(errors.len(), 100);
+    assert_eq!(errors[0]["pointer"], "/cargo/0/geometry/mass_t");
+    assert_eq!(answer.body["omitted_errors"], 29_900);
+    assert!(answer.body["request_id"].is_string(), "{}", answer.body);
+}

@@ -1369,8 +1369,13 @@ export interface components {
         Problem: {
             /** @description What went wrong with this request. */
             detail: string;
-            /** @description Each offending field, when the problem is about fields. */
+            /**
+             * @description Each offending field, when the problem is about fields: the first
+             *     [`MAX_LISTED_ERRORS`] (100), in request order.
+             */
             errors?: components["schemas"]["FieldError"][];
+            /** @description How many more offending fields there are beyond those listed (absent when none). */
+            omitted_errors?: number;
             /** @description The request's `x-request-id`, to quote when reporting the problem. */
             request_id?: string | null;
             /**
