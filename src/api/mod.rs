@@ -229,6 +229,36 @@ pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
         )
         // Outermost, so that the id exists for tracing and every inner layer.
         .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
+        // Before it, so that an id a log line or a problem cannot carry is replaced.
+        .layer(axum::middleware::map_request(drop_unusable_request_id))
+}
+
+/// The longest request id kept, in bytes.
+const MAX_REQUEST_ID_BYTES: usize = 128;
+
+/// Removes a client's `x-request-id` unless it is 1 to 128 visible ASCII characters, so that a
+/// new one is generated: an empty id identifies nothing, a UTF-8 one (`café`) cannot be written
+/// into problems and logs as text, and a 64 kB one makes 130 kB log lines. The rejected id is
+/// logged, cut to the kept length.
+async fn drop_unusable_request_id(mut request: axum::extract::Request) -> axum::extract::Request {
+    let Some(id) = request.headers().get(REQUEST_ID) else {
+        return request;
+    };
+    let bytes = id.as_bytes();
+    let usable = (1..=MAX_REQUEST_ID_BYTES).contains(&bytes.len())
+        && bytes.iter().all(|byte| byte.is_ascii_graphic());
+    if !usable {
+        let shown = String::from_utf8_lossy(&bytes[..bytes.len().min(MAX_REQUEST_ID_BYTES)])
+            .escape_debug()
+            .to_string();
+        tracing::warn!(
+            rejected = %shown,
+            length = bytes.len(),
+            "x-request-id is not 1 to 128 visible ASCII characters: a new one is generated"
+        );
+        request.headers_mut().remove(REQUEST_ID);
+    }
+    request
 }
 
 /// The request-id header, generated when a client sends none and echoed in every response.

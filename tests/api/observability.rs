@@ -34,6 +34,42 @@ async fn request_ids_are_generated_echoed_and_quoted_in_problems() {
 }
 
 #[tokio::test]
+async fn unusable_request_ids_are_replaced_by_generated_ones() {
+    // Empty, UTF-8 (`café` is 5 bytes with é as 0xC3 0xA9), a space, and 129 visible ASCII
+    // characters: each is replaced by a UUID, which the problem quotes too. 128 are kept.
+    let long = "x".repeat(129);
+    let kept = "y".repeat(128);
+    for (id, replaced) in [
+        (&b""[..], true),
+        ("café".as_bytes(), true),
+        (&b"two words"[..], true),
+        (long.as_bytes(), true),
+        (kept.as_bytes(), false),
+    ] {
+        let request = Request::post("/v1/analyses")
+            .header(
+                "x-request-id",
+                axum::http::HeaderValue::from_bytes(id).unwrap(),
+            )
+            .header("content-type", "application/json")
+            .body(Body::from("{\"ship\": {}}"))
+            .unwrap();
+        let answer = send_to(app(), request).await;
+        let echoed = answer.headers["x-request-id"].to_str().unwrap().to_owned();
+        assert_eq!(answer.body["request_id"], echoed.as_str());
+        if replaced {
+            assert_eq!(
+                (echoed.len(), echoed.matches('-').count()),
+                (36, 4),
+                "{id:?}"
+            );
+        } else {
+            assert_eq!(echoed.as_bytes(), id);
+        }
+    }
+}
+
+#[tokio::test]
 async fn metrics_count_requests_durations_and_evaluations() {
     let service = app();
     let mut summary_only = paper_example();
