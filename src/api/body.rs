@@ -51,16 +51,22 @@ impl FromRequest<AppState> for JsonBody {
             }
         }
         let limit = state.config.body_limit_bytes;
-        Bytes::from_request(request, state)
-            .await
-            .map(JsonBody)
-            .map_err(|rejection| {
-                if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
-                    ApiError::PayloadTooLarge(limit)
-                } else {
-                    ApiError::UnreadableBody(rejection.body_text())
-                }
-            })
+        // One deadline for the whole body, not per chunk: a body trickled a byte at a time
+        // would otherwise hold its connection for ever. Past it the client hears 408.
+        tokio::time::timeout(
+            state.config.request_timeout,
+            Bytes::from_request(request, state),
+        )
+        .await
+        .map_err(|_elapsed| ApiError::BodyTimedOut)?
+        .map(JsonBody)
+        .map_err(|rejection| {
+            if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
+                ApiError::PayloadTooLarge(limit)
+            } else {
+                ApiError::UnreadableBody(rejection.body_text())
+            }
+        })
     }
 }
 

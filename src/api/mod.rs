@@ -37,7 +37,6 @@ use tower_http::compression::CompressionLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
 use tower_http::limit::RequestBodyLimitLayer;
 use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
-use tower_http::timeout::RequestBodyTimeoutLayer;
 use tower_http::trace::{DefaultOnResponse, TraceLayer};
 use tracing::Level;
 use utoipa_axum::router::OpenApiRouter;
@@ -189,9 +188,6 @@ pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
         // oversized Content-Length; axum's own default of 2 MiB is lifted.
         .layer(DefaultBodyLimit::disable())
         .layer(RequestBodyLimitLayer::new(body_limit))
-        // A client that sends its body too slowly is cut off (408) instead of holding a
-        // connection open.
-        .layer(RequestBodyTimeoutLayer::new(config.request_timeout))
         .layer(axum::middleware::map_response(
             move |response: Response| async move { problem_for_bare_error(response, body_limit) },
         ))

@@ -1028,3 +1028,56 @@ async fn a_huge_error_list_stays_a_small_422_with_its_request_id() {
     assert_eq!(answer.body["omitted_errors"], 29_900);
     assert!(answer.body["request_id"].is_string(), "{}", answer.body);
 }
+
+/// A body that sends one byte of `{` every `every`, for ever: each chunk comes well within
+/// any per-chunk timeout, the whole never.
+struct TrickledBody {
+    ticks: tokio::time::Interval,
+}
+
+impl axum::body::HttpBody for TrickledBody {
+    type Data = axum::body::Bytes;
+    type Error = std::convert::Infallible;
+
+    fn poll_frame(
+        mut self: std::pin::Pin<&mut Self>,
+        context: &mut std::task::Context<'_>,
+    ) -> std::task::Poll<Option<Result<http_body::Frame<Self::Data>, Self::Error>>> {
+        self.ticks.poll_tick(context).map(|_| {
+            Some(Ok(http_body::Frame::data(axum::body::Bytes::from_static(
+                b" ",
+            ))))
+        })
+    }
+}
+
+#[tokio::test]
+async fn a_trickled_body_is_cut_off_with_408_at_the_request_timeout() {
+    // A byte every 50 ms against a 300 ms time limit: the limit used to restart with every
+    // chunk, so the body was never cut; now the whole body must arrive within it.
+    let config = seafast::api::ApiConfig {
+        request_timeout: std::time::Duration::from_millis(300),
+        ..seafast::api::ApiConfig::default()
+    };
+    let body = TrickledBody {
+        ticks: tokio::time::interval(std::time::Duration::from_millis(50)),
+    };
+    let request = axum::http::Request::post("/v1/analyses")
+        .header(header::CONTENT_TYPE, "application/json")
+        .body(axum::body::Body::new(body))
+        .unwrap();
+    // Bounded here, so that a server that never cuts the body fails the test, not hangs it.
+    let answer = tokio::time::timeout(
+        std::time::Duration::from_secs(5),
+        send_to(seafast::api::router(&config), request),
+    )
+    .await
+    .expect("the trickled body was not cut off within 5 s");
+    assert_eq!(
+        answer.status,
+        StatusCode::REQUEST_TIMEOUT,
+        "{}",
+        answer.body
+    );
+    assert_eq!(answer.body["type"], "urn:seafast:problem:body-timed-out");
+}
