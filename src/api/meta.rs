@@ -38,6 +38,7 @@ pub async fn health(State(state): State<AppState>) -> Json<Health> {
             max_mass_point_rows: limits.max_mass_point_rows,
             max_evaluations: limits.max_evaluations,
             max_work_units: limits.max_work_units,
+            max_answer_bytes: limits.max_answer_bytes,
         },
     })
 }

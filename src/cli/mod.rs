@@ -60,6 +60,9 @@ struct LimitArgs {
     /// Most work units in one request: (mass points, or 2500 per continuum box) × load-case extremes.
     #[arg(long, env = "SEAFAST_MAX_WORK_UNITS", default_value_t = RequestCaps::default().max_work_units)]
     max_work_units: u64,
+    /// Most bytes of one answer, estimated from the request before any work (past it, 422).
+    #[arg(long, env = "SEAFAST_MAX_ANSWER_BYTES", default_value_t = RequestCaps::default().max_answer_bytes)]
+    max_answer_bytes: u64,
 }
 
 impl LimitArgs {
@@ -69,6 +72,7 @@ impl LimitArgs {
             max_mass_point_rows: self.max_mass_point_rows,
             max_evaluations: self.max_evaluations,
             max_work_units: self.max_work_units,
+            max_answer_bytes: self.max_answer_bytes,
         }
     }
 }

@@ -1006,13 +1006,15 @@ async fn an_empty_request_names_every_missing_field_at_once_in_plain_words() {
 
 #[tokio::test]
 async fn a_huge_error_list_stays_a_small_422_with_its_request_id() {
-    // 30 000 items of negative mass: 30 000 field errors of ~70 bytes, over 2 MB of problem,
-    // which the request-id layer (1 MiB buffer) turned into a bare 500. The first 100 are
-    // listed and the other 29 900 counted.
+    // 10 000 items with a negative mass, length and friction: 30 000 field errors of ~70
+    // bytes, over 2 MB of problem, which the request-id layer (1 MiB buffer) turned into a
+    // bare 500. The first 100 are listed and the other 29 900 counted.
     let mut request = paper_example();
     let mut item = request["cargo"][0].clone();
     item["geometry"]["mass_t"] = json!(-1.0);
-    request["cargo"] = (0..30_000)
+    item["geometry"]["length_m"] = json!(-1.0);
+    item["friction_coefficient"] = json!(-1.0);
+    request["cargo"] = (0..10_000)
         .map(|index| {
             let mut copy = item.clone();
             copy["id"] = json!(format!("item-{index}"));
@@ -1024,7 +1026,12 @@ async fn a_huge_error_list_stays_a_small_422_with_its_request_id() {
     assert_eq!(answer.status, StatusCode::UNPROCESSABLE_ENTITY);
     let errors = answer.body["errors"].as_array().unwrap();
     assert_eq!(errors.len(), 100);
-    assert_eq!(errors[0]["pointer"], "/cargo/0/geometry/mass_t");
+    assert!(
+        errors[0]["pointer"]
+            .as_str()
+            .unwrap()
+            .starts_with("/cargo/0/")
+    );
     assert_eq!(answer.body["omitted_errors"], 29_900);
     assert!(answer.body["request_id"].is_string(), "{}", answer.body);
 }
@@ -1080,4 +1087,31 @@ async fn a_trickled_body_is_cut_off_with_408_at_the_request_timeout() {
         answer.body
     );
     assert_eq!(answer.body["type"], "urn:seafast:problem:body-timed-out");
+}
+
+#[tokio::test]
+async fn ten_thousand_rule_cases_are_refused_before_any_work() {
+    // The amplification attack: 1 cargo item × 10 000 dnv_rules cases of 22 fields each is
+    // 220 000 results (~715 MB of answer), past the 100 000 evaluations allowed. It was counted
+    // as 10 000 and answered.
+    let mut request = paper_example();
+    request["cargo"] = json!([request["cargo"][0].clone()]);
+    request["load_cases"] = (0..10_000)
+        .map(|index| json!({"type": "dnv_rules", "id": format!("d{index}")}))
+        .collect();
+    let answer = post_json("/v1/analyses", &request).await;
+    assert_eq!(answer.status, StatusCode::UNPROCESSABLE_ENTITY);
+    let cap = answer.body["errors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|error| error["pointer"] == "/load_cases")
+        .unwrap_or_else(|| panic!("{}", answer.body));
+    assert!(
+        cap["message"]
+            .as_str()
+            .unwrap()
+            .starts_with("1 cargo items × 220000 results each"),
+        "{cap}"
+    );
 }

@@ -944,6 +944,11 @@ export interface components {
             body_limit_bytes: number;
             /**
              * Format: int64
+             * @description Most bytes of one answer, estimated from the request.
+             */
+            max_answer_bytes: number;
+            /**
+             * Format: int64
              * @description Most cargo × load cases per request.
              */
             max_evaluations: number;

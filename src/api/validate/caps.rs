@@ -1,7 +1,7 @@
 //! Caps on the work of one request, counted from the request before any work is done.
 
 use crate::api::error::{Errors, Pointer};
-use crate::api::wire::{AnalysisRequest, CargoInput, GeometryInput, LoadCaseInput};
+use crate::api::wire::{AnalysisRequest, CargoInput, GeometryInput, LoadCaseInput, ResultsDetail};
 
 use super::load_case::generated_names;
 
@@ -15,6 +15,20 @@ pub const CONTINUUM_PART_WORK: u64 = 2_500;
 /// checks and of their breakdowns in the response.
 pub const DEVICE_WORK: u64 = 100;
 
+/// At most this many bytes make one result row of `/v1/analyses` without devices (the paper's
+/// rows are 1.86 kB; ids and labels of up to 64 characters add the rest).
+pub const RESULT_ROW_BYTES: u64 = 2_500;
+/// At most this many bytes one securing device adds to each result row: its contribution in
+/// every check (0.85 kB measured on the lashed transformer).
+pub const DEVICE_ROW_BYTES: u64 = 1_200;
+/// At most this many bytes make one field description (1.4 kB for a DNV case).
+pub const FIELD_DESCRIPTION_BYTES: u64 = 2_000;
+/// At most this many bytes make one cargo item's summary (2.8 kB for the lashed transformer).
+pub const SUMMARY_ITEM_BYTES: u64 = 4_000;
+/// At most this many bytes make one per-point row, or one `/v1/accelerations` row (209 and
+/// 250 bytes measured).
+pub const POINT_ROW_BYTES: u64 = 400;
+
 /// Caps on the work one request may ask for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct RequestCaps {
@@ -22,12 +36,15 @@ pub struct RequestCaps {
     pub max_mass_points: u64,
     /// Most per-point result rows (mass points × load-case extremes) of one request.
     pub max_mass_point_rows: u64,
-    /// Most cargo items × load cases (or points × load cases) of one request.
+    /// Most results of one request: cargo items × the fields their load cases generate (a
+    /// motion case 2, an instant or a CSS case 1, a DNV case up to 22), or points × fields.
     pub max_evaluations: u64,
     /// Most work units of one request: Σ over cargo items of (mass points, or
     /// [`CONTINUUM_PART_WORK`] per continuum box part) × load-case extremes: a conservative
     /// bound on the work of the calculation (`docs/decisions.md`, "Caps").
     pub max_work_units: u64,
+    /// Most bytes of one answer, estimated from the request before any work.
+    pub max_answer_bytes: u64,
 }
 
 impl Default for RequestCaps {
@@ -37,6 +54,7 @@ impl Default for RequestCaps {
             max_mass_point_rows: 200_000,
             max_evaluations: 100_000,
             max_work_units: 500_000_000,
+            max_answer_bytes: 64 * 1024 * 1024,
         }
     }
 }
@@ -50,10 +68,18 @@ pub(super) fn analysis_within_caps(
 ) -> bool {
     let root = Pointer::root();
     let cargo_pointer = root.key("cargo");
+    let fields = field_count(&request.load_cases);
+    let css_cases = request
+        .load_cases
+        .iter()
+        .filter(|case| matches!(case, LoadCaseInput::CssAnnex13(_)))
+        .count() as u64;
+    // A result per cargo item and field (a DNV case is 22 of them), or per CSS case.
+    let results_per_item = fields.saturating_add(css_cases);
     let mut within_caps = within_evaluation_cap(
         errors,
         (request.cargo.len(), "cargo items"),
-        request.load_cases.len(),
+        (results_per_item, RESULTS_EACH),
         limits,
     );
     // Counted from the request, before any point is built: a few bytes can ask for 10¹⁸.
@@ -72,7 +98,6 @@ pub(super) fn analysis_within_caps(
             ),
         );
     }
-    let fields = field_count(&request.load_cases);
     if request.options.include_mass_points {
         let rows = mass_points.saturating_mul(fields);
         if rows > limits.max_mass_point_rows {
@@ -86,11 +111,6 @@ pub(super) fn analysis_within_caps(
             );
         }
     }
-    let css_cases = request
-        .load_cases
-        .iter()
-        .filter(|case| matches!(case, LoadCaseInput::CssAnnex13(_)))
-        .count() as u64;
     // Each device is weighed, and reported, in every check of every result.
     let device_work = request
         .cargo
@@ -124,21 +144,92 @@ pub(super) fn analysis_within_caps(
             ),
         );
     }
+    if within_caps {
+        within_caps = within_answer_cap(
+            errors,
+            analysis_answer_bytes(request, results_per_item, mass_points),
+            limits,
+        );
+    }
     within_caps
 }
 
-/// Whether `items` × `cases` stays within the evaluation cap; records an error if not.
+/// An upper bound on the bytes of the answer to `request`, from its counts alone.
+fn analysis_answer_bytes(
+    request: &AnalysisRequest,
+    results_per_item: u64,
+    mass_points: u64,
+) -> u64 {
+    let fields = field_count(&request.load_cases);
+    let items = request.cargo.len() as u64;
+    let mut bytes = fields
+        .saturating_mul(FIELD_DESCRIPTION_BYTES)
+        .saturating_add(items.saturating_mul(SUMMARY_ITEM_BYTES));
+    if request.options.results == ResultsDetail::Full {
+        let rows: u64 = request
+            .cargo
+            .iter()
+            .map(|item| {
+                let devices = item
+                    .securing
+                    .as_ref()
+                    .map_or(0, |securing| securing.devices.len() as u64);
+                results_per_item.saturating_mul(
+                    RESULT_ROW_BYTES.saturating_add(devices.saturating_mul(DEVICE_ROW_BYTES)),
+                )
+            })
+            .fold(0, u64::saturating_add);
+        bytes = bytes.saturating_add(rows);
+        if request.options.include_mass_points {
+            bytes = bytes.saturating_add(
+                mass_points
+                    .saturating_mul(fields)
+                    .saturating_mul(POINT_ROW_BYTES),
+            );
+        }
+    }
+    bytes
+}
+
+/// An upper bound on the bytes of a `/v1/accelerations` answer: one row per point and field.
+pub(super) fn acceleration_answer_bytes(points: usize, load_cases: &[LoadCaseInput]) -> u64 {
+    (points as u64)
+        .saturating_mul(field_count(load_cases))
+        .saturating_mul(POINT_ROW_BYTES)
+}
+
+/// Whether an answer of `bytes` stays within the answer cap; records an error if not.
+pub(super) fn within_answer_cap(errors: &mut Errors, bytes: u64, limits: &RequestCaps) -> bool {
+    let within = bytes <= limits.max_answer_bytes;
+    if !within {
+        errors.push(
+            &Pointer::root().key("load_cases"),
+            format!(
+                "the answer would be up to {bytes} bytes (results × their size, counted from the \
+                 request); at most {} are allowed: ask for options.results \"summary\", or \
+                 split the request",
+                limits.max_answer_bytes
+            ),
+        );
+    }
+    within
+}
+
+/// The noun of a count of results per item: each field of the load cases is one.
+pub(super) const RESULTS_EACH: &str = "results each (fields of the load cases)";
+
+/// Whether `items` × `per_item` stays within the evaluation cap; records an error if not.
 pub(super) fn within_evaluation_cap(
     errors: &mut Errors,
     (items, noun): (usize, &str),
-    cases: usize,
+    per_item: (u64, &str),
     limits: &RequestCaps,
 ) -> bool {
     within_cap(
         errors,
         &Pointer::root().key("load_cases"),
-        (items, noun),
-        (cases, "load cases"),
+        (items as u64, noun),
+        per_item,
         limits,
     )
 }
@@ -148,11 +239,11 @@ pub(super) fn within_evaluation_cap(
 fn within_cap(
     errors: &mut Errors,
     pointer: &Pointer,
-    (items, noun): (usize, &str),
-    (per_item, per_item_noun): (usize, &str),
+    (items, noun): (u64, &str),
+    (per_item, per_item_noun): (u64, &str),
     limits: &RequestCaps,
 ) -> bool {
-    let evaluations = items as u64 * per_item as u64;
+    let evaluations = items.saturating_mul(per_item);
     let within = evaluations <= limits.max_evaluations;
     if !within {
         errors.push(
@@ -189,7 +280,7 @@ fn requested_mass_points(item: &CargoInput) -> u64 {
     })
 }
 
-fn field_count(load_cases: &[LoadCaseInput]) -> u64 {
+pub(super) fn field_count(load_cases: &[LoadCaseInput]) -> u64 {
     load_cases
         .iter()
         .map(|case| match case {
@@ -297,6 +388,60 @@ mod tests {
     }
 
     #[test]
+    fn a_rule_case_counts_every_field_it_generates() {
+        // One dnv_rules case with all 22 cases is 22 results per item, not 1: the amplification
+        // that made a 339 kB request a 715 MB answer.
+        let request = request(
+            vec![box_cargo("a", None)],
+            json!([{"type": "dnv_rules", "id": "all"}]),
+        );
+        let caps = RequestCaps {
+            max_evaluations: 21,
+            ..RequestCaps::default()
+        };
+        assert_eq!(
+            rejected(&request, &caps),
+            [error(
+                "/load_cases",
+                "1 cargo items × 22 results each (fields of the load cases) = 22 evaluations; at most 21 are allowed"
+            )]
+        );
+    }
+
+    #[test]
+    fn an_answer_too_large_is_refused_before_any_work_and_summary_fits() {
+        // 20 items × 1 000 instants: 20 000 results. Bound: 1 000 field descriptions × 2 000 B
+        // + 20 summaries × 4 000 B + 20 000 rows × 2 500 B = 2 000 000 + 80 000 + 50 000 000
+        // = 52 080 000 bytes; with a cap of 50 MB it is refused. With results "summary" the rows
+        // go: 2 080 000 bytes, which passes.
+        let cases: Vec<serde_json::Value> = (0..1_000)
+            .map(|index| json!({"type": "instant", "id": format!("i{index}")}))
+            .collect();
+        let cargo: Vec<serde_json::Value> = (0..20)
+            .map(|index| box_cargo(&format!("c{index}"), None))
+            .collect();
+        let mut body = json!({"ship": {}, "cargo": cargo, "load_cases": cases});
+        let caps = RequestCaps {
+            max_answer_bytes: 50_000_000,
+            ..RequestCaps::default()
+        };
+        let full: AnalysisRequest = wire(body.clone());
+        let errors = rejected(&full, &caps);
+        assert_eq!(errors.len(), 1);
+        assert_eq!(errors[0].0, "/load_cases");
+        assert!(
+            errors[0]
+                .1
+                .starts_with("the answer would be up to 52080000 bytes")
+                && errors[0].1.contains("options.results \"summary\""),
+            "{}",
+            errors[0].1
+        );
+        body["options"] = json!({"results": "summary"});
+        assert!(passes(&wire(body), &caps));
+    }
+
+    #[test]
     fn a_request_within_the_caps_passes() {
         let request = request(vec![box_cargo("a", Some([2, 2, 2]))], still_water());
         assert!(passes(&request, &RequestCaps::default()));
@@ -317,7 +462,7 @@ mod tests {
             errors,
             [error(
                 "/load_cases",
-                "2 cargo items × 1 load cases = 2 evaluations; at most 1 are allowed"
+                "2 cargo items × 1 results each (fields of the load cases) = 2 evaluations; at most 1 are allowed"
             )]
         );
     }

@@ -26,7 +26,7 @@ use super::wire::{
     AccelerationRequest, AnalysisOptions, AnalysisRequest, Coordinates, LimitsRequest,
     LoadCaseInput, ResultsDetail, ShipInput,
 };
-use caps::within_evaluation_cap;
+use caps::{within_answer_cap, within_evaluation_cap};
 use cargo::CargoNeeds;
 
 /// Longest accepted id, in characters.
@@ -189,12 +189,18 @@ pub fn accelerations(
             position.map(|position| (point.id.clone(), position))
         })
         .collect();
-    within_evaluation_cap(
+    if within_evaluation_cap(
         &mut errors,
         (request.points.len(), "points"),
-        request.load_cases.len(),
+        (caps::field_count(&request.load_cases), caps::RESULTS_EACH),
         limits,
-    );
+    ) {
+        within_answer_cap(
+            &mut errors,
+            caps::acceleration_answer_bytes(request.points.len(), &request.load_cases),
+            limits,
+        );
+    }
     let valid = (|| {
         Some(Accelerations {
             points: points.into_iter().collect::<Option<Vec<_>>>()?,
@@ -267,7 +273,7 @@ pub fn limits(request: &LimitsRequest, limits: &RequestCaps) -> Result<LimitsQue
             within_evaluation_cap(
                 &mut errors,
                 (request.cargo.len(), "cargo items"),
-                max_devices_per_side as usize,
+                (u64::from(max_devices_per_side), "devices per side to try"),
                 limits,
             );
             securing::device_template(&mut errors, &added_pointer, device, valid)

@@ -37,4 +37,6 @@ pub struct HealthLimits {
     pub max_evaluations: u64,
     /// Most work units per request.
     pub max_work_units: u64,
+    /// Most bytes of one answer, estimated from the request.
+    pub max_answer_bytes: u64,
 }
