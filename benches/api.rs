@@ -16,10 +16,11 @@ fn benchmarks(criterion: &mut Criterion) {
     let mut group = criterion.benchmark_group("paper example");
     group.bench_function("parse, validate and compute", |bench| {
         bench.iter(|| {
-            analyses::run(std::hint::black_box(&body), &limits).map(|analysed| analysed.evaluations)
+            analyses::run(std::hint::black_box(&body), &limits, &|| false)
+                .map(|analysed| analysed.evaluations)
         })
     });
-    let response = analyses::run(&body, &limits)
+    let response = analyses::run(&body, &limits, &|| false)
         .expect("the paper example is valid")
         .response;
     group.bench_function("serialize the response", |bench| {

@@ -16,7 +16,7 @@ const LIMITS: RequestCaps = RequestCaps {
 };
 
 fuzz_target!(|body: &[u8]| {
-    let _ = analyses::run(body, &LIMITS);
+    let _ = analyses::run(body, &LIMITS, &|| false);
     let _ = accelerations::run(body, &LIMITS);
     let _ = limits::run(body, &LIMITS);
 });

@@ -48,5 +48,10 @@ pub async fn create(
     encoding: AnswerEncoding,
     body: JsonBody,
 ) -> Result<JsonResponse, ApiError> {
-    state.calculate(encoding, body, run).await
+    // Points × fields, bounded by the caps to milliseconds: nothing to stop.
+    state
+        .calculate(encoding, body, |body, limits, _stop_requested| {
+            run(body, limits)
+        })
+        .await
 }

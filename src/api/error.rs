@@ -91,6 +91,11 @@ pub enum ApiError {
     /// The request took longer than the time limit (503).
     #[error("the calculation took longer than the limit of {} s", .0.as_secs_f64())]
     TimedOut(std::time::Duration),
+    /// The calculation stopped before it finished: its time ran out, its client left, or the
+    /// server is shutting down (503; a client still listening rarely sees it, since the
+    /// time limit answers first).
+    #[error("the calculation was stopped before it finished; retry in a moment")]
+    Stopped,
     /// The body was not received within the time limit (408).
     #[error("the body was not received within the time limit")]
     BodyTimedOut,
@@ -116,7 +121,9 @@ impl ApiError {
             ApiError::NotFound => StatusCode::NOT_FOUND,
             ApiError::MethodNotAllowed => StatusCode::METHOD_NOT_ALLOWED,
             ApiError::Internal => StatusCode::INTERNAL_SERVER_ERROR,
-            ApiError::Overloaded | ApiError::TimedOut(_) => StatusCode::SERVICE_UNAVAILABLE,
+            ApiError::Overloaded | ApiError::TimedOut(_) | ApiError::Stopped => {
+                StatusCode::SERVICE_UNAVAILABLE
+            }
             ApiError::BodyTimedOut => StatusCode::REQUEST_TIMEOUT,
             ApiError::OriginNotAllowed(_) => StatusCode::FORBIDDEN,
         }
@@ -136,6 +143,7 @@ impl ApiError {
             ApiError::Internal => ("internal", "Internal server error"),
             ApiError::Overloaded => ("overloaded", "Service at capacity"),
             ApiError::TimedOut(_) => ("timed-out", "Calculation timed out"),
+            ApiError::Stopped => ("stopped", "Calculation stopped"),
             ApiError::BodyTimedOut => ("body-timed-out", "Body not received in time"),
             ApiError::OriginNotAllowed(_) => ("origin-not-allowed", "Origin not allowed"),
         }

@@ -3,7 +3,7 @@
 //! `Retry-After`) rather than waiting in an unbounded line.
 
 use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Duration;
 
 use tokio::sync::{OwnedSemaphorePermit, Semaphore};
@@ -19,6 +19,19 @@ pub struct Gate {
     waiting: AtomicUsize,
     max_queue: usize,
     request_timeout: Duration,
+    /// Set when the server stops waiting for calculations (the drain deadline): every
+    /// calculation still running stops.
+    stopping_all: Arc<AtomicBool>,
+}
+
+/// Asks a calculation to stop when its request ends, however it ends: answered, past its time
+/// limit, or dropped because the client went away. A finished calculation no longer looks.
+struct StopWhenDropped(Arc<AtomicBool>);
+
+impl Drop for StopWhenDropped {
+    fn drop(&mut self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
 }
 
 /// Decrements the queue count when a waiting request leaves the queue, also when its client
@@ -42,7 +55,13 @@ impl Gate {
             waiting: AtomicUsize::new(0),
             max_queue,
             request_timeout,
+            stopping_all: Arc::new(AtomicBool::new(false)),
         }
+    }
+
+    /// Asks every calculation running now, and every later one, to stop.
+    pub fn stop_all(&self) {
+        self.stopping_all.store(true, Ordering::Relaxed);
     }
 
     /// Calculations running now.
@@ -58,18 +77,22 @@ impl Gate {
     /// Runs `work` on tokio's blocking pool once a place is free, within the time limit,
     /// which counts from the request's arrival at the gate.
     /// Refuses at once (503) when the queue is full; a panic in `work` becomes a 500 without
-    /// details. A calculation past the time limit is answered with a 503 and finishes in the
-    /// background, still holding its place, so the pool is never oversubscribed.
+    /// details. `work` is given a stop check to poll: it turns true once the request ends (a
+    /// 503 past the time limit, or a client that left, whose request future is dropped) or the
+    /// server stops all calculations, so the place it holds is freed within one poll.
     pub async fn run<T: Send + 'static>(
         &self,
-        work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
+        work: impl FnOnce(&(dyn Fn() -> bool + Sync)) -> Result<T, ApiError> + Send + 'static,
     ) -> Result<T, ApiError> {
         // One limit for the whole request: the wait for a place counts against it too.
         let deadline = Instant::now() + self.request_timeout;
         let permit = self.enter(deadline).await?;
+        let stop = Arc::new(AtomicBool::new(false));
+        let _stop_when_done = StopWhenDropped(stop.clone());
+        let stopping_all = self.stopping_all.clone();
         let task = tokio::task::spawn_blocking(move || {
             let _place = permit;
-            work()
+            work(&|| stop.load(Ordering::Relaxed) || stopping_all.load(Ordering::Relaxed))
         });
         match tokio::time::timeout_at(deadline, task).await {
             Err(_) => Err(ApiError::TimedOut(self.request_timeout)),

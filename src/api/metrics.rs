@@ -24,6 +24,7 @@ pub struct Metrics {
     in_flight: IntGauge,
     shed: IntCounter,
     evaluations: IntCounter,
+    stopped: IntCounter,
 }
 
 impl Metrics {
@@ -62,6 +63,12 @@ impl Metrics {
              and of a calculation that finished after its request was answered with a 503)",
         )
         .expect("valid metric definition");
+        let stopped = IntCounter::new(
+            "seafast_calculations_stopped_total",
+            "Calculations stopped before they finished: past their time limit, their client \
+             gone, or the server draining",
+        )
+        .expect("valid metric definition");
         let registry = Registry::new();
         for collector in [
             Box::new(requests.clone()) as Box<dyn prometheus::core::Collector>,
@@ -69,6 +76,7 @@ impl Metrics {
             Box::new(in_flight.clone()),
             Box::new(shed.clone()),
             Box::new(evaluations.clone()),
+            Box::new(stopped.clone()),
         ] {
             registry.register(collector).expect("unique metric names");
         }
@@ -79,12 +87,18 @@ impl Metrics {
             in_flight,
             shed,
             evaluations,
+            stopped,
         }
     }
 
     /// Counts a request shed at the gate.
     pub fn shed(&self) {
         self.shed.inc();
+    }
+
+    /// Counts a calculation stopped before it finished.
+    pub fn stopped(&self) {
+        self.stopped.inc();
     }
 
     /// Counts `count` cargo × load-case results.

@@ -127,13 +127,20 @@ impl AppState {
         &self,
         encoding: AnswerEncoding,
         body: JsonBody,
-        run: impl FnOnce(&[u8], &RequestCaps) -> Result<T, ApiError> + Send + 'static,
+        run: impl FnOnce(&[u8], &RequestCaps, &(dyn Fn() -> bool + Sync)) -> Result<T, ApiError>
+        + Send
+        + 'static,
     ) -> Result<JsonResponse, ApiError> {
         let limits = self.config.limits;
+        let metrics = self.metrics.clone();
         let result = self
             .gate
-            .run(move || {
-                run(&body.0, &limits).and_then(|answer| JsonResponse::of(&answer, encoding))
+            .run(move |stop_requested| {
+                let answer = run(&body.0, &limits, stop_requested);
+                if matches!(answer, Err(ApiError::Stopped)) {
+                    metrics.stopped();
+                }
+                answer.and_then(|answer| JsonResponse::of(&answer, encoding))
             })
             .await;
         if matches!(result, Err(ApiError::Overloaded)) {

@@ -266,7 +266,9 @@ fn answer(path: &str, request: &str) -> Option<Value> {
     let caps = RequestCaps::default();
     let body = request.as_bytes();
     match path {
-        "/v1/analyses" => serde_json::to_value(analyses::run(body, &caps).ok()?.response).ok(),
+        "/v1/analyses" => {
+            serde_json::to_value(analyses::run(body, &caps, &|| false).ok()?.response).ok()
+        }
         "/v1/accelerations" => serde_json::to_value(accelerations::run(body, &caps).ok()?).ok(),
         "/v1/limits" => serde_json::to_value(limits::run(body, &caps).ok()?).ok(),
         _ => None,

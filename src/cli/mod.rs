@@ -357,7 +357,10 @@ fn write_stdout(text: &str) -> Result<(), ExitCode> {
 }
 
 fn analyze(args: &AnalyzeArgs) -> ExitCode {
-    let run = |body: &[u8], caps: &RequestCaps| analyses::run(body, caps).map(|done| done.response);
+    // A command line has nobody to leave and no deadline: it runs to the end.
+    let run = |body: &[u8], caps: &RequestCaps| {
+        analyses::run(body, caps, &|| false).map(|done| done.response)
+    };
     let response = match answer(&args.body, run, table::analyses) {
         Ok(response) => response,
         Err(code) => return code,

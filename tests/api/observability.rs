@@ -84,21 +84,7 @@ async fn metrics_count_requests_durations_and_evaluations() {
             StatusCode::OK
         );
     }
-    let response = service
-        .oneshot(Request::get("/metrics").body(Body::empty()).unwrap())
-        .await
-        .unwrap();
-    assert_eq!(response.status(), StatusCode::OK);
-    let text = String::from_utf8(
-        response
-            .into_body()
-            .collect()
-            .await
-            .unwrap()
-            .to_bytes()
-            .to_vec(),
-    )
-    .unwrap();
+    let text = metrics_text(service).await;
     assert!(
         text.contains("seafast_http_requests_total{route=\"/v1/analyses\",status=\"200\"} 2"),
         "{text}"
@@ -112,4 +98,64 @@ async fn metrics_count_requests_durations_and_evaluations() {
     assert!(text.contains("seafast_evaluations_total 90"), "{text}");
     assert!(text.contains("seafast_calculations_in_flight 0"), "{text}");
     assert!(text.contains("seafast_requests_shed_total 0"), "{text}");
+}
+
+#[tokio::test]
+async fn an_analysis_past_its_time_limit_stops_and_is_counted() {
+    // A million mass points (100³ on the paper's item) in 20 instants: seconds of work, against
+    // a 100 ms limit. The 503 comes at the limit; the engine sees the stop at its next field
+    // and the metric counts it shortly after.
+    let config = seafast::api::ApiConfig {
+        request_timeout: std::time::Duration::from_millis(100),
+        ..seafast::api::ApiConfig::default()
+    };
+    let service = seafast::api::router(&config);
+    let mut request = paper_example();
+    request["cargo"] = serde_json::json!([request["cargo"][0].clone()]);
+    request["cargo"][0]["grid"] = serde_json::json!({"nx": 100, "ny": 100, "nz": 100});
+    request["load_cases"] = (0..20)
+        .map(|index| serde_json::json!({"type": "instant", "id": format!("i{index}"), "roll_deg": index}))
+        .collect();
+    let analysis = Request::post("/v1/analyses")
+        .header("content-type", "application/json")
+        .body(Body::from(serde_json::to_vec(&request).unwrap()))
+        .unwrap();
+    let answer = send_to(service.clone(), analysis).await;
+    assert_eq!(
+        answer.status,
+        StatusCode::SERVICE_UNAVAILABLE,
+        "{}",
+        answer.body
+    );
+    let mut text = String::new();
+    for _ in 0..40 {
+        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+        text = metrics_text(service.clone()).await;
+        if text.contains("seafast_calculations_stopped_total 1") {
+            break;
+        }
+    }
+    assert!(
+        text.contains("seafast_calculations_stopped_total 1"),
+        "{text}"
+    );
+    assert!(text.contains("seafast_calculations_in_flight 0"), "{text}");
+}
+
+/// The text of `/metrics`.
+async fn metrics_text(service: axum::Router) -> String {
+    let response = service
+        .oneshot(Request::get("/metrics").body(Body::empty()).unwrap())
+        .await
+        .unwrap();
+    String::from_utf8(
+        response
+            .into_body()
+            .collect()
+            .await
+            .unwrap()
+            .to_bytes()
+            .to_vec(),
+    )
+    .unwrap()
 }

@@ -8,11 +8,13 @@ use axum::body::Body;
 use axum::extract::State;
 use axum::http::{Request, StatusCode, header};
 use axum::routing::get;
+use seafast::api::error::ApiError;
 use seafast::api::{ApiConfig, AppState, with_layers};
 
 use crate::helpers::send_to;
 
-/// A service whose only route computes for `work`, with the given pool.
+/// A service whose only route computes for `work`, with the given pool, polling its stop
+/// check every 5 ms as the engine does between evaluations.
 fn slow_service(
     max_in_flight: usize,
     max_queue: usize,
@@ -31,8 +33,14 @@ fn slow_service(
             get(move |State(state): State<AppState>| async move {
                 state
                     .gate
-                    .run(move || {
-                        std::thread::sleep(work);
+                    .run(move |stop_requested| {
+                        let started = std::time::Instant::now();
+                        while started.elapsed() < work {
+                            if stop_requested() {
+                                return Err(ApiError::Stopped);
+                            }
+                            std::thread::sleep(Duration::from_millis(5));
+                        }
                         Ok("done")
                     })
                     .await
@@ -94,4 +102,35 @@ async fn the_wait_for_a_place_counts_against_the_time_limit() {
     assert_eq!(second.status, StatusCode::SERVICE_UNAVAILABLE);
     assert_eq!(second.body["type"], "urn:seafast:problem:timed-out");
     assert_eq!(first.await.unwrap().status, StatusCode::OK);
+}
+
+#[tokio::test]
+async fn a_calculation_past_its_time_limit_stops_and_frees_its_place() {
+    // One place, no queue, a 100 ms limit and 2 s of work. The first request is answered 503
+    // at 100 ms; its calculation used to go on for the full 2 s holding the only place, so a
+    // request 50 ms later was shed as overloaded. It stops at its next poll now, and the next
+    // request gets the place (and times out in its turn).
+    let app = slow_service(1, 0, Duration::from_millis(100), Duration::from_secs(2));
+    let first = send_to(app.clone(), work_request()).await;
+    assert_eq!(first.body["type"], "urn:seafast:problem:timed-out");
+    tokio::time::sleep(Duration::from_millis(50)).await;
+    let second = send_to(app, work_request()).await;
+    assert_eq!(second.body["type"], "urn:seafast:problem:timed-out");
+}
+
+#[tokio::test]
+async fn a_calculation_whose_client_left_stops_and_frees_its_place() {
+    // One place, no queue, 1 s of work. The first client gives up after 50 ms (its request
+    // future is dropped, as hyper does when the connection closes); 50 ms later a second
+    // request finds the place free and is answered.
+    let app = slow_service(1, 0, Duration::from_secs(5), Duration::from_secs(1));
+    let gave_up = tokio::time::timeout(
+        Duration::from_millis(50),
+        send_to(app.clone(), work_request()),
+    )
+    .await;
+    assert!(gave_up.is_err());
+    tokio::time::sleep(Duration::from_millis(50)).await;
+    let second = send_to(app, work_request()).await;
+    assert_eq!(second.status, StatusCode::OK, "{}", second.body);
 }

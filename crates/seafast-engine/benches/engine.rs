@@ -129,6 +129,7 @@ fn benchmarks(criterion: &mut Criterion) {
                     &fields,
                     Gravity::STANDARD,
                     include_mass_points,
+                    &|| false,
                 )
             })
         });
@@ -148,6 +149,7 @@ fn benchmarks(criterion: &mut Criterion) {
                     &lifting,
                     Gravity::STANDARD,
                     false,
+                    &|| false,
                 )
             })
         });

@@ -30,7 +30,11 @@ pub struct Analysed {
 
 /// Runs an analysis request from its JSON bytes: the whole path shared by the HTTP handler and
 /// `seafast analyze`.
-pub fn run(body: &[u8], limits: &RequestCaps) -> Result<Analysed, ApiError> {
+pub fn run(
+    body: &[u8],
+    limits: &RequestCaps,
+    stop_requested: &(dyn Fn() -> bool + Sync),
+) -> Result<Analysed, ApiError> {
     let request: AnalysisRequest = parse(body)?;
     let valid = validate::analysis(&request, limits)?;
     let fields = valid.motions.fields();
@@ -39,19 +43,32 @@ pub fn run(body: &[u8], limits: &RequestCaps) -> Result<Analysed, ApiError> {
     // than it saves when many requests arrive at once.
     let (gravity, include_mass_points) = (valid.motions.gravity, valid.include_mass_points);
     let outcome = if valid.cargo.len() >= PARALLEL_FROM_CARGO_ITEMS {
-        DirectResults::gather(
-            valid
-                .cargo
-                .par_iter()
-                .enumerate()
-                .map(|(index, item)| {
-                    analysis::analyse_one(index, item, &fields, gravity, include_mass_points)
-                })
-                .collect::<Vec<_>>(),
-        )
+        valid
+            .cargo
+            .par_iter()
+            .enumerate()
+            .map(|(index, item)| {
+                analysis::analyse_one(
+                    index,
+                    item,
+                    &fields,
+                    gravity,
+                    include_mass_points,
+                    stop_requested,
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .map(DirectResults::gather)
     } else {
-        analysis::analyse(&valid.cargo, &fields, gravity, include_mass_points)
-    };
+        analysis::analyse(
+            &valid.cargo,
+            &fields,
+            gravity,
+            include_mass_points,
+            stop_requested,
+        )
+    }
+    .map_err(|_stopped| ApiError::Stopped)?;
     let css = assessment::assess_css(
         &valid.cargo,
         &valid.motions.load_cases,
@@ -83,8 +100,8 @@ pub async fn create(
 ) -> Result<JsonResponse, ApiError> {
     let metrics = state.metrics.clone();
     state
-        .calculate(encoding, body, move |body, limits| {
-            let analysed = run(body, limits)?;
+        .calculate(encoding, body, move |body, limits, stop_requested| {
+            let analysed = run(body, limits, stop_requested)?;
             metrics.evaluated(analysed.evaluations);
             Ok(analysed.response)
         })

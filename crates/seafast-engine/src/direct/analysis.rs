@@ -36,40 +36,61 @@ pub struct DirectResults {
     pub summary: Vec<CargoSummary>,
 }
 
+/// A calculation that stopped because its caller asked it to, before it finished.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Stopped;
+
 /// Evaluates every cargo item in every field; per-point loads only when `include_mass_points`.
+/// `stop_requested` is polled before each cargo item in each field (a few µs apart, at most
+/// one lift-off integration of the item's mass points): once it answers true, the analysis
+/// ends with [`Stopped`]. The engine knows no clock and no connection; the caller decides.
 pub fn analyse(
     cargo: &[Cargo],
     fields: &[LabelledField],
     gravity: Gravity,
     include_mass_points: bool,
-) -> DirectResults {
-    DirectResults::gather(
-        cargo
-            .iter()
-            .enumerate()
-            .map(|(index, item)| analyse_one(index, item, fields, gravity, include_mass_points)),
-    )
+    stop_requested: &(dyn Fn() -> bool + Sync),
+) -> Result<DirectResults, Stopped> {
+    let parts = cargo
+        .iter()
+        .enumerate()
+        .map(|(index, item)| {
+            analyse_one(
+                index,
+                item,
+                fields,
+                gravity,
+                include_mass_points,
+                stop_requested,
+            )
+        })
+        .collect::<Result<Vec<_>, Stopped>>()?;
+    Ok(DirectResults::gather(parts))
 }
 
 /// One cargo item (at `cargo_index` in the request) in every field, and its summary; the unit
-/// of work a caller may spread over threads.
+/// of work a caller may spread over threads. `stop_requested` as in [`analyse`].
 pub fn analyse_one(
     cargo_index: usize,
     item: &Cargo,
     fields: &[LabelledField],
     gravity: Gravity,
     include_mass_points: bool,
-) -> (Vec<CargoResult>, Option<CargoSummary>) {
+    stop_requested: &(dyn Fn() -> bool + Sync),
+) -> Result<(Vec<CargoResult>, Option<CargoSummary>), Stopped> {
     let results: Vec<CargoResult> = fields
         .iter()
         .enumerate()
         .map(|(field_index, labelled)| {
+            if stop_requested() {
+                return Err(Stopped);
+            }
             let loads = CargoLoads::new(item, &labelled.field);
             let trends = Trends::evaluate(&loads, gravity);
             let securing = item.securing().map(|securing| {
                 direct_balances(item, &securing.devices, &loads, securing.safety_factor)
             });
-            CargoResult {
+            Ok(CargoResult {
                 cargo: cargo_index,
                 field: field_index,
                 loads,
@@ -78,11 +99,11 @@ pub fn analyse_one(
                     .then(|| mass_point_loads(item, &labelled.field))
                     .flatten(),
                 securing,
-            }
+            })
         })
-        .collect();
+        .collect::<Result<_, _>>()?;
     let summary = summarise(cargo_index, &results);
-    (results, summary)
+    Ok((results, summary))
 }
 
 impl DirectResults {
@@ -99,5 +120,46 @@ impl DirectResults {
             analysis.summary.extend(summary);
         }
         analysis
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ShipPoint;
+    use crate::cargo::distribution::MassDistribution;
+    use crate::fixtures::{block, heel};
+    use crate::load_case::expand;
+    use crate::quantities::FrictionCoefficient;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    #[test]
+    fn a_stop_request_ends_the_analysis_at_the_next_field() {
+        // Two items × three heels: the check is polled before each of the six evaluations.
+        // Asked to stop at the fourth poll, the analysis has done three and stops.
+        let item = || {
+            Cargo::new(
+                MassDistribution::continuum(vec![block(10.0, [0.0, 0.0, 1.0], [2.0, 2.0, 2.0])])
+                    .unwrap(),
+                None,
+                FrictionCoefficient::new(0.3).unwrap(),
+            )
+            .unwrap()
+        };
+        let cargo = vec![item(), item()];
+        let fields = expand(
+            &[heel("a", 5.0), heel("b", 10.0), heel("c", 15.0)],
+            ShipPoint::origin(),
+            Gravity::STANDARD,
+        );
+        let polls = AtomicUsize::new(0);
+        let stop_at_fourth = || polls.fetch_add(1, Ordering::Relaxed) + 1 >= 4;
+        assert_eq!(
+            analyse(&cargo, &fields, Gravity::STANDARD, false, &stop_at_fourth),
+            Err(Stopped)
+        );
+        assert_eq!(polls.load(Ordering::Relaxed), 4);
+        let done = analyse(&cargo, &fields, Gravity::STANDARD, false, &|| false).unwrap();
+        assert_eq!(done.results.len(), 6);
     }
 }

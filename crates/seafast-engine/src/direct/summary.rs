@@ -163,7 +163,7 @@ mod tests {
         ];
         let cases = vec![heel("a", 5.0), heel("b", 25.0), heel("c", 10.0)];
         let fields = expand(&cases, ShipPoint::origin(), Gravity::STANDARD);
-        let analysis = analyse(&cargo, &fields, Gravity::STANDARD, false);
+        let analysis = analyse(&cargo, &fields, Gravity::STANDARD, false, &|| false).unwrap();
         assert_eq!(analysis.results.len(), 3);
         let summary = &analysis.summary[0];
         assert!(summary.any_occurs);
