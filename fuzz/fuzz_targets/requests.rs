@@ -13,6 +13,7 @@ const LIMITS: RequestCaps = RequestCaps {
     max_mass_point_rows: 20_000,
     max_evaluations: 2_000,
     max_work_units: 5_000_000,
+    max_answer_bytes: 8 * 1024 * 1024,
 };
 
 fuzz_target!(|body: &[u8]| {
