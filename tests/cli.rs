@@ -240,3 +240,80 @@ fn a_reader_that_stops_early_ends_the_command_quietly() {
     assert_eq!(output.status.code(), Some(0), "{errors}");
     assert!(!errors.contains("panicked"), "{errors}");
 }
+
+#[test]
+fn shutdown_stops_a_long_calculation_within_the_drain_timeout() {
+    // A million mass points in 20 instants runs for many seconds in a test build. SIGTERM
+    // once it runs, with a 1 s drain: the process must end within the drain and the
+    // second it gives blocking work (2.5 s after the signal at the most, with start-up
+    // slack), with status 3 because a request was cut off. It used to wait for the
+    // calculation (13 s for two 7 s ones with a 2 s drain) and exit 0.
+    use std::io::{BufRead, BufReader, Read as _};
+    let mut server = Command::new(env!("CARGO_BIN_EXE_seafast"))
+        .args(["serve", "--listen", "127.0.0.1:0", "--drain-timeout-s", "1"])
+        .args(["--request-timeout-s", "60"])
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut log = BufReader::new(server.stderr.take().unwrap());
+    let mut line = String::new();
+    let address = loop {
+        line.clear();
+        assert!(
+            log.read_line(&mut line).unwrap() > 0,
+            "the server ended early"
+        );
+        if let Some(rest) = line.split("listening on http://").nth(1) {
+            break rest.split_whitespace().next().unwrap().to_owned();
+        }
+    };
+    let mut request: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(PAPER).unwrap()).unwrap();
+    request["cargo"] = serde_json::json!([request["cargo"][0].clone()]);
+    request["cargo"][0]["grid"] = serde_json::json!({"nx": 100, "ny": 100, "nz": 100});
+    request["load_cases"] = (0..20)
+        .map(|index| serde_json::json!({"type": "instant", "id": format!("i{index}"), "roll_deg": index}))
+        .collect();
+    let body = serde_json::to_vec(&request).unwrap();
+    let mut client = std::net::TcpStream::connect(&address).unwrap();
+    write!(
+        client,
+        "POST /v1/analyses HTTP/1.1\r\nhost: x\r\ncontent-type: application/json\r\ncontent-length: {}\r\n\r\n",
+        body.len()
+    )
+    .unwrap();
+    client.write_all(&body).unwrap();
+    // Signal only once the calculation runs: /healthz counts it in flight.
+    let in_flight = || {
+        let mut health = std::net::TcpStream::connect(&address).unwrap();
+        health
+            .write_all(b"GET /healthz HTTP/1.1\r\nhost: x\r\nconnection: close\r\n\r\n")
+            .unwrap();
+        let mut answer = String::new();
+        let _ = health.read_to_string(&mut answer);
+        answer.contains("\"in_flight\":1")
+    };
+    let waiting = std::time::Instant::now();
+    while !in_flight() {
+        assert!(
+            waiting.elapsed() < std::time::Duration::from_secs(30),
+            "never in flight"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let signalled = std::time::Instant::now();
+    let killed = Command::new("kill")
+        .args(["-TERM", &server.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    // Drain the log so the server never blocks on a full pipe.
+    std::thread::spawn(move || {
+        let mut rest = String::new();
+        let _ = log.read_to_string(&mut rest);
+    });
+    let status = server.wait().unwrap();
+    let took = signalled.elapsed();
+    assert_eq!(status.code(), Some(3));
+    assert!(took < std::time::Duration::from_millis(2_500), "{took:?}");
+}

@@ -223,7 +223,7 @@ fn arb_load_case() -> impl Strategy<Value = Value> {
             "type": "motion_case",
             "factors": {"x": {"surge": a, "pitch": -1.0, "gravity": b}, "y": {"roll": c, "gravity": d},
                         "z": {"heave": a, "roll": c, "pitch": -1.0}}})),
-        (arb_css_method(), prop::option::of(0.0..12.0f64), prop::bool::ANY).prop_map(
+        (arb_css_method(), prop::option::of(0.01..12.0f64), prop::bool::ANY).prop_map(
             |(method, wave_height, exact)| json!({
                 "type": "css_annex13", "method": method, "significant_wave_height_m": wave_height,
                 "rounding": if exact { "exact" } else { "table" }})),

@@ -165,7 +165,12 @@ pub(crate) fn documented_routes() -> OpenApiRouter<AppState> {
 
 /// The whole service: its routes wrapped in [`with_layers`].
 pub fn router(config: &ApiConfig) -> Router {
-    let state = AppState::new(config);
+    router_with(AppState::new(config))
+}
+
+/// The whole service on a state its caller keeps, e.g. to stop the calculations at shutdown.
+pub fn router_with(state: AppState) -> Router {
+    let config = state.config.clone();
     let (api, _) = documented_routes().split_for_parts();
     let api = api
         .route_layer(axum::middleware::from_fn_with_state(
@@ -181,7 +186,7 @@ pub fn router(config: &ApiConfig) -> Router {
             axum::routing::get(|| async { Redirect::temporary("/docs/") }),
         )
         .fallback(|| async { ApiError::NotFound });
-    with_layers(api, config)
+    with_layers(api, &config)
 }
 
 /// Wraps routes in the service's layers, from the inside out: the body limit and body time

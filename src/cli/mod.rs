@@ -28,6 +28,10 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Serve the HTTP API.
+    ///
+    /// Exit status: 0 after a shutdown that finished every request, 3 when the drain timeout
+    /// cut requests off (the process still ends within the drain timeout and a second), 1 when
+    /// it cannot start, 2 on invalid options.
     Serve(ServeArgs),
     /// Analyse a request (the body of POST /v1/analyses) and print the response.
     ///
@@ -228,8 +232,13 @@ fn serve(args: ServeArgs) -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    match runtime.block_on(listen(args.listen, &config, drain_timeout)) {
-        Ok(()) => ExitCode::SUCCESS,
+    let served = runtime.block_on(listen(args.listen, &config, drain_timeout));
+    // Blocking calculations are not waited for past a second: they have been told to stop.
+    runtime.shutdown_timeout(Duration::from_secs(1));
+    match served {
+        Ok(true) => ExitCode::SUCCESS,
+        // An operator's supervisor should know that requests were cut off.
+        Ok(false) => ExitCode::from(3),
         Err(error) => {
             eprintln!("seafast: {error}");
             ExitCode::FAILURE
@@ -258,28 +267,36 @@ fn return_large_buffers_to_the_system() {
 #[cfg(not(all(target_os = "linux", target_env = "gnu")))]
 fn return_large_buffers_to_the_system() {}
 
+/// Serves until a shutdown signal, then finishes the requests in flight for at most
+/// `drain_timeout`; whether every request finished.
 async fn listen(
     address: SocketAddr,
     config: &ApiConfig,
     drain_timeout: Duration,
-) -> std::io::Result<()> {
+) -> std::io::Result<bool> {
     let listener = tokio::net::TcpListener::bind(address).await?;
     let address = listener.local_addr()?;
     tracing::info!("listening on http://{address} — docs at http://{address}/docs/");
+    let state = api::AppState::new(config);
+    let gate = state.gate.clone();
     let stopping = Arc::new(tokio::sync::Notify::new());
     let signalled = stopping.clone();
-    let server = axum::serve(listener, api::router(config)).with_graceful_shutdown(async move {
-        shutdown_signal().await;
-        signalled.notify_one();
-    });
+    let server =
+        axum::serve(listener, api::router_with(state)).with_graceful_shutdown(async move {
+            shutdown_signal().await;
+            signalled.notify_one();
+        });
     tokio::select! {
-        served = server => served,
+        served = server => served.map(|()| true),
         () = async {
             stopping.notified().await;
             tokio::time::sleep(drain_timeout).await;
         } => {
-            tracing::warn!(?drain_timeout, "drain timeout: exiting with requests unfinished");
-            Ok(())
+            // The calculations still running stop at their next poll; the runtime gives them
+            // a second (`serve`), so the process ends within the drain time and a second.
+            gate.stop_all();
+            tracing::warn!(?drain_timeout, "drain timeout: requests in flight were cut off");
+            Ok(false)
         }
     }
 }
