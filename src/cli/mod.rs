@@ -6,7 +6,6 @@ mod table;
 use std::io::{IsTerminal, Read};
 use std::net::SocketAddr;
 use std::process::ExitCode;
-use std::sync::Arc;
 use std::time::Duration;
 
 use axum::http::HeaderValue;
@@ -16,6 +15,7 @@ use crate::api::error::ApiError;
 use crate::api::validate::RequestCaps;
 use crate::api::wire::{CargoSummaryOutput, Verdict};
 use crate::api::{self, ApiConfig, CorsOrigins, analyses};
+use crate::server;
 
 /// Direct calculation of the inertial loads and motion trends of heavy cargo on ships.
 #[derive(Debug, Parser)]
@@ -104,6 +104,12 @@ struct ServeArgs {
     /// How long to finish the requests in flight after SIGTERM or SIGINT, in s.
     #[arg(long, env = "SEAFAST_DRAIN_TIMEOUT_S", default_value_t = 30.0)]
     drain_timeout_s: f64,
+    /// Time for the headers of each request, in s; also the longest a connection may idle.
+    #[arg(long, env = "SEAFAST_HEADER_READ_TIMEOUT_S", default_value_t = 10.0)]
+    header_read_timeout_s: f64,
+    /// Connections served at once (lowered to fit the open-files limit); more wait unaccepted.
+    #[arg(long, env = "SEAFAST_MAX_CONNECTIONS", default_value_t = 1024)]
+    max_connections: usize,
     #[command(flatten)]
     limits: LimitArgs,
 }
@@ -206,12 +212,13 @@ fn serve(args: ServeArgs) -> ExitCode {
             ))
         }
     };
-    let (request_timeout, drain_timeout) = match (
+    let (request_timeout, drain_timeout, header_read_timeout) = match (
         seconds("--request-timeout-s", args.request_timeout_s),
         seconds("--drain-timeout-s", args.drain_timeout_s),
+        seconds("--header-read-timeout-s", args.header_read_timeout_s),
     ) {
-        (Ok(request), Ok(drain)) => (request, drain),
-        (Err(message), _) | (_, Err(message)) => {
+        (Ok(request), Ok(drain), Ok(header)) => (request, drain, header),
+        (Err(message), _, _) | (_, Err(message), _) | (_, _, Err(message)) => {
             eprintln!("seafast: {message}");
             return ExitCode::from(2);
         }
@@ -232,7 +239,12 @@ fn serve(args: ServeArgs) -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let served = runtime.block_on(listen(args.listen, &config, drain_timeout));
+    let limits = server::ConnectionLimits {
+        header_read_timeout,
+        max_connections: connections_within_open_files(args.max_connections),
+        drain_timeout,
+    };
+    let served = runtime.block_on(listen(args.listen, &config, limits));
     // Blocking calculations are not waited for past a second: they have been told to stop.
     runtime.shutdown_timeout(Duration::from_secs(1));
     match served {
@@ -244,6 +256,66 @@ fn serve(args: ServeArgs) -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// Descriptors kept free of connections: the listener, logs, and the files a request reads.
+const SPARE_DESCRIPTORS: u64 = 64;
+
+/// `wanted` connections, or fewer if the open-files limit cannot hold them and the overflow
+/// places. The soft limit is raised to the hard one first (often 1024 → 1 048 576), and both
+/// steps are logged, so that an operator sees the limit the service runs with.
+fn connections_within_open_files(wanted: usize) -> usize {
+    let Some(open_files) = raise_open_files_limit() else {
+        return wanted;
+    };
+    let room = open_files.saturating_sub(SPARE_DESCRIPTORS + server::OVERFLOW_CONNECTIONS as u64);
+    let allowed = usize::try_from(room).unwrap_or(usize::MAX).max(1);
+    if allowed < wanted {
+        tracing::warn!(
+            wanted,
+            allowed,
+            open_files,
+            "fewer connections than asked: the open-files limit cannot hold them"
+        );
+        allowed
+    } else {
+        wanted
+    }
+}
+
+/// Raises the soft limit of open files to the hard one; the limit in force, if known.
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+fn raise_open_files_limit() -> Option<u64> {
+    let mut limit = libc::rlimit {
+        rlim_cur: 0,
+        rlim_max: 0,
+    };
+    // SAFETY: getrlimit and setrlimit only read and write the struct passed to them.
+    if unsafe { libc::getrlimit(libc::RLIMIT_NOFILE, &mut limit) } != 0 {
+        return None;
+    }
+    if limit.rlim_cur < limit.rlim_max {
+        let raised = libc::rlimit {
+            rlim_cur: limit.rlim_max,
+            rlim_max: limit.rlim_max,
+        };
+        // SAFETY: as above.
+        if unsafe { libc::setrlimit(libc::RLIMIT_NOFILE, &raised) } == 0 {
+            tracing::info!(
+                from = limit.rlim_cur,
+                to = raised.rlim_cur,
+                "open-files limit raised to the hard limit"
+            );
+            return Some(raised.rlim_cur);
+        }
+    }
+    Some(limit.rlim_cur)
+}
+
+/// Elsewhere the limit is left as it is.
+#[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+fn raise_open_files_limit() -> Option<u64> {
+    None
 }
 
 /// Has glibc's allocator map every block of 128 KiB or more on its own and unmap it when freed.
@@ -267,38 +339,35 @@ fn return_large_buffers_to_the_system() {
 #[cfg(not(all(target_os = "linux", target_env = "gnu")))]
 fn return_large_buffers_to_the_system() {}
 
-/// Serves until a shutdown signal, then finishes the requests in flight for at most
-/// `drain_timeout`; whether every request finished.
+/// Serves until a shutdown signal, then finishes the requests in flight for at most the drain
+/// timeout; whether every request finished.
 async fn listen(
     address: SocketAddr,
     config: &ApiConfig,
-    drain_timeout: Duration,
+    limits: server::ConnectionLimits,
 ) -> std::io::Result<bool> {
     let listener = tokio::net::TcpListener::bind(address).await?;
     let address = listener.local_addr()?;
     tracing::info!("listening on http://{address} — docs at http://{address}/docs/");
     let state = api::AppState::new(config);
     let gate = state.gate.clone();
-    let stopping = Arc::new(tokio::sync::Notify::new());
-    let signalled = stopping.clone();
-    let server =
-        axum::serve(listener, api::router_with(state)).with_graceful_shutdown(async move {
-            shutdown_signal().await;
-            signalled.notify_one();
-        });
-    tokio::select! {
-        served = server => served.map(|()| true),
-        () = async {
-            stopping.notified().await;
-            tokio::time::sleep(drain_timeout).await;
-        } => {
+    let drain_timeout = limits.drain_timeout;
+    Ok(server::serve(
+        listener,
+        api::router_with(state),
+        limits,
+        shutdown_signal(),
+        move || {
             // The calculations still running stop at their next poll; the runtime gives them
             // a second (`serve`), so the process ends within the drain time and a second.
             gate.stop_all();
-            tracing::warn!(?drain_timeout, "drain timeout: requests in flight were cut off");
-            Ok(false)
-        }
-    }
+            tracing::warn!(
+                ?drain_timeout,
+                "drain timeout: requests in flight were cut off"
+            );
+        },
+    )
+    .await)
 }
 
 /// Resolves on Ctrl-C or SIGTERM, so that requests in flight are finished before exit.

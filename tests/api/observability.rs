@@ -102,9 +102,10 @@ async fn metrics_count_requests_durations_and_evaluations() {
 
 #[tokio::test]
 async fn an_analysis_past_its_time_limit_stops_and_is_counted() {
-    // A million mass points (100³ on the paper's item) in 20 instants: seconds of work, against
-    // a 100 ms limit. The 503 comes at the limit; the engine sees the stop at its next field
-    // and the metric counts it shortly after.
+    // 200 000 mass points (100 × 100 × 20 on the paper's item) in 200 instants: many seconds
+    // of work in a test build, against a 100 ms limit. The 503 comes at the limit; the engine
+    // sees the stop before its next field and the metric counts it (waited for up to 10 s: a
+    // loaded test machine builds the points slowly).
     let config = seafast::api::ApiConfig {
         request_timeout: std::time::Duration::from_millis(100),
         ..seafast::api::ApiConfig::default()
@@ -112,9 +113,9 @@ async fn an_analysis_past_its_time_limit_stops_and_is_counted() {
     let service = seafast::api::router(&config);
     let mut request = paper_example();
     request["cargo"] = serde_json::json!([request["cargo"][0].clone()]);
-    request["cargo"][0]["grid"] = serde_json::json!({"nx": 100, "ny": 100, "nz": 100});
-    request["load_cases"] = (0..20)
-        .map(|index| serde_json::json!({"type": "instant", "id": format!("i{index}"), "roll_deg": index}))
+    request["cargo"][0]["grid"] = serde_json::json!({"nx": 100, "ny": 100, "nz": 20});
+    request["load_cases"] = (0..200)
+        .map(|index| serde_json::json!({"type": "instant", "id": format!("i{index}"), "roll_deg": index % 60}))
         .collect();
     let analysis = Request::post("/v1/analyses")
         .header("content-type", "application/json")
@@ -128,7 +129,7 @@ async fn an_analysis_past_its_time_limit_stops_and_is_counted() {
         answer.body
     );
     let mut text = String::new();
-    for _ in 0..40 {
+    for _ in 0..200 {
         tokio::time::sleep(std::time::Duration::from_millis(50)).await;
         text = metrics_text(service.clone()).await;
         if text.contains("seafast_calculations_stopped_total 1") {

@@ -1,0 +1,133 @@
+//! The listener: which connections are taken, how long one may idle, and the drain at
+//! shutdown (`docs/decisions.md`, "Service").
+//!
+//! `axum::serve` sets no timer on hyper, so hyper's header-read timeout never ran: a client
+//! that sent its headers slowly, half of them, or nothing at all held its connection (and a file
+//! descriptor) for ever, and 300 idle sockets exhausted 256 descriptors. Here each connection is
+//! served by hyper's HTTP/1.1 connection with a timer:
+//!
+//! - the headers of every request, the first and each next one on a kept-alive connection, must
+//!   arrive within the header-read timeout, which so also bounds an idle connection;
+//! - at most `max_connections` are served at once; past them the listener stops accepting and
+//!   new connections wait in the kernel's backlog, which costs no descriptor;
+//! - a few connections more are taken as overflow, each with a one-second header timeout and no
+//!   keep-alive, so that a health check still gets through while a flood of idle sockets holds
+//!   every regular place.
+
+use std::future::Future;
+use std::sync::Arc;
+use std::time::Duration;
+
+use axum::Router;
+use hyper::server::conn::http1;
+use hyper_util::rt::{TokioIo, TokioTimer};
+use hyper_util::server::graceful::GracefulShutdown;
+use hyper_util::service::TowerToHyperService;
+use tokio::net::TcpListener;
+use tokio::sync::{OwnedSemaphorePermit, Semaphore};
+
+/// Connections taken past `max_connections`, served briefly (one request, one second for its
+/// headers).
+pub const OVERFLOW_CONNECTIONS: usize = 16;
+
+/// How long an overflow connection has for its headers.
+const OVERFLOW_HEADER_READ_TIMEOUT: Duration = Duration::from_secs(1);
+
+/// How the listener treats connections.
+#[derive(Debug, Clone, Copy)]
+pub struct ConnectionLimits {
+    /// Time for the headers of each request, and so the longest idle time, of a connection.
+    pub header_read_timeout: Duration,
+    /// Connections served at once (the overflow places come on top).
+    pub max_connections: usize,
+    /// Time to finish the requests in flight after `shutdown` resolves.
+    pub drain_timeout: Duration,
+}
+
+/// Serves `router` on `listener` until `shutdown` resolves, then lets the connections finish
+/// for the drain timeout; calls `on_drain_timeout` if they did not. Whether every connection
+/// finished in time.
+pub async fn serve(
+    listener: TcpListener,
+    router: Router,
+    limits: ConnectionLimits,
+    shutdown: impl Future<Output = ()>,
+    on_drain_timeout: impl FnOnce(),
+) -> bool {
+    let regular = Arc::new(Semaphore::new(limits.max_connections.max(1)));
+    let overflow = Arc::new(Semaphore::new(OVERFLOW_CONNECTIONS));
+    let graceful = GracefulShutdown::new();
+    tokio::pin!(shutdown);
+    loop {
+        // A place first, then the connection: past every place, connections wait unaccepted.
+        let place = tokio::select! {
+            place = take_place(&regular, &overflow) => place,
+            () = &mut shutdown => break,
+        };
+        let stream = tokio::select! {
+            accepted = listener.accept() => match accepted {
+                Ok((stream, _peer)) => stream,
+                Err(error) => {
+                    // Out of descriptors or similar: wait rather than spin.
+                    tracing::warn!(%error, "accept failed");
+                    tokio::time::sleep(Duration::from_millis(50)).await;
+                    continue;
+                }
+            },
+            () = &mut shutdown => break,
+        };
+        let mut builder = http1::Builder::new();
+        builder.timer(TokioTimer::new());
+        if place.overflow {
+            builder
+                .header_read_timeout(OVERFLOW_HEADER_READ_TIMEOUT)
+                .keep_alive(false);
+        } else {
+            builder.header_read_timeout(limits.header_read_timeout);
+        }
+        let connection = builder.serve_connection(
+            TokioIo::new(stream),
+            TowerToHyperService::new(router.clone()),
+        );
+        let connection = graceful.watch(connection);
+        tokio::spawn(async move {
+            // hyper reports a client that went away or timed out; nothing to do about it here.
+            let _ = connection.await;
+            drop(place);
+        });
+    }
+    drop(listener);
+    tokio::select! {
+        () = graceful.shutdown() => true,
+        () = tokio::time::sleep(limits.drain_timeout) => {
+            on_drain_timeout();
+            false
+        }
+    }
+}
+
+/// A connection's place, held for as long as the connection lives.
+struct Place {
+    /// Whether it is one of the overflow places.
+    overflow: bool,
+    _permit: OwnedSemaphorePermit,
+}
+
+/// A regular place if one is free, else an overflow place, else the first of either to free.
+async fn take_place(regular: &Arc<Semaphore>, overflow: &Arc<Semaphore>) -> Place {
+    let place = |overflow, permit| Place {
+        overflow,
+        _permit: permit,
+    };
+    if let Ok(permit) = regular.clone().try_acquire_owned() {
+        return place(false, permit);
+    }
+    if let Ok(permit) = overflow.clone().try_acquire_owned() {
+        return place(true, permit);
+    }
+    // Neither semaphore is ever closed, so acquiring can only wait, not fail.
+    tokio::select! {
+        Ok(permit) = regular.clone().acquire_owned() => place(false, permit),
+        Ok(permit) = overflow.clone().acquire_owned() => place(true, permit),
+    }
+}

@@ -1,0 +1,112 @@
+//! The listener over real sockets: idle and slow connections are cut, the connection cap holds
+//! and a health check still gets through a flood of idle sockets.
+
+use std::net::SocketAddr;
+use std::time::{Duration, Instant};
+
+use seafast::api::{ApiConfig, router};
+use seafast::server::{ConnectionLimits, OVERFLOW_CONNECTIONS, serve};
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
+use tokio::net::{TcpListener, TcpStream};
+
+/// A server on a free loopback port with these limits, running until the test ends.
+async fn server(header_read_timeout: Duration, max_connections: usize) -> SocketAddr {
+    let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let address = listener.local_addr().unwrap();
+    let limits = ConnectionLimits {
+        header_read_timeout,
+        max_connections,
+        drain_timeout: Duration::from_secs(1),
+    };
+    tokio::spawn(serve(
+        listener,
+        router(&ApiConfig::default()),
+        limits,
+        std::future::pending(),
+        || {},
+    ));
+    address
+}
+
+/// Reads until the server closes the connection; how long that took, or None past `limit`.
+async fn closed_within(stream: &mut TcpStream, limit: Duration) -> Option<Duration> {
+    let started = Instant::now();
+    let mut buffer = [0u8; 1024];
+    loop {
+        match tokio::time::timeout_at((started + limit).into(), stream.read(&mut buffer)).await {
+            Err(_) => return None,
+            Ok(Ok(0) | Err(_)) => return Some(started.elapsed()),
+            Ok(Ok(_)) => {}
+        }
+    }
+}
+
+/// The status line of a GET of `path` on a new connection, within `limit`.
+async fn get(address: SocketAddr, path: &str, limit: Duration) -> Option<String> {
+    tokio::time::timeout(limit, async {
+        let mut stream = TcpStream::connect(address).await.unwrap();
+        stream
+            .write_all(
+                format!("GET {path} HTTP/1.1\r\nhost: x\r\nconnection: close\r\n\r\n").as_bytes(),
+            )
+            .await
+            .unwrap();
+        let mut answer = String::new();
+        stream.read_to_string(&mut answer).await.unwrap();
+        answer.lines().next().unwrap_or_default().to_owned()
+    })
+    .await
+    .ok()
+}
+
+#[tokio::test]
+async fn idle_and_half_sent_headers_are_cut_at_the_header_read_timeout() {
+    // axum::serve gave hyper no timer, so neither was ever cut (45–70 s observed, no end).
+    let address = server(Duration::from_millis(300), 64).await;
+    let mut idle = TcpStream::connect(address).await.unwrap();
+    let mut partial = TcpStream::connect(address).await.unwrap();
+    partial
+        .write_all(b"POST /v1/analyses HTTP/1.1\r\nhost: x\r\n")
+        .await
+        .unwrap();
+    for stream in [&mut idle, &mut partial] {
+        let took = closed_within(stream, Duration::from_secs(3)).await;
+        assert!(took.is_some(), "the connection was not cut within 3 s");
+    }
+}
+
+#[tokio::test]
+async fn a_kept_alive_connection_that_idles_is_cut_too() {
+    let address = server(Duration::from_millis(300), 64).await;
+    let mut stream = TcpStream::connect(address).await.unwrap();
+    stream
+        .write_all(b"GET /healthz HTTP/1.1\r\nhost: x\r\n\r\n")
+        .await
+        .unwrap();
+    let mut first = [0u8; 12];
+    stream.read_exact(&mut first).await.unwrap();
+    assert_eq!(&first, b"HTTP/1.1 200");
+    // No next request: the wait for its headers is bounded like the first.
+    assert!(
+        closed_within(&mut stream, Duration::from_secs(3))
+            .await
+            .is_some()
+    );
+}
+
+#[tokio::test]
+async fn a_health_check_gets_through_a_flood_of_idle_sockets() {
+    // Two regular places and the overflow places all held by idle sockets (each regular one
+    // would idle for 30 s): the health check waits for an overflow place, whose idle holder is
+    // cut after 1 s, and is answered. 300 idle sockets used to exhaust the descriptors and
+    // silence /healthz.
+    let address = server(Duration::from_secs(30), 2).await;
+    let mut flood = Vec::new();
+    for _ in 0..(2 + OVERFLOW_CONNECTIONS + 20) {
+        flood.push(TcpStream::connect(address).await.unwrap());
+    }
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    let status = get(address, "/healthz", Duration::from_secs(5)).await;
+    assert_eq!(status.as_deref(), Some("HTTP/1.1 200 OK"));
+    drop(flood);
+}
