@@ -75,6 +75,24 @@ async fn paper_answer(accept_encoding: &'static str) -> (axum::http::HeaderMap, 
 }
 
 #[tokio::test]
+async fn a_client_refusing_identity_still_gets_its_answer() {
+    // `identity;q=0` with no coding we offer used to turn the computed answer into a 406 (the
+    // compression layer rewrote the status and kept the body). It is answered uncompressed,
+    // and gzip is still used where the client names it.
+    let (headers, body) = paper_answer("identity;q=0").await;
+    assert!(headers.get(header::CONTENT_ENCODING).is_none());
+    let answer: serde_json::Value = serde_json::from_slice(&body).unwrap();
+    assert_eq!(answer["results"].as_array().unwrap().len(), 45);
+    let (headers, _) = paper_answer("identity;q=0, gzip").await;
+    assert_eq!(headers[header::CONTENT_ENCODING], "gzip");
+    let health = Request::get("/healthz")
+        .header(header::ACCEPT_ENCODING, "*;q=0")
+        .body(Body::empty())
+        .unwrap();
+    assert_eq!(send_to(app(), health).await.status, StatusCode::OK);
+}
+
+#[tokio::test]
 async fn responses_are_gzipped_when_the_client_accepts_it() {
     let (plain_headers, plain) = paper_answer("identity").await;
     assert!(plain_headers.get(header::CONTENT_ENCODING).is_none());
