@@ -20,15 +20,21 @@ use super::error::ApiError;
 /// The raw body of a request declared as JSON (`application/json` or `application/*+json`).
 pub struct JsonBody(pub Bytes);
 
+/// Whether `content_type` is JSON in UTF-8: `application/json` or `application/*+json`, with
+/// no charset or a UTF-8 one (JSON is UTF-8, RFC 8259; a body declared in another charset is
+/// refused rather than misread).
 fn is_json(content_type: &str) -> bool {
-    let essence = content_type
-        .split(';')
-        .next()
-        .unwrap_or("")
-        .trim()
-        .to_ascii_lowercase();
-    essence == "application/json"
-        || (essence.starts_with("application/") && essence.ends_with("+json"))
+    let mut parts = content_type.split(';');
+    let essence = parts.next().unwrap_or("").trim().to_ascii_lowercase();
+    let utf8 = parts.all(|parameter| match parameter.split_once('=') {
+        Some((key, value)) if key.trim().eq_ignore_ascii_case("charset") => {
+            let charset = value.trim().trim_matches('"');
+            charset.eq_ignore_ascii_case("utf-8") || charset.eq_ignore_ascii_case("utf8")
+        }
+        _ => true,
+    });
+    utf8 && (essence == "application/json"
+        || (essence.starts_with("application/") && essence.ends_with("+json")))
 }
 
 impl FromRequest<AppState> for JsonBody {

@@ -76,6 +76,9 @@ pub enum ApiError {
     /// The body is not declared as JSON (415).
     #[error("the body must be sent as application/json, not {0}")]
     UnsupportedMediaType(String),
+    /// The body is sent in a content coding other than gzip (415).
+    #[error("the body's Content-Encoding is not supported: send it as is, or as gzip")]
+    UnsupportedContentEncoding,
     /// The body exceeds the configured limit (413).
     #[error("the body exceeds the limit of {0} bytes")]
     PayloadTooLarge(usize),
@@ -116,7 +119,9 @@ impl ApiError {
         match self {
             ApiError::MalformedJson { .. } | ApiError::UnreadableBody(_) => StatusCode::BAD_REQUEST,
             ApiError::InvalidRequest(_) => StatusCode::UNPROCESSABLE_ENTITY,
-            ApiError::UnsupportedMediaType(_) => StatusCode::UNSUPPORTED_MEDIA_TYPE,
+            ApiError::UnsupportedMediaType(_) | ApiError::UnsupportedContentEncoding => {
+                StatusCode::UNSUPPORTED_MEDIA_TYPE
+            }
             ApiError::PayloadTooLarge(_) => StatusCode::PAYLOAD_TOO_LARGE,
             ApiError::NotFound => StatusCode::NOT_FOUND,
             ApiError::MethodNotAllowed => StatusCode::METHOD_NOT_ALLOWED,
@@ -137,6 +142,10 @@ impl ApiError {
             ApiError::UnsupportedMediaType(_) => {
                 ("unsupported-media-type", "Unsupported media type")
             }
+            ApiError::UnsupportedContentEncoding => (
+                "unsupported-content-encoding",
+                "Unsupported content encoding",
+            ),
             ApiError::PayloadTooLarge(_) => ("payload-too-large", "Payload too large"),
             ApiError::NotFound => ("not-found", "Not found"),
             ApiError::MethodNotAllowed => ("method-not-allowed", "Method not allowed"),
@@ -250,7 +259,8 @@ impl utoipa::IntoResponses for BodyProblems {
             ),
             (
                 StatusCode::UNSUPPORTED_MEDIA_TYPE,
-                "The body is not declared as application/json",
+                "The body is not declared as application/json in UTF-8, or its \
+                 Content-Encoding is neither absent nor gzip",
             ),
             (
                 StatusCode::UNPROCESSABLE_ENTITY,

@@ -35,6 +35,7 @@ use serde::Serialize;
 use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::compression::CompressionLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
+use tower_http::decompression::RequestDecompressionLayer;
 use tower_http::limit::RequestBodyLimitLayer;
 use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
 use tower_http::trace::{DefaultOnResponse, TraceLayer};
@@ -200,6 +201,9 @@ pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
         // oversized Content-Length; axum's own default of 2 MiB is lifted.
         .layer(DefaultBodyLimit::disable())
         .layer(RequestBodyLimitLayer::new(body_limit))
+        // Outside the limit, so that the limit counts the decoded bytes (a gzip bomb stops at
+        // the limit); a coding other than gzip is a 415.
+        .layer(RequestDecompressionLayer::new().gzip(true))
         .layer(axum::middleware::map_response(
             move |response: Response| async move { problem_for_bare_error(response, body_limit) },
         ))
@@ -384,6 +388,8 @@ fn problem_for_bare_error(response: Response, body_limit: usize) -> Response {
         StatusCode::METHOD_NOT_ALLOWED => ApiError::MethodNotAllowed,
         StatusCode::NOT_FOUND => ApiError::NotFound,
         StatusCode::REQUEST_TIMEOUT => ApiError::BodyTimedOut,
+        // Only the decompression layer answers 415 bare: our own 415s are problems already.
+        StatusCode::UNSUPPORTED_MEDIA_TYPE => ApiError::UnsupportedContentEncoding,
         _ => return response,
     };
     let allow = response.headers().get(header::ALLOW).cloned();

@@ -1115,3 +1115,76 @@ async fn ten_thousand_rule_cases_are_refused_before_any_work() {
         "{cap}"
     );
 }
+
+/// POSTs `body` to /v1/analyses as JSON with these extra headers.
+async fn post_with(headers: &[(&str, &str)], body: Vec<u8>) -> Answer {
+    let mut request = axum::http::Request::post("/v1/analyses");
+    for (name, value) in headers {
+        request = request.header(*name, *value);
+    }
+    send_to(app(), request.body(axum::body::Body::from(body)).unwrap()).await
+}
+
+#[tokio::test]
+async fn a_gzipped_body_is_decoded_and_other_codings_are_a_415() {
+    use std::io::Write as _;
+    // The paper example gzipped: the same 45 results as sent plain. It used to be a 400
+    // "malformed JSON" (the compressed bytes were parsed as JSON).
+    let plain = serde_json::to_vec(&paper_example()).unwrap();
+    let mut encoder = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::fast());
+    encoder.write_all(&plain).unwrap();
+    let gzipped = encoder.finish().unwrap();
+    let json = ("content-type", "application/json");
+    let answer = post_with(&[json, ("content-encoding", "gzip")], gzipped).await;
+    assert_eq!(answer.status, StatusCode::OK, "{}", answer.body);
+    assert_eq!(answer.body["results"].as_array().unwrap().len(), 45);
+    // An unknown coding used to be ignored and the bytes parsed.
+    let answer = post_with(&[json, ("content-encoding", "zstd")], plain.clone()).await;
+    assert_eq!(answer.status, StatusCode::UNSUPPORTED_MEDIA_TYPE);
+    assert_eq!(
+        answer.body["type"],
+        "urn:seafast:problem:unsupported-content-encoding"
+    );
+}
+
+#[tokio::test]
+async fn a_gzip_bomb_stops_at_the_body_limit() {
+    use std::io::Write as _;
+    // 20 MiB of spaces compress to ~20 kB; decoded they pass the 16 MiB limit, which counts
+    // the decoded bytes: a 413, not 20 MiB read into memory.
+    let mut encoder = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+    encoder.write_all(&vec![b' '; 20 * 1024 * 1024]).unwrap();
+    let bomb = encoder.finish().unwrap();
+    assert!(bomb.len() < 100_000);
+    let answer = post_with(
+        &[
+            ("content-type", "application/json"),
+            ("content-encoding", "gzip"),
+        ],
+        bomb,
+    )
+    .await;
+    assert_eq!(
+        answer.status,
+        StatusCode::PAYLOAD_TOO_LARGE,
+        "{}",
+        answer.body
+    );
+}
+
+#[tokio::test]
+async fn a_body_declared_in_another_charset_is_a_415() {
+    let plain = serde_json::to_vec(&paper_example()).unwrap();
+    let answer = post_with(
+        &[("content-type", "application/json; charset=iso-8859-1")],
+        plain.clone(),
+    )
+    .await;
+    assert_eq!(answer.status, StatusCode::UNSUPPORTED_MEDIA_TYPE);
+    let answer = post_with(
+        &[("content-type", "application/json; charset=\"UTF-8\"")],
+        plain,
+    )
+    .await;
+    assert_eq!(answer.status, StatusCode::OK);
+}

@@ -1906,7 +1906,7 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description The body is not declared as application/json */
+            /** @description The body is not declared as application/json in UTF-8, or its Content-Encoding is neither absent nor gzip */
             415: {
                 headers: {
                     [name: string]: unknown;
@@ -1994,7 +1994,7 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description The body is not declared as application/json */
+            /** @description The body is not declared as application/json in UTF-8, or its Content-Encoding is neither absent nor gzip */
             415: {
                 headers: {
                     [name: string]: unknown;
@@ -2082,7 +2082,7 @@ export interface operations {
                     "application/problem+json": components["schemas"]["Problem"];
                 };
             };
-            /** @description The body is not declared as application/json */
+            /** @description The body is not declared as application/json in UTF-8, or its Content-Encoding is neither absent nor gzip */
             415: {
                 headers: {
                     [name: string]: unknown;
