@@ -1,9 +1,10 @@
 //! Prometheus metrics (`GET /metrics`, text format): requests by route and status, their
 //! durations, calculations in flight, requests shed and cargo × load-case evaluations.
 
+use std::sync::LazyLock;
 use std::time::Instant;
 
-use axum::extract::{MatchedPath, Request, State};
+use axum::extract::{Request, State};
 use axum::http::{HeaderValue, header};
 use axum::middleware::Next;
 use axum::response::{IntoResponse, Response};
@@ -123,25 +124,38 @@ impl Default for Metrics {
     }
 }
 
-/// Records every request's route, status and duration.
+/// Records every request's route, the status its client received and its duration. It wraps
+/// the whole service, so that what the layers answer themselves (the early 413, 404s, a status
+/// the compression layer rewrote) is counted as sent.
 pub async fn record(State(state): State<AppState>, request: Request, next: Next) -> Response {
-    let route = request
-        .extensions()
-        .get::<MatchedPath>()
-        .map_or("unmatched", MatchedPath::as_str)
-        .to_owned();
+    let route = route_of(request.uri().path());
     let started = Instant::now();
     let response = next.run(request).await;
     let metrics = &state.metrics;
     metrics
         .requests
-        .with_label_values(&[route.as_str(), response.status().as_str()])
+        .with_label_values(&[route, response.status().as_str()])
         .inc();
     metrics
         .durations
-        .with_label_values(&[route.as_str()])
+        .with_label_values(&[route])
         .observe(started.elapsed().as_secs_f64());
     response
+}
+
+/// The route label of a path: a documented path as it is, the Swagger UI as `/docs`, the root
+/// as `/`, anything else `unmatched`, so that a scan of random paths cannot grow the label set.
+fn route_of(path: &str) -> &'static str {
+    static DOCUMENTED: LazyLock<Vec<String>> = LazyLock::new(|| super::openapi::base_paths());
+    if let Some(route) = DOCUMENTED.iter().find(|route| route.as_str() == path) {
+        route.as_str()
+    } else if path == "/docs" || path.starts_with("/docs/") {
+        "/docs"
+    } else if path == "/" {
+        "/"
+    } else {
+        "unmatched"
+    }
 }
 
 /// The metrics in Prometheus text format.

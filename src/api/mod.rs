@@ -173,11 +173,8 @@ pub fn router(config: &ApiConfig) -> Router {
 pub fn router_with(state: AppState) -> Router {
     let config = state.config.clone();
     let (api, _) = documented_routes().split_for_parts();
+    let recorded = state.clone();
     let api = api
-        .route_layer(axum::middleware::from_fn_with_state(
-            state.clone(),
-            metrics::record,
-        ))
         .with_state(state)
         // The UI reads the document from our own route, so it is served once, as documented.
         .merge(SwaggerUi::new("/docs").config(utoipa_swagger_ui::Config::from("/openapi.json")))
@@ -187,7 +184,11 @@ pub fn router_with(state: AppState) -> Router {
             axum::routing::get(|| async { Redirect::temporary("/docs/") }),
         )
         .fallback(|| async { ApiError::NotFound });
-    with_layers(api, &config)
+    // Outermost: every answer is counted with the status its client received.
+    with_layers(api, &config).layer(axum::middleware::from_fn_with_state(
+        recorded,
+        metrics::record,
+    ))
 }
 
 /// Wraps routes in the service's layers, from the inside out: the body limit and body time

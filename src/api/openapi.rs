@@ -29,6 +29,12 @@ use super::{accelerations, analyses, limits};
 )]
 struct ApiDoc;
 
+/// The documented paths, as routed.
+pub(super) fn base_paths() -> Vec<String> {
+    let (_, api) = super::documented_routes().split_for_parts();
+    api.paths.paths.keys().cloned().collect()
+}
+
 /// The document's info, shared schemas and tags; the paths come from the routes.
 pub(super) fn base() -> utoipa::openapi::OpenApi {
     ApiDoc::openapi()

@@ -160,3 +160,32 @@ async fn metrics_text(service: axum::Router) -> String {
     )
     .unwrap()
 }
+
+#[tokio::test]
+async fn every_answer_is_counted_with_the_status_its_client_got() {
+    // A 404, an oversized body refused from its Content-Length before any route runs, and the
+    // Swagger UI: none of them was counted when the metrics sat on the matched routes only.
+    let service = app();
+    let requests = [
+        Request::get("/no-such-path").body(Body::empty()).unwrap(),
+        Request::post("/v1/analyses")
+            .header("content-type", "application/json")
+            .header("content-length", (64 * 1024 * 1024).to_string())
+            .body(Body::empty())
+            .unwrap(),
+        Request::get("/docs/").body(Body::empty()).unwrap(),
+    ];
+    let mut statuses = Vec::new();
+    for request in requests {
+        statuses.push(send_to(service.clone(), request).await.status.as_u16());
+    }
+    assert_eq!(statuses, [404, 413, 200]);
+    let text = metrics_text(service).await;
+    for line in [
+        "seafast_http_requests_total{route=\"unmatched\",status=\"404\"} 1",
+        "seafast_http_requests_total{route=\"/v1/analyses\",status=\"413\"} 1",
+        "seafast_http_requests_total{route=\"/docs\",status=\"200\"} 1",
+    ] {
+        assert!(text.contains(line), "{line} missing from\n{text}");
+    }
+}
