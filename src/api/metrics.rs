@@ -146,7 +146,7 @@ pub async fn record(State(state): State<AppState>, request: Request, next: Next)
 /// The route label of a path: a documented path as it is, the Swagger UI as `/docs`, the root
 /// as `/`, anything else `unmatched`, so that a scan of random paths cannot grow the label set.
 fn route_of(path: &str) -> &'static str {
-    static DOCUMENTED: LazyLock<Vec<String>> = LazyLock::new(|| super::openapi::base_paths());
+    static DOCUMENTED: LazyLock<Vec<String>> = LazyLock::new(super::openapi::base_paths);
     if let Some(route) = DOCUMENTED.iter().find(|route| route.as_str() == path) {
         route.as_str()
     } else if path == "/docs" || path.starts_with("/docs/") {
