@@ -110,3 +110,35 @@ async fn a_health_check_gets_through_a_flood_of_idle_sockets() {
     assert_eq!(status.as_deref(), Some("HTTP/1.1 200 OK"));
     drop(flood);
 }
+
+#[tokio::test]
+async fn a_client_that_sends_its_whole_body_first_hears_the_413() {
+    // 17 MiB declared and sent in full before reading, as Python's urllib does. The server
+    // answered from the Content-Length and closed: the client's write broke (EPIPE) and it
+    // never read the 413. Now the body is read and dropped first.
+    let address = server(Duration::from_secs(10), 64).await;
+    let status = tokio::task::spawn_blocking(move || {
+        use std::io::{Read, Write};
+        let mut stream = std::net::TcpStream::connect(address).unwrap();
+        let body = vec![b' '; 17 * 1024 * 1024];
+        write!(
+            stream,
+            "POST /v1/analyses HTTP/1.1\r\nhost: x\r\ncontent-type: application/json\r\ncontent-length: {}\r\n\r\n",
+            body.len()
+        )
+        .unwrap();
+        stream.write_all(&body).expect("the whole body is taken");
+        let mut answer = Vec::new();
+        let mut buffer = [0u8; 4096];
+        // The status line and headers are enough.
+        while !answer.windows(4).any(|window| window == b"\r\n\r\n") {
+            let read = stream.read(&mut buffer).unwrap();
+            assert!(read > 0, "closed before the answer");
+            answer.extend_from_slice(&buffer[..read]);
+        }
+        String::from_utf8_lossy(&answer).lines().next().unwrap().to_owned()
+    })
+    .await
+    .unwrap();
+    assert_eq!(status, "HTTP/1.1 413 Payload Too Large");
+}

@@ -197,6 +197,7 @@ pub fn router_with(state: AppState) -> Router {
 /// and the request id with request tracing outermost.
 pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
     let body_limit = config.body_limit_bytes;
+    let request_timeout = config.request_timeout;
     let api = api
         // One limit for every body: tower-http's, which answers 413 before reading an
         // oversized Content-Length; axum's own default of 2 MiB is lifted.
@@ -205,6 +206,9 @@ pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
         // Outside the limit, so that the limit counts the decoded bytes (a gzip bomb stops at
         // the limit); a coding other than gzip is a 415.
         .layer(RequestDecompressionLayer::new().gzip(true))
+        .layer(axum::middleware::from_fn(move |request, next| {
+            discard_oversized_body(body_limit, request_timeout, request, next)
+        }))
         .layer(axum::middleware::map_response(
             move |response: Response| async move { problem_for_bare_error(response, body_limit) },
         ))
@@ -292,6 +296,46 @@ async fn identity_stays_acceptable(mut request: axum::extract::Request) -> axum:
         }
     }
     request
+}
+
+/// The largest declared body that is read and discarded before its 413, in bytes.
+const MAX_DISCARDED_BODY_BYTES: u64 = 64 * 1024 * 1024;
+
+/// Answers a body declared larger than the limit with a 413 only after reading it (up to 64 MiB,
+/// within the request timeout). A client that writes its whole body before it reads (Python's
+/// urllib, most simple clients) otherwise meets a closed connection mid-write and never sees
+/// the 413, only a broken pipe. Larger bodies are refused at once, as before.
+async fn discard_oversized_body(
+    limit: usize,
+    request_timeout: Duration,
+    request: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    let declared = request
+        .headers()
+        .get(header::CONTENT_LENGTH)
+        .and_then(|value| value.to_str().ok())
+        .and_then(|value| value.parse::<u64>().ok());
+    match declared {
+        Some(length) if length > limit as u64 && length <= MAX_DISCARDED_BODY_BYTES => {
+            let mut body = request.into_body();
+            let drained = tokio::time::timeout(request_timeout, async {
+                use http_body_util::BodyExt as _;
+                // Frame by frame, each dropped as read: nothing of the body is kept.
+                while let Some(Ok(_frame)) = body.frame().await {}
+            })
+            .await;
+            let mut response = StatusCode::PAYLOAD_TOO_LARGE.into_response();
+            if drained.is_err() {
+                // Too slow to wait for: the connection goes, the client may not hear.
+                response
+                    .headers_mut()
+                    .insert(header::CONNECTION, HeaderValue::from_static("close"));
+            }
+            response
+        }
+        _ => next.run(request).await,
+    }
 }
 
 /// The longest request id kept, in bytes.
