@@ -25,6 +25,9 @@ pub fn parse<T: DeserializeOwned + ToSchema>(body: &[u8]) -> Result<T, ApiError>
     if let Ok(value) = serde_json::from_slice(body) {
         return Ok(value);
     }
+    if body.len() > MAX_TREE_BODY_BYTES {
+        return Err(streamed_error::<T>(body));
+    }
     let tree: Value = serde_json::from_slice(body).map_err(|error| ApiError::MalformedJson {
         message: strip_position(&error),
         line: error.line(),
@@ -36,6 +39,34 @@ pub fn parse<T: DeserializeOwned + ToSchema>(body: &[u8]) -> Result<T, ApiError>
     }
     // The schema is looser than serde somewhere: say what serde says, where it says it.
     deserialize(&tree).map_err(|error| ApiError::InvalidRequest(vec![error]))
+}
+
+/// The largest rejected body read into a JSON tree to find all its errors, in bytes. A tree
+/// takes about 17 times its text (a 16 MB invalid body built 280 MB; four at once 1.08 GB),
+/// so a larger body is read again as a stream instead, for its first error only.
+pub const MAX_TREE_BODY_BYTES: usize = 1024 * 1024;
+
+/// The first error of a rejected body, located while streaming it: no tree is built.
+fn streamed_error<T: DeserializeOwned>(body: &[u8]) -> ApiError {
+    let mut stream = serde_json::Deserializer::from_slice(body);
+    let Err(error) = serde_path_to_error::deserialize::<_, T>(&mut stream) else {
+        // The fast path failed and this one did not: nothing to report but that.
+        return ApiError::UnreadableBody("the body could not be read twice alike".to_owned());
+    };
+    let inner = error.inner();
+    match inner.classify() {
+        serde_json::error::Category::Syntax | serde_json::error::Category::Eof => {
+            ApiError::MalformedJson {
+                message: strip_position(inner),
+                line: inner.line(),
+                column: inner.column(),
+            }
+        }
+        _ => ApiError::InvalidRequest(vec![located(
+            pointer_of(error.path()),
+            strip_position(inner),
+        )]),
+    }
 }
 
 /// serde_json appends " at line L column C" to its messages; the problem states them apart.
@@ -197,5 +228,34 @@ mod tests {
             "{}",
             error.message
         );
+    }
+
+    #[test]
+    fn a_large_rejected_body_is_located_without_a_tree() {
+        // 8 000 items (over 1 MiB): the streamed reading names the first bad field, outside the
+        // unions exactly as the tree would.
+        let item = |index: usize, friction: &str| {
+            format!(
+                r#"{{"id": "c{index}", "friction_coefficient": {friction}, "geometry": {{"type": "box",
+                "mass_t": 1, "center_m": {{"x": 0, "y": 0, "z": 0.5}}, "length_m": 1, "breadth_m": 1, "height_m": 1}}}}"#
+            )
+        };
+        let mut items: Vec<String> = (0..8_000).map(|index| item(index, "0.3")).collect();
+        items[4_321] = item(4_321, "\"high\"");
+        let body = format!(r#"{{{SHIP}, "cargo": [{}]}}"#, items.join(","));
+        assert!(body.len() > MAX_TREE_BODY_BYTES);
+        match error_of(&body) {
+            ApiError::InvalidRequest(errors) => {
+                assert_eq!(errors.len(), 1);
+                assert_eq!(errors[0].pointer, "/cargo/4321/friction_coefficient");
+            }
+            other => panic!("{other:?}"),
+        }
+        // A syntax error in a large body keeps its line and column.
+        let broken = format!("{}\n,", " ".repeat(MAX_TREE_BODY_BYTES + 1));
+        match error_of(&broken) {
+            ApiError::MalformedJson { line, column, .. } => assert_eq!((line, column), (2, 1)),
+            other => panic!("{other:?}"),
+        }
     }
 }
