@@ -64,6 +64,11 @@ impl Gate {
         self.stopping_all.store(true, Ordering::Relaxed);
     }
 
+    /// Calculations that may run at once (at least 1, whatever was asked).
+    pub fn max_in_flight(&self) -> usize {
+        self.max_in_flight
+    }
+
     /// Calculations running now.
     pub fn in_flight(&self) -> usize {
         self.max_in_flight - self.permits.available_permits()

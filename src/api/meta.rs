@@ -31,7 +31,8 @@ pub async fn health(State(state): State<AppState>) -> Json<Health> {
         queued: state.gate.queued(),
         limits: HealthLimits {
             body_limit_bytes: config.body_limit_bytes,
-            max_in_flight: config.max_in_flight,
+            // The gate's own figure: `--max-in-flight 0` runs one at a time, and says so.
+            max_in_flight: state.gate.max_in_flight(),
             max_queue: config.max_queue,
             request_timeout_s: config.request_timeout.as_secs_f64(),
             max_mass_points: limits.max_mass_points,

@@ -20,6 +20,18 @@ async fn health_reports_status_and_version() {
 }
 
 #[tokio::test]
+async fn health_reports_the_places_the_gate_really_has() {
+    // `--max-in-flight 0` runs one calculation at a time; /healthz said 0.
+    let config = ApiConfig {
+        max_in_flight: 0,
+        ..ApiConfig::default()
+    };
+    let health = Request::get("/healthz").body(Body::empty()).unwrap();
+    let answer = send_to(router(&config), health).await;
+    assert_eq!(answer.body["limits"]["max_in_flight"], 1);
+}
+
+#[tokio::test]
 async fn swagger_ui_is_served_from_the_binary() {
     let response = send_to(
         helpers::app(),
