@@ -116,7 +116,40 @@ fn located(mut pointer: String, message: String) -> FieldError {
             pointer.push_str(&member);
         }
     }
-    FieldError { pointer, message }
+    FieldError {
+        pointer,
+        message: plain_words(&message),
+    }
+}
+
+/// serde's message in the words of the schema check (`shape`): "is required", "must be a
+/// number", "must be one of …"; a message it has no rule for is kept.
+fn plain_words(message: &str) -> String {
+    if message.starts_with("missing field `") {
+        return "is required".to_owned();
+    }
+    if message.starts_with("unknown field `") {
+        return "is not a field of this object".to_owned();
+    }
+    if let Some(rest) = message.strip_prefix("unknown variant `")
+        && let Some((_, expected)) = rest.split_once("expected one of ")
+    {
+        return format!("must be one of {expected}");
+    }
+    if message.starts_with("invalid type: ") || message.starts_with("invalid value: ") {
+        let expected = message.rsplit(", expected ").next().unwrap_or_default();
+        let words = match expected {
+            "f64" | "f32" | "a number" => "a number",
+            "u8" | "u16" | "u32" | "u64" | "usize" | "i64" => "a whole number",
+            "a string" => "a string",
+            "a boolean" => "true or false",
+            "a sequence" => "a list",
+            _ if expected.starts_with("struct ") || expected.starts_with("a map") => "an object",
+            _ => return message.to_owned(),
+        };
+        return format!("must be {words}");
+    }
+    message.to_owned()
 }
 
 /// Locates an error inside a tagged union at `pointer` by deserializing its variant alone.
@@ -178,11 +211,7 @@ mod tests {
         );
         let error = only_field_error(&body);
         assert_eq!(error.pointer, "/cargo/0/geometry/mass_kg");
-        assert!(
-            error.message.starts_with("unknown field `mass_kg`"),
-            "{}",
-            error.message
-        );
+        assert_eq!(error.message, "is not a field of this object");
     }
 
     #[test]
@@ -224,7 +253,7 @@ mod tests {
             error.pointer
         );
         assert!(
-            error.message.contains("unknown variant `wave`"),
+            error.message.starts_with("must be one of `motion_case`"),
             "{}",
             error.message
         );
@@ -248,6 +277,8 @@ mod tests {
             ApiError::InvalidRequest(errors) => {
                 assert_eq!(errors.len(), 1);
                 assert_eq!(errors[0].pointer, "/cargo/4321/friction_coefficient");
+                // In the schema check's words, not serde's "invalid type: string, expected f64".
+                assert_eq!(errors[0].message, "must be a number");
             }
             other => panic!("{other:?}"),
         }
