@@ -12,10 +12,16 @@
 //!   new connections wait in the kernel's backlog, which costs no descriptor;
 //! - a few connections more are taken as overflow, each with a one-second header timeout and no
 //!   keep-alive, so that a health check still gets through while a flood of idle sockets holds
-//!   every regular place.
+//!   every regular place;
+//! - a client that stops reading its answer is cut when no byte could be written for the
+//!   write-stall timeout, and the answer it held is freed: hyper has no write timeout, so a
+//!   client that never read kept its answer in memory until it closed.
 
 use std::future::Future;
+use std::io;
+use std::pin::Pin;
 use std::sync::Arc;
+use std::task::{Context, Poll};
 use std::time::Duration;
 
 use axum::Router;
@@ -23,6 +29,7 @@ use hyper::server::conn::http1;
 use hyper_util::rt::{TokioIo, TokioTimer};
 use hyper_util::server::graceful::GracefulShutdown;
 use hyper_util::service::TowerToHyperService;
+use tokio::io::{AsyncRead, AsyncWrite, ReadBuf};
 use tokio::net::TcpListener;
 use tokio::sync::{OwnedSemaphorePermit, Semaphore};
 
@@ -42,6 +49,8 @@ pub struct ConnectionLimits {
     pub max_connections: usize,
     /// Time to finish the requests in flight after `shutdown` resolves.
     pub drain_timeout: Duration,
+    /// Longest time a connection may go without writing a byte of a pending answer.
+    pub write_stall_timeout: Duration,
 }
 
 /// Serves `router` on `listener` until `shutdown` resolves, then lets the connections finish
@@ -86,7 +95,7 @@ pub async fn serve(
             builder.header_read_timeout(limits.header_read_timeout);
         }
         let connection = builder.serve_connection(
-            TokioIo::new(stream),
+            TokioIo::new(StallLimited::new(stream, limits.write_stall_timeout)),
             TowerToHyperService::new(router.clone()),
         );
         let connection = graceful.watch(connection);
@@ -129,5 +138,97 @@ async fn take_place(regular: &Arc<Semaphore>, overflow: &Arc<Semaphore>) -> Plac
     tokio::select! {
         Ok(permit) = regular.clone().acquire_owned() => place(false, permit),
         Ok(permit) = overflow.clone().acquire_owned() => place(true, permit),
+    }
+}
+
+/// A connection whose writes fail once they have been stalled for `limit`: the client's
+/// window stayed full that long, so it is not reading. hyper then drops the connection and,
+/// with it, the rest of the answer.
+struct StallLimited<S> {
+    inner: S,
+    limit: Duration,
+    /// Running while a write waits.
+    stalled: Option<Pin<Box<tokio::time::Sleep>>>,
+}
+
+impl<S> StallLimited<S> {
+    fn new(inner: S, limit: Duration) -> Self {
+        Self {
+            inner,
+            limit,
+            stalled: None,
+        }
+    }
+
+    /// `poll` once, timing how long it keeps answering `Pending`.
+    fn timed<T>(
+        &mut self,
+        context: &mut Context<'_>,
+        poll: impl FnOnce(Pin<&mut S>, &mut Context<'_>) -> Poll<io::Result<T>>,
+    ) -> Poll<io::Result<T>>
+    where
+        S: Unpin,
+    {
+        match poll(Pin::new(&mut self.inner), context) {
+            Poll::Ready(result) => {
+                self.stalled = None;
+                Poll::Ready(result)
+            }
+            Poll::Pending => {
+                let limit = self.limit;
+                let timer = self
+                    .stalled
+                    .get_or_insert_with(|| Box::pin(tokio::time::sleep(limit)));
+                match timer.as_mut().poll(context) {
+                    Poll::Ready(()) => Poll::Ready(Err(io::Error::new(
+                        io::ErrorKind::TimedOut,
+                        "the client read nothing of its answer for the write-stall timeout",
+                    ))),
+                    Poll::Pending => Poll::Pending,
+                }
+            }
+        }
+    }
+}
+
+impl<S: AsyncRead + Unpin> AsyncRead for StallLimited<S> {
+    fn poll_read(
+        mut self: Pin<&mut Self>,
+        context: &mut Context<'_>,
+        buffer: &mut ReadBuf<'_>,
+    ) -> Poll<io::Result<()>> {
+        Pin::new(&mut self.inner).poll_read(context, buffer)
+    }
+}
+
+impl<S: AsyncWrite + Unpin> AsyncWrite for StallLimited<S> {
+    fn poll_write(
+        mut self: Pin<&mut Self>,
+        context: &mut Context<'_>,
+        bytes: &[u8],
+    ) -> Poll<io::Result<usize>> {
+        self.timed(context, |inner, context| inner.poll_write(context, bytes))
+    }
+
+    fn poll_flush(mut self: Pin<&mut Self>, context: &mut Context<'_>) -> Poll<io::Result<()>> {
+        self.timed(context, |inner, context| inner.poll_flush(context))
+    }
+
+    fn poll_shutdown(mut self: Pin<&mut Self>, context: &mut Context<'_>) -> Poll<io::Result<()>> {
+        Pin::new(&mut self.inner).poll_shutdown(context)
+    }
+
+    fn poll_write_vectored(
+        mut self: Pin<&mut Self>,
+        context: &mut Context<'_>,
+        buffers: &[io::IoSlice<'_>],
+    ) -> Poll<io::Result<usize>> {
+        self.timed(context, |inner, context| {
+            inner.poll_write_vectored(context, buffers)
+        })
+    }
+
+    fn is_write_vectored(&self) -> bool {
+        self.inner.is_write_vectored()
     }
 }

@@ -17,6 +17,7 @@ async fn server(header_read_timeout: Duration, max_connections: usize) -> Socket
         header_read_timeout,
         max_connections,
         drain_timeout: Duration::from_secs(1),
+        write_stall_timeout: Duration::from_millis(500),
     };
     tokio::spawn(serve(
         listener,
@@ -141,4 +142,71 @@ async fn a_client_that_sends_its_whole_body_first_hears_the_413() {
     .await
     .unwrap();
     assert_eq!(status, "HTTP/1.1 413 Payload Too Large");
+}
+
+#[tokio::test]
+async fn a_client_that_stops_reading_is_cut_and_its_answer_freed() {
+    // 2 000 copies of a paper item: a ~21 MB answer, far more than loopback buffers hold. The
+    // client reads the first bytes, then nothing for 3 s. hyper has no write timeout, so the
+    // answer used to wait in memory for as long as the client kept the socket open; with a
+    // 500 ms write-stall timeout the connection is cut, and what the client reads afterwards
+    // ends short of the declared length.
+    let address = server(Duration::from_secs(10), 64).await;
+    let mut request: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/openapi/examples/paper-21000teu.json"
+        ))
+        .unwrap(),
+    )
+    .unwrap();
+    let item = request["cargo"][0].clone();
+    request["cargo"] = (0..2_000)
+        .map(|index| {
+            let mut copy = item.clone();
+            copy["id"] = serde_json::json!(format!("item-{index}"));
+            copy
+        })
+        .collect();
+    let body = serde_json::to_vec(&request).unwrap();
+    let mut stream = TcpStream::connect(address).await.unwrap();
+    stream
+        .write_all(
+            format!(
+                "POST /v1/analyses HTTP/1.1\r\nhost: x\r\ncontent-type: application/json\r\ncontent-length: {}\r\n\r\n",
+                body.len()
+            )
+            .as_bytes(),
+        )
+        .await
+        .unwrap();
+    stream.write_all(&body).await.unwrap();
+    // The first bytes of the answer (a test build computes for a while), then no reading.
+    let mut received = Vec::new();
+    let mut buffer = vec![0u8; 1 << 16];
+    let first = tokio::time::timeout(Duration::from_secs(60), stream.read(&mut buffer))
+        .await
+        .expect("no answer within 60 s")
+        .unwrap();
+    received.extend_from_slice(&buffer[..first]);
+    tokio::time::sleep(Duration::from_secs(3)).await;
+    loop {
+        match tokio::time::timeout(Duration::from_secs(5), stream.read(&mut buffer)).await {
+            Ok(Ok(0) | Err(_)) => break,
+            Ok(Ok(read)) => received.extend_from_slice(&buffer[..read]),
+            Err(_) => panic!("the connection is still open after 8 s"),
+        }
+    }
+    let text = String::from_utf8_lossy(&received[..received.len().min(4096)]).to_lowercase();
+    let declared: usize = text
+        .lines()
+        .find_map(|line| line.strip_prefix("content-length: "))
+        .and_then(|value| value.trim().parse().ok())
+        .expect("a content-length in the answer's head");
+    assert!(declared > 10_000_000, "{declared}");
+    assert!(
+        received.len() < declared,
+        "{} of {declared} bytes",
+        received.len()
+    );
 }

@@ -107,6 +107,10 @@ struct ServeArgs {
     /// Time for the headers of each request, in s; also the longest a connection may idle.
     #[arg(long, env = "SEAFAST_HEADER_READ_TIMEOUT_S", default_value_t = 10.0)]
     header_read_timeout_s: f64,
+    /// Longest a connection may go without a byte of its answer written, in s (a client that
+    /// stopped reading); past it the connection is cut and the answer freed.
+    #[arg(long, env = "SEAFAST_WRITE_STALL_TIMEOUT_S", default_value_t = 30.0)]
+    write_stall_timeout_s: f64,
     /// Connections served at once (lowered to fit the open-files limit); more wait unaccepted.
     #[arg(long, env = "SEAFAST_MAX_CONNECTIONS", default_value_t = 1024)]
     max_connections: usize,
@@ -212,13 +216,20 @@ fn serve(args: ServeArgs) -> ExitCode {
             ))
         }
     };
-    let (request_timeout, drain_timeout, header_read_timeout) = match (
+    let timeouts = [
         seconds("--request-timeout-s", args.request_timeout_s),
         seconds("--drain-timeout-s", args.drain_timeout_s),
         seconds("--header-read-timeout-s", args.header_read_timeout_s),
-    ) {
-        (Ok(request), Ok(drain), Ok(header)) => (request, drain, header),
-        (Err(message), _, _) | (_, Err(message), _) | (_, _, Err(message)) => {
+        seconds("--write-stall-timeout-s", args.write_stall_timeout_s),
+    ];
+    let [
+        request_timeout,
+        drain_timeout,
+        header_read_timeout,
+        write_stall_timeout,
+    ] = match timeouts.into_iter().collect::<Result<Vec<_>, _>>() {
+        Ok(values) => [values[0], values[1], values[2], values[3]],
+        Err(message) => {
             eprintln!("seafast: {message}");
             return ExitCode::from(2);
         }
@@ -243,6 +254,7 @@ fn serve(args: ServeArgs) -> ExitCode {
         header_read_timeout,
         max_connections: connections_within_open_files(args.max_connections),
         drain_timeout,
+        write_stall_timeout,
     };
     let served = runtime.block_on(listen(args.listen, &config, limits));
     // Blocking calculations are not waited for past a second: they have been told to stop.
