@@ -33,6 +33,8 @@ use tokio::io::{AsyncRead, AsyncWrite, ReadBuf};
 use tokio::net::TcpListener;
 use tokio::sync::{OwnedSemaphorePermit, Semaphore};
 
+use crate::api::metrics::Metrics;
+
 /// Connections taken past `max_connections`, served briefly (one request, one second for its
 /// headers).
 pub const OVERFLOW_CONNECTIONS: usize = 16;
@@ -59,6 +61,7 @@ pub struct ConnectionLimits {
 pub async fn serve(
     listener: TcpListener,
     router: Router,
+    metrics: Arc<Metrics>,
     limits: ConnectionLimits,
     shutdown: impl Future<Output = ()>,
     on_drain_timeout: impl FnOnce(),
@@ -99,9 +102,12 @@ pub async fn serve(
             TowerToHyperService::new(router.clone()),
         );
         let connection = graceful.watch(connection);
+        let metrics = metrics.clone();
         tokio::spawn(async move {
-            // hyper reports a client that went away or timed out; nothing to do about it here.
-            let _ = connection.await;
+            // A malformed request or a cut connection is counted; a client that went away is not.
+            if let Err(error) = connection.await {
+                metrics.connection_ended(&error);
+            }
             drop(place);
         });
     }

@@ -4,7 +4,7 @@
 use std::net::SocketAddr;
 use std::time::{Duration, Instant};
 
-use seafast::api::{ApiConfig, router};
+use seafast::api::{ApiConfig, AppState, router_with};
 use seafast::server::{ConnectionLimits, OVERFLOW_CONNECTIONS, serve};
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio::net::{TcpListener, TcpStream};
@@ -19,9 +19,13 @@ async fn server(header_read_timeout: Duration, max_connections: usize) -> Socket
         drain_timeout: Duration::from_secs(1),
         write_stall_timeout: Duration::from_millis(500),
     };
+    // The listener counts into the router's own metrics, as `seafast serve` does.
+    let state = AppState::new(&ApiConfig::default());
+    let metrics = state.metrics.clone();
     tokio::spawn(serve(
         listener,
-        router(&ApiConfig::default()),
+        router_with(state),
+        metrics,
         limits,
         std::future::pending(),
         || {},
@@ -44,20 +48,10 @@ async fn closed_within(stream: &mut TcpStream, limit: Duration) -> Option<Durati
 
 /// The status line of a GET of `path` on a new connection, within `limit`.
 async fn get(address: SocketAddr, path: &str, limit: Duration) -> Option<String> {
-    tokio::time::timeout(limit, async {
-        let mut stream = TcpStream::connect(address).await.unwrap();
-        stream
-            .write_all(
-                format!("GET {path} HTTP/1.1\r\nhost: x\r\nconnection: close\r\n\r\n").as_bytes(),
-            )
-            .await
-            .unwrap();
-        let mut answer = String::new();
-        stream.read_to_string(&mut answer).await.unwrap();
-        answer.lines().next().unwrap_or_default().to_owned()
-    })
-    .await
-    .ok()
+    let answer = tokio::time::timeout(limit, get_body(address, path))
+        .await
+        .ok()?;
+    Some(answer.lines().next().unwrap_or_default().to_owned())
 }
 
 #[tokio::test]
@@ -209,4 +203,56 @@ async fn a_client_that_stops_reading_is_cut_and_its_answer_freed() {
         "{} of {declared} bytes",
         received.len()
     );
+}
+
+#[tokio::test]
+async fn malformed_requests_and_cut_connections_are_counted() {
+    // hyper answers a malformed request line (400) and an overlong URI (414) itself, before
+    // any route: they were missing from /metrics. A socket that sends nothing is cut at the
+    // header-read timeout and counted too.
+    let address = server(Duration::from_millis(300), 64).await;
+    for request in [
+        b"NOT HTTP AT ALL\r\n\r\n".to_vec(),
+        format!("GET /{} HTTP/1.1\r\nhost: x\r\n\r\n", "a".repeat(100_000)).into_bytes(),
+    ] {
+        let mut stream = TcpStream::connect(address).await.unwrap();
+        let _ = stream.write_all(&request).await;
+        let mut answer = Vec::new();
+        let _ = tokio::time::timeout(Duration::from_secs(3), stream.read_to_end(&mut answer)).await;
+    }
+    let mut idle = TcpStream::connect(address).await.unwrap();
+    assert!(
+        closed_within(&mut idle, Duration::from_secs(3))
+            .await
+            .is_some()
+    );
+    let mut text = String::new();
+    for _ in 0..20 {
+        text = get_body(address, "/metrics").await;
+        if text.contains("reason=\"header_read_timeout\"") {
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    for line in [
+        "seafast_http_requests_total{route=\"protocol\",status=\"400\"} 1",
+        "seafast_http_requests_total{route=\"protocol\",status=\"414\"} 1",
+        "seafast_connections_cut_total{reason=\"header_read_timeout\"}",
+    ] {
+        assert!(text.contains(line), "{line} missing from\n{text}");
+    }
+}
+
+/// The whole answer (head and body) to a GET of `path` on a new connection.
+async fn get_body(address: SocketAddr, path: &str) -> String {
+    let mut stream = TcpStream::connect(address).await.unwrap();
+    stream
+        .write_all(
+            format!("GET {path} HTTP/1.1\r\nhost: x\r\nconnection: close\r\n\r\n").as_bytes(),
+        )
+        .await
+        .unwrap();
+    let mut answer = String::new();
+    stream.read_to_string(&mut answer).await.unwrap();
+    answer
 }

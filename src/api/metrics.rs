@@ -26,6 +26,7 @@ pub struct Metrics {
     shed: IntCounter,
     evaluations: IntCounter,
     stopped: IntCounter,
+    connections_cut: IntCounterVec,
 }
 
 impl Metrics {
@@ -70,6 +71,14 @@ impl Metrics {
              gone, or the server draining",
         )
         .expect("valid metric definition");
+        let connections_cut = IntCounterVec::new(
+            Opts::new(
+                "seafast_connections_cut_total",
+                "Connections closed by the server: headers not read in time, or an answer not read",
+            ),
+            &["reason"],
+        )
+        .expect("valid metric definition");
         let registry = Registry::new();
         for collector in [
             Box::new(requests.clone()) as Box<dyn prometheus::core::Collector>,
@@ -78,6 +87,7 @@ impl Metrics {
             Box::new(shed.clone()),
             Box::new(evaluations.clone()),
             Box::new(stopped.clone()),
+            Box::new(connections_cut.clone()),
         ] {
             registry.register(collector).expect("unique metric names");
         }
@@ -89,12 +99,47 @@ impl Metrics {
             shed,
             evaluations,
             stopped,
+            connections_cut,
         }
     }
 
     /// Counts a request shed at the gate.
     pub fn shed(&self) {
         self.shed.inc();
+    }
+
+    /// Counts a connection that hyper ended with `error`: a malformed request, answered by
+    /// hyper itself (400, 414, 431) before any route runs, is counted as a request of route
+    /// `protocol` with that status; a connection cut for idling over its headers or for not
+    /// reading its answer, under `seafast_connections_cut_total`.
+    pub fn connection_ended(&self, error: &hyper::Error) {
+        let status = if error.is_parse_too_large() {
+            // hyper sends 414 for a long URI and 431 for long headers; only its text tells.
+            if error.to_string().contains("URI too long") {
+                Some("414")
+            } else {
+                Some("431")
+            }
+        } else if error.is_parse() {
+            Some("400")
+        } else {
+            None
+        };
+        if let Some(status) = status {
+            self.requests.with_label_values(&["protocol", status]).inc();
+            return;
+        }
+        let stalled = std::error::Error::source(error)
+            .and_then(|source| source.downcast_ref::<std::io::Error>())
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::TimedOut);
+        let reason = if error.is_timeout() {
+            "header_read_timeout"
+        } else if stalled {
+            "write_stall"
+        } else {
+            return;
+        };
+        self.connections_cut.with_label_values(&[reason]).inc();
     }
 
     /// Counts a calculation stopped before it finished.

@@ -363,10 +363,12 @@ async fn listen(
     tracing::info!("listening on http://{address} — docs at http://{address}/docs/");
     let state = api::AppState::new(config);
     let gate = state.gate.clone();
+    let metrics = state.metrics.clone();
     let drain_timeout = limits.drain_timeout;
     Ok(server::serve(
         listener,
         api::router_with(state),
+        metrics,
         limits,
         shutdown_signal(),
         move || {
