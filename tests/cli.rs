@@ -113,15 +113,16 @@ fn http(port: u16, method: &str, path: &str, body: &[u8]) -> std::io::Result<Str
     Ok(answer)
 }
 
-#[test]
-fn sigterm_lets_the_request_in_flight_finish_then_exits_0() {
+/// `seafast serve` on a free port with `options`, once it answers /healthz; and its port.
+fn started_server(options: &[&str]) -> (std::process::Child, u16) {
     let port = std::net::TcpListener::bind("127.0.0.1:0")
         .unwrap()
         .local_addr()
         .unwrap()
         .port();
-    let mut server = Command::new(env!("CARGO_BIN_EXE_seafast"))
+    let server = Command::new(env!("CARGO_BIN_EXE_seafast"))
         .args(["serve", "--listen", &format!("127.0.0.1:{port}")])
+        .args(options)
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
@@ -131,6 +132,12 @@ fn sigterm_lets_the_request_in_flight_finish_then_exits_0() {
         http(port, "GET", "/healthz", b"").is_ok_and(|answer| answer.starts_with("HTTP/1.1 200"))
     });
     assert!(ready, "the server did not start");
+    (server, port)
+}
+
+#[test]
+fn sigterm_lets_the_request_in_flight_finish_then_exits_0() {
+    let (mut server, port) = started_server(&[]);
     // A slow request: 1000 × 1000 × 2 = 2 000 000 mass points to prepare.
     let slow = serde_json::to_vec(
         &serde_json::json!({"ship": {}, "cargo": [{"id": "c", "friction_coefficient": 0.3,
@@ -154,6 +161,31 @@ fn sigterm_lets_the_request_in_flight_finish_then_exits_0() {
         &answer[..answer.len().min(300)]
     );
     assert_eq!(server.wait().unwrap().code(), Some(0));
+}
+
+#[test]
+fn an_idle_connection_does_not_hold_shutdown() {
+    // With a 30 s drain, an idle kept-alive connection used to hold the exit for the whole
+    // drain. The listener closes idle connections at once on shutdown: the process ends
+    // within a second or two of SIGTERM, with status 0 (nothing was cut off).
+    let (mut server, port) = started_server(&["--drain-timeout-s", "30"]);
+    // One request answered, then the connection idles, kept alive.
+    let mut idle = std::net::TcpStream::connect(("127.0.0.1", port)).unwrap();
+    idle.write_all(b"GET /healthz HTTP/1.1\r\nhost: x\r\n\r\n")
+        .unwrap();
+    let mut head = [0u8; 12];
+    std::io::Read::read_exact(&mut idle, &mut head).unwrap();
+    assert_eq!(&head, b"HTTP/1.1 200");
+    let signalled = std::time::Instant::now();
+    let terminated = Command::new("kill")
+        .args(["-TERM", &server.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(terminated.success());
+    assert_eq!(server.wait().unwrap().code(), Some(0));
+    let took = signalled.elapsed();
+    assert!(took < std::time::Duration::from_secs(5), "{took:?}");
+    drop(idle);
 }
 
 #[test]
