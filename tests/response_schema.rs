@@ -43,7 +43,7 @@ fn answer(path: &str, request: &Value) -> (StatusCode, Value) {
 /// first checks that the validator can fail, on `body` with the member at `breakable` turned
 /// into text.
 fn violations(schema: &str, body: &Value, breakable: &str) -> Vec<String> {
-    let document = openapi::document();
+    let document = openapi::shared();
     let schema = json!({
         "$ref": format!("#/components/schemas/{schema}"),
         "components": document["components"],

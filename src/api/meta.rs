@@ -1,7 +1,5 @@
 //! Service endpoints: health and the API's own description.
 
-use std::sync::LazyLock;
-
 use axum::Json;
 use axum::extract::State;
 
@@ -56,6 +54,5 @@ pub async fn health(State(state): State<AppState>) -> Json<Health> {
     )
 )]
 pub async fn openapi_document() -> Json<&'static serde_json::Value> {
-    static DOCUMENT: LazyLock<serde_json::Value> = LazyLock::new(super::openapi::document);
-    Json(&DOCUMENT)
+    Json(super::openapi::shared())
 }

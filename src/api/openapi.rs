@@ -1,6 +1,8 @@
 //! The OpenAPI 3.1 document, generated from the handlers and wire types, with the request
 //! examples of `openapi/examples/` attached.
 
+use std::sync::LazyLock;
+
 use serde_json::Value;
 use utoipa::OpenApi;
 
@@ -279,6 +281,13 @@ fn answer(path: &str, request: &str) -> Option<Value> {
         "/v1/limits" => serde_json::to_value(limits::run(body, &caps).ok()?).ok(),
         _ => None,
     }
+}
+
+/// The document, built once for the process: served at `/openapi.json`, read by the shape
+/// check and the tests. Building it runs the engine on every example.
+pub fn shared() -> &'static Value {
+    static DOCUMENT: LazyLock<Value> = LazyLock::new(document);
+    &DOCUMENT
 }
 
 /// The document as the text committed at `openapi/openapi.json`.

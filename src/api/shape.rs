@@ -40,7 +40,7 @@ pub fn errors(schema: &str, tree: &Value) -> Vec<FieldError> {
 
 /// The validator of one component schema, with the document's unions made checkable.
 fn compile(schema: &str) -> Option<Validator> {
-    let mut components = super::openapi::document()["components"].clone();
+    let mut components = super::openapi::shared()["components"].clone();
     let schemas = components["schemas"].clone();
     tagged_unions_as_conditions(&mut components, &schemas);
     let root = json!({

@@ -5,8 +5,6 @@ use axum::body::Body;
 use axum::http::{Request, StatusCode, header};
 use http_body_util::BodyExt;
 use seafast::api::{ApiConfig, router};
-use std::sync::LazyLock;
-
 use serde_json::Value;
 use tower::ServiceExt;
 
@@ -53,13 +51,14 @@ impl Answer {
 /// The statuses the OpenAPI document lists for the operation at `method` and `path`; `None`
 /// when the document has no such operation (an unknown route, `/docs`).
 pub fn documented_statuses(method: &str, path: &str) -> Option<Vec<String>> {
-    static DOCUMENT: LazyLock<Value> = LazyLock::new(seafast::api::openapi::document);
     let pointer = format!(
         "/paths/{}/{}/responses",
         path.replace('~', "~0").replace('/', "~1"),
         method.to_ascii_lowercase()
     );
-    let responses = DOCUMENT.pointer(&pointer)?.as_object()?;
+    let responses = seafast::api::openapi::shared()
+        .pointer(&pointer)?
+        .as_object()?;
     Some(responses.keys().cloned().collect())
 }
 

@@ -33,7 +33,7 @@ async fn served_document_is_openapi_3_1_with_the_paper_example() {
 #[test]
 fn the_paper_case_is_the_default_example_and_each_answer_is_documented() {
     // Swagger UI preselects the first example of a media type.
-    let document = seafast::api::openapi::document();
+    let document = seafast::api::openapi::shared();
     let operation = &document["paths"]["/v1/analyses"]["post"];
     let requests = operation["requestBody"]["content"]["application/json"]["examples"]
         .as_object()
@@ -98,7 +98,7 @@ fn the_duplicate_check_finds_a_shared_operation_id() {
 
 #[test]
 fn every_operation_has_its_own_meaningful_id() {
-    let document = seafast::api::openapi::document();
+    let document = seafast::api::openapi::shared();
     assert_eq!(duplicate_operation_ids(&document), Vec::<String>::new());
     let id = |path: &str, method: &str| document["paths"][path][method]["operationId"].clone();
     assert_eq!(id("/v1/analyses", "post"), "createAnalysis");
@@ -124,7 +124,7 @@ fn every_body_endpoint_documents_every_status_it_can_answer() {
 
 #[tokio::test]
 async fn every_documented_operation_is_routed() {
-    let document = seafast::api::openapi::document();
+    let document = seafast::api::openapi::shared();
     for (path, operations) in document["paths"].as_object().unwrap() {
         for method in operations.as_object().unwrap().keys() {
             let request = axum::http::Request::builder()
