@@ -99,7 +99,7 @@ fn the_duplicate_check_finds_a_shared_operation_id() {
 #[test]
 fn every_operation_has_its_own_meaningful_id() {
     let document = seafast::api::openapi::shared();
-    assert_eq!(duplicate_operation_ids(&document), Vec::<String>::new());
+    assert_eq!(duplicate_operation_ids(document), Vec::<String>::new());
     let id = |path: &str, method: &str| document["paths"][path][method]["operationId"].clone();
     assert_eq!(id("/v1/analyses", "post"), "createAnalysis");
     assert_eq!(id("/v1/accelerations", "post"), "createAccelerations");
