@@ -20,8 +20,6 @@ pub struct Governing {
 pub struct CargoSummary {
     /// Index of the cargo item.
     pub cargo: usize,
-    /// Whether any trend occurs in any field.
-    pub any_occurs: bool,
     /// The governing result of each trend kind, indexed in [`TrendKind::ALL`] order.
     pub governing: [Governing; TrendKind::ALL.len()],
 }
@@ -52,11 +50,7 @@ pub(crate) fn summarise(cargo: usize, results: &[CargoResult]) -> Option<CargoSu
             }
         }
     }
-    Some(CargoSummary {
-        cargo,
-        any_occurs: results.iter().any(|result| result.trends.any_occurs()),
-        governing,
-    })
+    Some(CargoSummary { cargo, governing })
 }
 
 /// The governing result of one securing check by each method.
@@ -166,8 +160,8 @@ mod tests {
         let analysis = analyse(&cargo, &fields, Gravity::STANDARD, false, &|| false).unwrap();
         assert_eq!(analysis.results.len(), 3);
         let summary = &analysis.summary[0];
-        assert!(summary.any_occurs);
         let governing = summary.governing(TrendKind::SlideTransverse);
+        assert!(governing.trend.occurs());
         assert_eq!(governing.field, 1);
         assert!(
             (governing.trend.utilization().unwrap() - 25f64.to_radians().tan() / 0.3).abs() < 1e-12

@@ -217,11 +217,6 @@ impl Trends {
     pub fn iter(&self) -> impl Iterator<Item = (TrendKind, &Trend)> {
         TrendKind::ALL.into_iter().zip(self.0.iter())
     }
-
-    /// Whether any trend occurs.
-    pub fn any_occurs(&self) -> bool {
-        self.0.iter().any(Trend::occurs)
-    }
 }
 
 #[cfg(test)]

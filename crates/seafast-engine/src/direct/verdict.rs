@@ -182,7 +182,6 @@ mod tests {
     fn direct_with(kind: TrendKind, trend: Trend) -> CargoSummary {
         CargoSummary {
             cargo: 0,
-            any_occurs: trend.occurs(),
             governing: TrendKind::ALL.map(|each| {
                 if each == kind {
                     Governing { field: 3, trend }
