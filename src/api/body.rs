@@ -76,6 +76,71 @@ impl FromRequest<AppState> for JsonBody {
     }
 }
 
+/// One entry of `Accept-Encoding` (`gzip;q=0.5`): its coding and its quality (1 when not
+/// given).
+fn name_and_quality(coding: &str) -> (&str, f32) {
+    let mut parts = coding.split(';');
+    let name = parts.next().unwrap_or("").trim();
+    let quality = parts
+        .filter_map(|parameter| {
+            let (key, value) = parameter.split_once('=')?;
+            key.trim()
+                .eq_ignore_ascii_case("q")
+                .then(|| value.trim().parse::<f32>().ok())?
+        })
+        .next()
+        .unwrap_or(1.0);
+    (name, quality)
+}
+
+/// Removes the parts of `Accept-Encoding` that refuse an uncompressed answer (`identity;q=0`,
+/// `*;q=0`). The compression layer answered such a request 406 after the calculation had run,
+/// with the whole answer as the body; RFC 9110 (§12.5.3) lets a server ignore an
+/// Accept-Encoding it cannot satisfy, and an answer the client may not like beats none. A
+/// coding the client accepts (gzip) is still used.
+pub async fn identity_stays_acceptable(
+    mut request: axum::extract::Request,
+) -> axum::extract::Request {
+    let refuses_identity = |coding: &str| {
+        let mut parts = coding.split(';').map(str::trim);
+        let name = parts.next().unwrap_or_default();
+        let refused = parts.any(|parameter| {
+            parameter.split_once('=').is_some_and(|(key, value)| {
+                key.trim().eq_ignore_ascii_case("q")
+                    && value
+                        .trim()
+                        .parse::<f32>()
+                        .is_ok_and(|quality| quality == 0.0)
+            })
+        });
+        refused && (name.eq_ignore_ascii_case("identity") || name == "*")
+    };
+    let headers = request.headers_mut();
+    let values: Vec<String> = headers
+        .get_all(header::ACCEPT_ENCODING)
+        .iter()
+        .filter_map(|value| value.to_str().ok())
+        .flat_map(|value| value.split(','))
+        .map(str::trim)
+        .filter(|coding| !coding.is_empty())
+        .map(str::to_owned)
+        .collect();
+    if values.iter().any(|coding| refuses_identity(coding)) {
+        let kept: Vec<&str> = values
+            .iter()
+            .map(String::as_str)
+            .filter(|coding| !refuses_identity(coding))
+            .collect();
+        headers.remove(header::ACCEPT_ENCODING);
+        if let Ok(value) = HeaderValue::from_str(&kept.join(", "))
+            && !kept.is_empty()
+        {
+            headers.insert(header::ACCEPT_ENCODING, value);
+        }
+    }
+    request
+}
+
 /// How the client takes the answer: gzipped when its `Accept-Encoding` names gzip with a quality
 /// above zero, else as is. (A wildcard is left to the compression layer, which then compresses
 /// on an I/O thread: only an explicit gzip is trusted here.)
@@ -90,17 +155,7 @@ pub enum AnswerEncoding {
 impl AnswerEncoding {
     fn accepted_by(headers: &HeaderMap) -> Self {
         let names_gzip = |coding: &str| {
-            let mut parts = coding.split(';');
-            let name = parts.next().unwrap_or("").trim();
-            let quality = parts
-                .filter_map(|parameter| {
-                    let (key, value) = parameter.split_once('=')?;
-                    key.trim()
-                        .eq_ignore_ascii_case("q")
-                        .then(|| value.trim().parse::<f32>().ok())?
-                })
-                .next()
-                .unwrap_or(1.0);
+            let (name, quality) = name_and_quality(coding);
             name.eq_ignore_ascii_case("gzip") && quality > 0.0
         };
         let gzip = headers

@@ -221,13 +221,16 @@ pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
         None => api,
     };
     // Outside the CORS layer, so that it sees every preflight first.
-    let origins = config.cors_origins.clone();
+    // Shared, not copied: the list is read by every request.
+    let origins = Arc::new(config.cors_origins.clone());
     let api = api.layer(axum::middleware::from_fn(move |request, next| {
         refuse_unknown_origins(origins.clone(), request, next)
     }));
     api.layer(CompressionLayer::new().gzip(true))
         // Before the compression layer sees it, so that it never turns an answer into a 406.
-        .layer(axum::middleware::map_request(identity_stays_acceptable))
+        .layer(axum::middleware::map_request(
+            body::identity_stays_acceptable,
+        ))
         .layer(PropagateRequestIdLayer::x_request_id())
         .layer(
             TraceLayer::new_for_http()
@@ -250,52 +253,6 @@ pub fn with_layers(api: Router, config: &ApiConfig) -> Router {
         .layer(SetRequestIdLayer::x_request_id(MakeRequestUuid))
         // Before it, so that an id a log line or a problem cannot carry is replaced.
         .layer(axum::middleware::map_request(drop_unusable_request_id))
-}
-
-/// Removes the parts of `Accept-Encoding` that refuse an uncompressed answer (`identity;q=0`,
-/// `*;q=0`). The compression layer answered such a request 406 after the calculation had run,
-/// with the whole answer as the body; RFC 9110 (§12.5.3) lets a server ignore an
-/// Accept-Encoding it cannot satisfy, and an answer the client may not like beats none. A
-/// coding the client accepts (gzip) is still used.
-async fn identity_stays_acceptable(mut request: axum::extract::Request) -> axum::extract::Request {
-    let refuses_identity = |coding: &str| {
-        let mut parts = coding.split(';').map(str::trim);
-        let name = parts.next().unwrap_or_default();
-        let refused = parts.any(|parameter| {
-            parameter.split_once('=').is_some_and(|(key, value)| {
-                key.trim().eq_ignore_ascii_case("q")
-                    && value
-                        .trim()
-                        .parse::<f32>()
-                        .is_ok_and(|quality| quality == 0.0)
-            })
-        });
-        refused && (name.eq_ignore_ascii_case("identity") || name == "*")
-    };
-    let headers = request.headers_mut();
-    let values: Vec<String> = headers
-        .get_all(header::ACCEPT_ENCODING)
-        .iter()
-        .filter_map(|value| value.to_str().ok())
-        .flat_map(|value| value.split(','))
-        .map(str::trim)
-        .filter(|coding| !coding.is_empty())
-        .map(str::to_owned)
-        .collect();
-    if values.iter().any(|coding| refuses_identity(coding)) {
-        let kept: Vec<&str> = values
-            .iter()
-            .map(String::as_str)
-            .filter(|coding| !refuses_identity(coding))
-            .collect();
-        headers.remove(header::ACCEPT_ENCODING);
-        if let Ok(value) = HeaderValue::from_str(&kept.join(", "))
-            && !kept.is_empty()
-        {
-            headers.insert(header::ACCEPT_ENCODING, value);
-        }
-    }
-    request
 }
 
 /// The largest declared body that is read and discarded before its 413, in bytes.
@@ -373,7 +330,7 @@ pub const REQUEST_ID: &str = "x-request-id";
 /// origin that is not allowed gets a 403 problem that says how to allow it, instead of a bare
 /// 405 (CORS off) or a 200 without CORS headers that the browser reports as a network error.
 async fn refuse_unknown_origins(
-    origins: CorsOrigins,
+    origins: Arc<CorsOrigins>,
     request: axum::extract::Request,
     next: axum::middleware::Next,
 ) -> Response {
