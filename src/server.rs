@@ -69,6 +69,16 @@ pub async fn serve(
     let regular = Arc::new(Semaphore::new(limits.max_connections.max(1)));
     let overflow = Arc::new(Semaphore::new(OVERFLOW_CONNECTIONS));
     let graceful = GracefulShutdown::new();
+    // Two ways of serving, set up once: a regular place, and a brief overflow place.
+    let mut regular_builder = http1::Builder::new();
+    regular_builder
+        .timer(TokioTimer::new())
+        .header_read_timeout(limits.header_read_timeout);
+    let mut overflow_builder = http1::Builder::new();
+    overflow_builder
+        .timer(TokioTimer::new())
+        .header_read_timeout(OVERFLOW_HEADER_READ_TIMEOUT)
+        .keep_alive(false);
     tokio::pin!(shutdown);
     loop {
         // A place first, then the connection: past every place, connections wait unaccepted.
@@ -88,15 +98,11 @@ pub async fn serve(
             },
             () = &mut shutdown => break,
         };
-        let mut builder = http1::Builder::new();
-        builder.timer(TokioTimer::new());
-        if place.overflow {
-            builder
-                .header_read_timeout(OVERFLOW_HEADER_READ_TIMEOUT)
-                .keep_alive(false);
+        let builder = if place.overflow {
+            &overflow_builder
         } else {
-            builder.header_read_timeout(limits.header_read_timeout);
-        }
+            &regular_builder
+        };
         let connection = builder.serve_connection(
             TokioIo::new(StallLimited::new(stream, limits.write_stall_timeout)),
             TowerToHyperService::new(router.clone()),
