@@ -227,10 +227,13 @@ fn serve(args: ServeArgs) -> ExitCode {
         drain_timeout,
         header_read_timeout,
         write_stall_timeout,
-    ] = match timeouts.into_iter().collect::<Result<Vec<_>, _>>() {
-        Ok(values) => [values[0], values[1], values[2], values[3]],
-        Err(message) => {
-            eprintln!("seafast: {message}");
+    ] = match timeouts {
+        [Ok(request), Ok(drain), Ok(header), Ok(stall)] => [request, drain, header, stall],
+        // Every bad option at once, as for a request.
+        rejected => {
+            for message in rejected.into_iter().filter_map(Result::err) {
+                eprintln!("seafast: {message}");
+            }
             return ExitCode::from(2);
         }
     };
