@@ -147,7 +147,7 @@ pub(super) fn analysis_within_caps(
     if within_caps {
         within_caps = within_answer_cap(
             errors,
-            analysis_answer_bytes(request, results_per_item, mass_points),
+            analysis_answer_bytes(request, fields, results_per_item, mass_points),
             limits,
         );
     }
@@ -157,10 +157,10 @@ pub(super) fn analysis_within_caps(
 /// An upper bound on the bytes of the answer to `request`, from its counts alone.
 fn analysis_answer_bytes(
     request: &AnalysisRequest,
+    fields: u64,
     results_per_item: u64,
     mass_points: u64,
 ) -> u64 {
-    let fields = field_count(&request.load_cases);
     let items = request.cargo.len() as u64;
     let mut bytes = fields
         .saturating_mul(FIELD_DESCRIPTION_BYTES)
