@@ -1,4 +1,4 @@
-//! The verification conditions V1 (with V2's tensions and V3), V4, V5 and V8 of §9.3 on random arrangements: a box on
+//! The verification conditions V1 (with V3), V2, V4, V5 and V8 of §9.3 on random arrangements: a box on
 //! four corner supports and up to four more, up to six devices pulling outboard and down,
 //! up to two stoppers at its sides, under a load of a few tenths of its weight.
 
@@ -264,28 +264,24 @@ fn assert_close(a: f64, b: f64, tolerance: f64) {
     assert!((a - b).abs() <= tolerance, "{a} ≠ {b} (± {tolerance})");
 }
 
+/// Held and `excessive_displacement` solutions are converged equilibria: V1 and V2 apply.
+fn in_equilibrium(solution: &Solution) -> bool {
+    solution.status == Status::Held
+        || solution.reason == Some(seafast_engine::securing::elastic::Reason::ExcessiveDisplacement)
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
     #[test]
     fn v1_reported_q_satisfies_equilibrium_with_the_exact_laws(case in any_case()) {
-        let start = std::time::Instant::now();
         let (arrangement, loaded, at_rest) = case.solve();
-        let elapsed = start.elapsed();
-        if elapsed.as_millis() > 50 {
-            eprintln!("SLOW {elapsed:?} {:?} {:?} {:?} {:?} rest {:?}", loaded.status, loaded.diagnostics.iterations, at_rest.status, at_rest.diagnostics.iterations, Settled::new(&arrangement).rest().map(|r| (r.status, r.iterations)));
-        }
         for solution in [&loaded, &at_rest] {
-            let excessive = solution.reason
-                == Some(seafast_engine::securing::elastic::Reason::ExcessiveDisplacement);
-            if solution.status == Status::Held || excessive {
+            if in_equilibrium(solution) {
                 let recomputed = recompute(&arrangement, solution);
                 let scale = solution.diagnostics.load_scale;
                 let residual = scaled_residual(&recomputed, solution.diagnostics.length_scale);
                 prop_assert!(residual <= 1e-6 * scale, "residual {residual}, F_s {scale}");
-                for (state, tension) in solution.devices.iter().zip(&recomputed.tensions) {
-                    assert_close(state.tension, *tension, 1e-6 * scale);
-                }
             }
             // V3: a mechanism of the load stage carries a valid certificate, or is a converged
             // equilibrium of the regularised laws (§6.1 takes either): a near-mechanism whose
@@ -297,6 +293,45 @@ proptest! {
                     converged || certificate_holds(&arrangement, solution, escape),
                     "{:?}, residual {}", escape, regularized
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn v2_reported_forces_and_flags_are_the_laws_at_the_reported_q(case in any_case()) {
+        let (arrangement, loaded, at_rest) = case.solve();
+        for solution in [&loaded, &at_rest] {
+            if !in_equilibrium(solution) {
+                continue;
+            }
+            let recomputed = recompute(&arrangement, solution);
+            let tolerance = 1e-6 * solution.diagnostics.load_scale;
+            for (state, tension) in solution.devices.iter().zip(&recomputed.tensions) {
+                assert_close(state.tension, *tension, tolerance);
+                // A slack device carries exactly nothing, not a rounding residue.
+                prop_assert_eq!(state.slack, state.tension == 0.0);
+            }
+            let supports = solution.supports.iter().zip(&recomputed.normals).zip(&recomputed.frictions);
+            for ((state, normal), friction) in supports {
+                assert_close(state.normal_force, *normal, tolerance);
+                prop_assert!((state.friction_force - friction).norm() <= tolerance);
+                prop_assert_eq!(state.lifted, state.normal_force == 0.0);
+                if state.lifted {
+                    prop_assert_eq!(state.friction_force, ShipVector::zeros());
+                    prop_assert!(!state.slipping);
+                }
+                // Slipping is the Coulomb limit |f| = μN; sticking stays below it.
+                if let Some(used) = state.friction_utilization {
+                    if state.slipping {
+                        assert_close(used, 1.0, 1e-9);
+                    } else {
+                        prop_assert!(used <= 1.0 + 1e-9, "sticking at {used} of μN");
+                    }
+                }
+            }
+            for (state, force) in solution.stoppers.iter().zip(&recomputed.stoppers) {
+                assert_close(state.force, *force, tolerance);
+                prop_assert_eq!(state.engaged, state.force > 0.0);
             }
         }
     }
