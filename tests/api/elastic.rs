@@ -182,3 +182,52 @@ async fn mixed_stiffness_and_typical_values_are_flagged_in_the_arrangement() {
         .expect("a typical_stiffness warning");
     assert_eq!(typical["ids"], json!(["chain"]));
 }
+
+#[tokio::test]
+async fn a_frictionless_deck_is_held_with_its_free_directions_named() {
+    // TV10(f) over HTTP: box B on four supports with μ = 0, no devices, weight only
+    // (F = (0, 0, −981) kN). The supports carry 981/4 = 245.25 kN each and nothing resists
+    // x, y or a turn about z: held, with those three axes unrestrained and the solution's
+    // warning saying so.
+    let answer = post_json("/v1/analyses", &box_b(0.0, json!([]), 0.0)).await;
+    assert_eq!(answer.status, StatusCode::OK, "{}", answer.body);
+    let solution = &answer.body["results"][0]["elastic"]["solutions"][0];
+    assert_eq!(solution["status"], "held");
+    for support in solution["supports"].as_array().unwrap() {
+        close(&support["normal_force_kn"], 245.25, 1e-6);
+    }
+    assert_eq!(
+        solution["diagnostics"]["unrestrained"],
+        json!(["translation_x", "translation_y", "rotation_z"])
+    );
+    let codes: Vec<&Value> = solution["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|warning| &warning["code"])
+        .collect();
+    assert_eq!(codes, [&json!("unrestrained_direction")]);
+}
+
+#[tokio::test]
+async fn a_pretension_above_half_the_msl_is_flagged() {
+    // §6.5: T0 > 0.5·MSL. The chain of TV4 (MSL 100 kN) set up with 60 kN gives
+    // value 60/100 = 0.6; friction μ = 0.3 holds its pull at rest (0.3·981 = 294.3 kN > 60 kN).
+    let mut devices = chain_and_web();
+    devices[0]["pretension_kn"] = json!(60.0);
+    let answer = post_json("/v1/analyses", &box_b(0.3, devices, 0.0)).await;
+    assert_eq!(answer.status, StatusCode::OK, "{}", answer.body);
+    let warnings = &answer.body["summary"][0]["elastic"]["arrangement"]["warnings"];
+    let high = warnings
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|warning| warning["code"] == "high_pretension")
+        .expect("a high_pretension warning");
+    assert_eq!(high["ids"], json!(["chain"]));
+    close(&high["value"], 0.6, 1e-12);
+    assert_eq!(
+        answer.body["results"][0]["elastic"]["rest"]["status"],
+        "held"
+    );
+}
