@@ -12,7 +12,9 @@
 //!    friction where the cargo touches the deck, the motion trends, the analysis and its
 //!    summary; the securing checks on those loads in [`securing`];
 //! 4. the IMO CSS Code Annex 13 rule method in [`css`]: its accelerations, balances,
-//!    assessment and inverse questions.
+//!    assessment and inverse questions;
+//! 5. the spectral method in [`spectral`]: RAOs × wave climate → short- and long-term
+//!    statistics (`docs/spectral-method.md`).
 //!
 //! The crate root re-exports the entry points a caller needs first.
 //!
@@ -30,6 +32,7 @@ pub mod load_case;
 pub mod quantities;
 pub mod securing;
 pub mod sources;
+pub mod spectral;
 
 pub use cargo::Cargo;
 pub use direct::analysis::{DirectResults, analyse};

@@ -1,0 +1,16 @@
+//! The spectral direct method (`docs/spectral-method.md`): the ship's response amplitude
+//! operators (RAOs) × wave spectra × a wave climate → short-term and long-term statistics of
+//! anything linear in the specific-force field.
+//!
+//! 1. [`raos`]: six complex RAOs at the motion reference point in the canonical conventions
+//!    (§2), from a supplier's table with every convention declared, or the closed form (§3);
+//! 2. [`sea`]: spectra, spreading, encounter frequency, the frequency grid and the wave
+//!    climate (§4, §5, §8.1);
+//! 3. [`response`]: the RAO of a point's specific force and of the ship's motions (§6, §11);
+//! 4. [`statistics`]: spectral moments in the moment-matrix form (§13), short-term (§7) and
+//!    long-term (§8) statistics.
+
+pub mod raos;
+pub mod response;
+pub mod sea;
+pub mod statistics;

@@ -1,0 +1,1 @@
+//! Statistics of a linear response: moments (§13), short term (§7), long term (§8).
