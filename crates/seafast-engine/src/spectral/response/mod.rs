@@ -1,2 +1,4 @@
 //! The RAOs of responses built from the ship's six: a point's specific force (§6) and the
 //! ship's motions (§11).
+
+pub mod point;

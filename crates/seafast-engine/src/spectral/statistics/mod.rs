@@ -1,1 +1,2 @@
 //! Statistics of a linear response: moments (§13), short term (§7), long term (§8).
+pub mod moments;
