@@ -94,6 +94,8 @@ pub mod meta;
 pub mod rule_sets;
 pub mod securing;
 pub mod ship;
+pub mod spectral;
+pub mod spectral_results;
 
 pub use accelerations::*;
 pub use analyses::*;
@@ -106,6 +108,8 @@ pub use meta::*;
 pub use rule_sets::*;
 pub use securing::*;
 pub use ship::*;
+pub use spectral::*;
+pub use spectral_results::*;
 
 from_objects_only!(Coordinates);
 
