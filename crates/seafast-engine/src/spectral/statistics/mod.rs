@@ -1,1 +1,4 @@
 //! Statistics of a linear response: moments (§13), short term (§7), long term (§8).
+
+pub mod long_term;
+pub mod short_term;
