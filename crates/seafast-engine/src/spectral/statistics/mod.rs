@@ -1,5 +1,6 @@
 //! Statistics of a linear response: moments (§13), short term (§7), long term (§8).
 
+pub mod climate_moments;
 pub mod long_term;
 pub mod moments;
 pub mod short_term;

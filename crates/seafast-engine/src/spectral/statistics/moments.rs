@@ -163,13 +163,13 @@ impl ResponseCoefficients {
 /// The moment matrices of every cell of a climate, stored by entry (structure of arrays) so
 /// that one response's moments over all cells are a few long multiply-adds (§13 step 4).
 #[derive(Debug, Clone, PartialEq)]
-pub struct CellMoments {
+pub struct CellMomentMatrices {
     cells: usize,
     /// Entry `entry` of `P_{2·order}` for every cell, at `order * PACKED + entry`.
     columns: Vec<Vec<f64>>,
 }
 
-impl CellMoments {
+impl CellMomentMatrices {
     /// From each cell's matrices, in cell order.
     pub fn new(cells: &[MomentMatrices]) -> Self {
         let columns = (0..ORDERS * PACKED)
@@ -264,7 +264,7 @@ mod tests {
         let mut rao = [Complex::new(0.0, 0.0); 6];
         rao[2] = Complex::new(1.0, 0.0);
         let products = HeadingProducts::new(&[rao, rao], &[0.5, 1.0]);
-        let cells = CellMoments::new(&[products.moments(&[2.0, 3.0])]);
+        let cells = CellMomentMatrices::new(&[products.moments(&[2.0, 3.0])]);
         let (mut m0, mut m2) = ([0.0], [0.0]);
         let heave = ResponseCoefficients {
             direct: [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
@@ -303,7 +303,7 @@ mod tests {
             let mut cell = MomentMatrices::default();
             cell.add_scaled(&HeadingProducts::new(&raos, encounter).moments(weights), spread.0);
             cell.add_scaled(&HeadingProducts::new(&raos, &reversed).moments(weights), spread.1);
-            let cells = CellMoments::new(&[cell]);
+            let cells = CellMomentMatrices::new(&[cell]);
             let (mut m0, mut m2) = ([0.0], [0.0]);
             cells.spectral_moments(&response, &mut m0, &mut m2);
             for (order, value) in [(0, m0[0]), (2, m2[0])] {
