@@ -2,5 +2,6 @@
 
 pub mod climate_moments;
 pub mod long_term;
+pub mod long_term_response;
 pub mod moments;
 pub mod short_term;
