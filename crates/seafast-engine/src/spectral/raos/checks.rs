@@ -21,10 +21,11 @@ use nalgebra::Complex;
 
 use crate::quantities::Dimension;
 use crate::spectral::raos::conventions::HeadingsProvided;
-use crate::spectral::raos::rao::{Dof, Rao, heading_cos_sin, raft, wave_number};
+use crate::spectral::raos::rao::{Dof, Rao, raft};
 use crate::spectral::raos::table::{
     CanonicalTable, MIRROR_TOLERANCE, largest_deviation, largest_magnitudes,
 };
+use crate::spectral::sea::encounter::{heading_cos_sin, wave_number};
 
 /// The largest k₁·L at which the long-wave check applies (λ₁ ≥ 4L).
 pub const MAX_LONG_WAVE_NUMBER_TIMES_LENGTH: f64 = FRAC_PI_2;

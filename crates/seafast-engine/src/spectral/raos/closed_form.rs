@@ -27,7 +27,8 @@ use std::fmt;
 use nalgebra::Complex;
 
 use crate::quantities::{FieldErrors, Gravity, InvalidQuantity, positive};
-use crate::spectral::raos::rao::{Rao, heading_cos_sin, wave_number};
+use crate::spectral::raos::rao::Rao;
+use crate::spectral::sea::encounter::{heading_cos_sin, wave_number};
 
 /// The shortest accepted ship length between perpendiculars, in m.
 pub const MIN_LENGTH_M: f64 = 20.0;

@@ -9,9 +9,10 @@ use crate::spectral::raos::conventions::{
     AngleUnit, FrequencyAxis, HeadingsProvided, MotionKind, PhaseSense, TableConventions,
     TimeDependence, ValueFormat,
 };
-use crate::spectral::raos::rao::{Dof, Rao, encounter_frequency, raft, wave_number};
-use crate::spectral::raos::table::{
-    CanonicalTable, METRES_PER_SECOND_PER_KNOT, SupplierTable, TabulatedDof, phase_shift,
+use crate::spectral::raos::rao::{Dof, Rao, raft};
+use crate::spectral::raos::table::{CanonicalTable, SupplierTable, TabulatedDof, phase_shift};
+use crate::spectral::sea::encounter::{
+    METRES_PER_SECOND_PER_KNOT, encounter_frequency, wave_number,
 };
 use crate::{ShipPoint, ShipVector};
 

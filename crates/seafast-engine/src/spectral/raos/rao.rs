@@ -19,6 +19,7 @@ use crate::quantities::Gravity;
 use crate::spectral::raos::closed_form::ClosedFormRaos;
 use crate::spectral::raos::interpolation::FrequencyBand;
 use crate::spectral::raos::table::CanonicalTable;
+use crate::spectral::sea::encounter::{heading_cos_sin, wave_number};
 
 /// One of the six rigid-body degrees of freedom of the ship, in the order of the RAO vector.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -213,48 +214,6 @@ pub fn raft(omega_rad_s: f64, heading_deg: f64, gravity: Gravity) -> Rao {
     ])
 }
 
-/// The deep-water wave number `k = ω²/g`, in rad/m.
-pub(crate) fn wave_number(omega_rad_s: f64, gravity: Gravity) -> f64 {
-    omega_rad_s * omega_rad_s / gravity.get()
-}
-
-/// The encounter frequency `ω_e = ω − k·U·cos β` (S16), in rad/s, of a wave of frequency
-/// `omega_rad_s` travelling to `heading_deg` seen from a ship at `speed_m_s` (m/s).
-pub(crate) fn encounter_frequency(
-    omega_rad_s: f64,
-    heading_deg: f64,
-    speed_m_s: f64,
-    gravity: Gravity,
-) -> f64 {
-    let (cos, _) = heading_cos_sin(heading_deg);
-    omega_rad_s - wave_number(omega_rad_s, gravity) * speed_m_s * cos
-}
-
-/// `(cos β, sin β)` of a heading in degrees, exact at the multiples of 90° (so that the raft
-/// surge of beam seas is 0, not 6·10⁻¹⁷) and odd in sin between β and 360° − β (the angle is
-/// reduced to (−180°, 180°] first), which the mirror rule relies on.
-pub(crate) fn heading_cos_sin(heading_deg: f64) -> (f64, f64) {
-    let mut reduced = heading_deg.rem_euclid(360.0);
-    if reduced >= 360.0 {
-        reduced = 0.0;
-    }
-    match reduced {
-        0.0 => (1.0, 0.0),
-        90.0 => (0.0, 1.0),
-        180.0 => (-1.0, 0.0),
-        270.0 => (0.0, -1.0),
-        _ => {
-            let signed = if reduced > 180.0 {
-                reduced - 360.0
-            } else {
-                reduced
-            };
-            let (sin, cos) = signed.to_radians().sin_cos();
-            (cos, sin)
-        }
-    }
-}
-
 /// The ship's RAOs, from whichever source the request gives: the one place the rest of the
 /// engine asks for "the RAO at (ω, β)".
 #[derive(Debug, Clone, PartialEq)]
@@ -365,33 +324,5 @@ mod tests {
         roll[Dof::Roll] = Complex::new(0.02, 0.0);
         let at = roll.translation_at(&ShipVector::new(0.0, 5.0, 0.0));
         assert_abs_diff_eq!(at.z.re, 0.1, epsilon = 1e-15);
-    }
-
-    #[test]
-    fn headings_give_exact_cosines_at_the_cardinal_points() {
-        assert_eq!(heading_cos_sin(90.0), (0.0, 1.0));
-        assert_eq!(heading_cos_sin(-90.0), (0.0, -1.0));
-        assert_eq!(heading_cos_sin(540.0), (-1.0, 0.0));
-        assert_eq!(heading_cos_sin(360.0), (1.0, 0.0));
-        let (cos, sin) = heading_cos_sin(330.0);
-        assert_abs_diff_eq!(cos, 3f64.sqrt() / 2.0, epsilon = 1e-15);
-        assert_abs_diff_eq!(sin, -0.5, epsilon = 1e-15);
-        let (cos, sin) = heading_cos_sin(f64::NAN);
-        assert!(cos.is_nan() && sin.is_nan());
-    }
-
-    #[test]
-    fn encounter_frequencies_of_t12_and_t13() {
-        // T12: head seas, ω = 0.5, U = 10 m/s: ω_e = 0.5 + 0.25·10/9.81 = 0.754842.
-        // T13: β = 150°, ω = 0.6, U = 5 m/s: ω_e = 0.6 + 0.36·5·cos 30°/9.81 = 0.758904.
-        for (omega, heading, speed, expected) in
-            [(0.5, 180.0, 10.0, 0.754842), (0.6, 150.0, 5.0, 0.758904)]
-        {
-            assert_abs_diff_eq!(
-                encounter_frequency(omega, heading, speed, Gravity::STANDARD),
-                expected,
-                epsilon = 5e-7
-            );
-        }
     }
 }

@@ -23,8 +23,11 @@ use crate::spectral::raos::conventions::{
     CrossChecks, HeadingsProvided, MIN_ENCOUNTER_FREQUENCY_RAD_S, OutsideRange, TableConventions,
     ValueFormat,
 };
-use crate::spectral::raos::rao::{Dof, Rao, encounter_frequency, heading_cos_sin, wave_number};
+use crate::spectral::raos::rao::{Dof, Rao};
 pub use crate::spectral::raos::table_error::{TableError, TableField, ValueComponent};
+use crate::spectral::sea::encounter::{
+    METRES_PER_SECOND_PER_KNOT, encounter_frequency, heading_cos_sin, wave_number,
+};
 use crate::{ShipPoint, ShipVector};
 
 /// The fewest frequencies a table may have.
@@ -51,8 +54,6 @@ pub const MAX_ABS_HEADING_DEG: f64 = 720.0;
 pub const MAX_FREQUENCY_RAD_S: f64 = 100.0;
 /// Sanity limit of a tabulated amplitude, real or imaginary part, in the table's units.
 pub const MAX_TABULATED_MAGNITUDE: f64 = 1.0e6;
-/// One knot in m/s.
-pub const METRES_PER_SECOND_PER_KNOT: f64 = 1852.0 / 3600.0;
 /// Two canonical headings closer than this (deg) are the same heading (0° and 360°).
 const SAME_HEADING_DEG: f64 = 1.0e-6;
 /// Canonical headings are rounded to 1/this of a degree, so that a heading in rad echoes as

@@ -1,5 +1,5 @@
-//! The encounter frequency of a ship moving at speed U through deep-water waves
-//! (`docs/spectral-method.md` §5):
+//! Deep-water waves as a ship moving at speed U meets them (`docs/spectral-method.md` §2.1,
+//! §5): the wave number, the heading's direction cosines and the encounter frequency:
 //!
 //! ```text
 //! ω_e(ω, β) = ω − ω²·U·cos β / g                                                  (S16)
@@ -10,6 +10,8 @@
 //! waves). Every moment is integrated over wave frequency with `|ω_e|ⁿ` weights, so the
 //! encounter spectrum (singular at the fold) is never formed and no roots are sought.
 
+use crate::quantities::Gravity;
+
 /// Metres per second in one knot (1 852 m per hour).
 pub const METRES_PER_SECOND_PER_KNOT: f64 = 1852.0 / 3600.0;
 
@@ -18,17 +20,46 @@ pub fn knots_to_metres_per_second(speed_knots: f64) -> f64 {
     speed_knots * METRES_PER_SECOND_PER_KNOT
 }
 
-/// The signed encounter frequency ω_e (S16), in rad/s, of a wave of frequency
-/// `wave_frequency_rad_s` travelling to `heading_deg` (canonical heading, 0° following seas,
-/// 180° head seas) met by a ship at `speed_m_s` under gravity `gravity_m_s2`.
+/// The deep-water wave number `k = ω²/g`, in rad/m.
+pub fn wave_number(omega_rad_s: f64, gravity: Gravity) -> f64 {
+    omega_rad_s * omega_rad_s / gravity.get()
+}
+
+/// The encounter frequency `ω_e = ω − k·U·cos β` (S16), in rad/s, of a wave of frequency
+/// `omega_rad_s` travelling to `heading_deg` seen from a ship at `speed_m_s` (m/s).
 pub fn encounter_frequency(
-    wave_frequency_rad_s: f64,
+    omega_rad_s: f64,
     heading_deg: f64,
     speed_m_s: f64,
-    gravity_m_s2: f64,
+    gravity: Gravity,
 ) -> f64 {
-    let omega = wave_frequency_rad_s;
-    omega - omega * omega * speed_m_s * heading_deg.to_radians().cos() / gravity_m_s2
+    let (cos, _) = heading_cos_sin(heading_deg);
+    omega_rad_s - wave_number(omega_rad_s, gravity) * speed_m_s * cos
+}
+
+/// `(cos β, sin β)` of a heading in degrees, exact at the multiples of 90° (so that the raft
+/// surge of beam seas is 0, not 6·10⁻¹⁷) and odd in sin between β and 360° − β (the angle is
+/// reduced to (−180°, 180°] first), which the mirror rule relies on.
+pub fn heading_cos_sin(heading_deg: f64) -> (f64, f64) {
+    let mut reduced = heading_deg.rem_euclid(360.0);
+    if reduced >= 360.0 {
+        reduced = 0.0;
+    }
+    match reduced {
+        0.0 => (1.0, 0.0),
+        90.0 => (0.0, 1.0),
+        180.0 => (-1.0, 0.0),
+        270.0 => (0.0, -1.0),
+        _ => {
+            let signed = if reduced > 180.0 {
+                reduced - 360.0
+            } else {
+                reduced
+            };
+            let (sin, cos) = signed.to_radians().sin_cos();
+            (cos, sin)
+        }
+    }
 }
 
 #[cfg(test)]
@@ -37,7 +68,7 @@ mod tests {
     use crate::spectral::sea::spectrum::{SeaState, Spectrum, WavePeriod};
     use approx::{assert_abs_diff_eq, assert_relative_eq};
 
-    const G: f64 = 9.81;
+    const G: Gravity = Gravity::STANDARD;
 
     #[test]
     fn t12_head_seas_raise_the_frequency() {
@@ -106,5 +137,28 @@ mod tests {
     fn knots_convert_to_metres_per_second() {
         // 5 kn = 5·1852/3600 = 2.572222 m/s.
         assert_abs_diff_eq!(knots_to_metres_per_second(5.0), 2.572222, epsilon = 1e-6);
+    }
+
+    #[test]
+    fn headings_give_exact_cosines_at_the_cardinal_points() {
+        assert_eq!(heading_cos_sin(90.0), (0.0, 1.0));
+        assert_eq!(heading_cos_sin(-90.0), (0.0, -1.0));
+        assert_eq!(heading_cos_sin(540.0), (-1.0, 0.0));
+        assert_eq!(heading_cos_sin(360.0), (1.0, 0.0));
+        let (cos, sin) = heading_cos_sin(330.0);
+        assert_abs_diff_eq!(cos, 3f64.sqrt() / 2.0, epsilon = 1e-15);
+        assert_abs_diff_eq!(sin, -0.5, epsilon = 1e-15);
+        let (cos, sin) = heading_cos_sin(f64::NAN);
+        assert!(cos.is_nan() && sin.is_nan());
+    }
+
+    #[test]
+    fn t13_bow_quartering_encounter() {
+        // T13: β = 150°, ω = 0.6, U = 5 m/s: ω_e = 0.6 + 0.36·5·cos 30°/9.81 = 0.758904.
+        assert_abs_diff_eq!(
+            encounter_frequency(0.6, 150.0, 5.0, G),
+            0.758904,
+            epsilon = 5e-7
+        );
     }
 }

@@ -44,9 +44,7 @@ impl Encounter<'_> {
             .collect();
         let encounter: Vec<f64> = frequencies
             .iter()
-            .map(|&omega| {
-                encounter_frequency(omega, heading_deg, self.speed_m_s, self.gravity.get())
-            })
+            .map(|&omega| encounter_frequency(omega, heading_deg, self.speed_m_s, self.gravity))
             .collect();
         HeadingProducts::new(&at_nodes, &encounter)
     }
