@@ -45,7 +45,7 @@ pub fn specific_force(offset: ShipVector, gravity: Gravity) -> [ResponseCoeffici
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spectral::statistics::moments::SixRaos;
+    use crate::spectral::raos::rao::{Dof, Rao};
     use approx::assert_abs_diff_eq;
     use nalgebra::Complex;
 
@@ -53,13 +53,13 @@ mod tests {
         Gravity::new(9.81).unwrap()
     }
 
-    fn only(dof: usize, value: Complex<f64>) -> SixRaos {
-        let mut raos = [Complex::new(0.0, 0.0); 6];
+    fn only(dof: Dof, value: Complex<f64>) -> Rao {
+        let mut raos = Rao::ZERO;
         raos[dof] = value;
         raos
     }
 
-    fn force(offset: ShipVector, raos: &SixRaos, encounter: f64) -> [Complex<f64>; 3] {
+    fn force(offset: ShipVector, raos: &Rao, encounter: f64) -> [Complex<f64>; 3] {
         specific_force(offset, gravity()).map(|component| component.rao(raos, encounter))
     }
 
@@ -70,7 +70,7 @@ mod tests {
         // Denton roll-plus-lever form; f_x = 0 and f_z = ω²·H4·ρ_y = 0 on the centre line.
         let [x, y, z] = force(
             ShipVector::new(0.0, 0.0, 30.0),
-            &only(3, Complex::new(0.01, 0.0)),
+            &only(Dof::Roll, Complex::new(0.01, 0.0)),
             0.5,
         );
         assert_abs_diff_eq!(y.re, -0.17310, epsilon = 1e-12);
@@ -82,28 +82,30 @@ mod tests {
         // §14 T11: H3 = 0.8 gives F = (0, 0, ω_e²·0.8) at every point; for any H,
         // F(p2) − F(p1) = ω_e²·H_r × (p2 − p1). With ω_e = 0.7: 0.49·0.8 = 0.392.
         let encounter = 0.7;
-        let heave = only(2, Complex::new(0.8, 0.0));
+        let heave = only(Dof::Heave, Complex::new(0.8, 0.0));
         for point in [ShipVector::zeros(), ShipVector::new(40.0, -12.0, 25.0)] {
             let [x, y, z] = force(point, &heave, encounter);
             assert_eq!([x.norm(), y.norm(), z.im], [0.0; 3]);
             assert_abs_diff_eq!(z.re, 0.392, epsilon = 1e-15);
         }
-        let raos: SixRaos = [
-            (0.3, -0.1),
-            (0.2, 0.4),
-            (-0.5, 0.1),
-            (0.01, -0.02),
-            (0.003, 0.004),
-            (-0.002, 0.001),
-        ]
-        .map(|(re, im)| Complex::new(re, im));
+        let raos = Rao::new(
+            [
+                (0.3, -0.1),
+                (0.2, 0.4),
+                (-0.5, 0.1),
+                (0.01, -0.02),
+                (0.003, 0.004),
+                (-0.002, 0.001),
+            ]
+            .map(|(re, im)| Complex::new(re, im)),
+        );
         let (p1, p2) = (
             ShipVector::new(-10.0, 5.0, 3.0),
             ShipVector::new(30.0, -8.0, 20.0),
         );
         let (f1, f2) = (force(p1, &raos, encounter), force(p2, &raos, encounter));
         let lever = p2 - p1;
-        let rotation = [raos[3], raos[4], raos[5]];
+        let rotation = [raos[Dof::Roll], raos[Dof::Pitch], raos[Dof::Yaw]];
         // H_r × d, written out: (H5·d_z − H6·d_y, H6·d_x − H4·d_z, H4·d_y − H5·d_x).
         let cross = [
             rotation[1] * lever.z - rotation[2] * lever.y,

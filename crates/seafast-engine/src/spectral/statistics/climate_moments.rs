@@ -9,18 +9,17 @@
 //! the responses asked for, so one pass serves every response of a request.
 
 use crate::quantities::Gravity;
+use crate::spectral::raos::rao::Rao;
 use crate::spectral::sea::climate::WaveClimate;
 use crate::spectral::sea::encounter::encounter_frequency;
 use crate::spectral::sea::grid::FrequencyGrid;
 use crate::spectral::sea::spectrum::{SeaState, SpectralShape};
 use crate::spectral::sea::spreading::Spreading;
-use crate::spectral::statistics::moments::{
-    CellMomentMatrices, HeadingProducts, MomentMatrices, SixRaos,
-};
+use crate::spectral::statistics::moments::{CellMomentMatrices, HeadingProducts, MomentMatrices};
 
 /// The canonical RAOs at the motion reference point for a wave frequency (rad/s) and a
 /// heading (deg, the direction the waves travel to), at the speed of the case.
-pub type RaoLookup<'a> = &'a dyn Fn(f64, f64) -> SixRaos;
+pub type RaoLookup<'a> = &'a dyn Fn(f64, f64) -> Rao;
 
 /// The sea around the ship: the grid the moments are summed on, the ship's speed (m/s) and
 /// gravity.
@@ -38,7 +37,7 @@ impl Encounter<'_> {
     /// The RAO products of one absolute heading on the grid (§13 step 1).
     fn products(&self, raos: RaoLookup<'_>, heading_deg: f64) -> HeadingProducts {
         let frequencies = self.grid.frequencies_rad_s();
-        let at_nodes: Vec<SixRaos> = frequencies
+        let at_nodes: Vec<Rao> = frequencies
             .iter()
             .map(|&omega| raos(omega, heading_deg))
             .collect();
@@ -131,6 +130,7 @@ pub fn sea_state_cell(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::spectral::raos::rao::Dof;
     use crate::spectral::sea::iacs;
     use crate::spectral::sea::spectrum::{Spectrum, WavePeriod};
     use crate::spectral::sea::spreading::SpreadingFunction;
@@ -138,9 +138,9 @@ mod tests {
     use nalgebra::Complex;
 
     /// A ship that heaves with the waves and does nothing else: H3 = 1 at every frequency.
-    fn heaving(_omega: f64, _heading: f64) -> SixRaos {
-        let mut raos = [Complex::new(0.0, 0.0); 6];
-        raos[2] = Complex::new(1.0, 0.0);
+    fn heaving(_omega: f64, _heading: f64) -> Rao {
+        let mut raos = Rao::ZERO;
+        raos[Dof::Heave] = Complex::new(1.0, 0.0);
         raos
     }
 

@@ -102,6 +102,7 @@ impl<'a> LongTermSolver<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::spectral::raos::rao::{Dof, Rao};
     use crate::spectral::statistics::moments::{HeadingProducts, MomentMatrices};
     use nalgebra::Complex;
 
@@ -109,8 +110,8 @@ mod tests {
     fn one_cell_gives_the_rayleigh_design_value() {
         // §14 T14: one cell of m0 = 2 (a heave RAO of 1 on one node with w·S = 2):
         // x_q(10⁻⁸) = √(2·2·ln 10⁸) = 8.583864, and the one cell carries every exceedance.
-        let mut raos = [Complex::new(0.0, 0.0); 6];
-        raos[2] = Complex::new(1.0, 0.0);
+        let mut raos = Rao::ZERO;
+        raos[Dof::Heave] = Complex::new(1.0, 0.0);
         let mut cell = MomentMatrices::default();
         cell.add_scaled(&HeadingProducts::new(&[raos], &[0.6]).moments(&[2.0]), 1.0);
         let cells = CellMomentMatrices::new(&[cell]);

@@ -15,9 +15,7 @@
 
 use nalgebra::Complex;
 
-/// The six RAOs at one frequency and heading, in the canonical order surge, sway, heave
-/// (m/m), roll, pitch, yaw (rad/m).
-pub type SixRaos = [Complex<f64>; 6];
+use crate::spectral::raos::rao::Rao;
 
 /// Entries of a symmetric 6 × 6 matrix: its upper triangle.
 const PACKED: usize = 21;
@@ -78,10 +76,13 @@ pub struct HeadingProducts {
 
 impl HeadingProducts {
     /// From the RAOs and the encounter frequencies ω_e (rad/s, signed or not) at each node.
-    pub fn new(raos: &[SixRaos], encounter_frequencies: &[f64]) -> Self {
+    pub fn new(raos: &[Rao], encounter_frequencies: &[f64]) -> Self {
         let products = raos
             .iter()
-            .map(|rao| PAIRS.map(|(i, j)| (rao[i] * rao[j].conj()).re))
+            .map(|rao| {
+                let values = rao.values();
+                PAIRS.map(|(i, j)| (values[i] * values[j].conj()).re)
+            })
             .collect();
         Self {
             squared_encounter: encounter_frequencies.iter().map(|w| w * w).collect(),
@@ -129,10 +130,10 @@ struct Term {
 impl ResponseCoefficients {
     /// The response's RAO (S20) from the six at a node with encounter frequency
     /// `encounter_frequency` (rad/s): in the response's unit per m of wave amplitude.
-    pub fn rao(&self, raos: &SixRaos, encounter_frequency: f64) -> Complex<f64> {
+    pub fn rao(&self, raos: &Rao, encounter_frequency: f64) -> Complex<f64> {
         let squared = encounter_frequency * encounter_frequency;
         (0..6)
-            .map(|j| raos[j] * (self.direct[j] + squared * self.inertial[j]))
+            .map(|j| raos.values()[j] * (self.direct[j] + squared * self.inertial[j]))
             .sum()
     }
 
@@ -217,12 +218,13 @@ impl CellMomentMatrices {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::spectral::raos::rao::Dof;
     use proptest::prelude::*;
 
     /// The definition (S21) for one heading: the direct loop over frequencies.
     fn direct_moment(
         response: &ResponseCoefficients,
-        raos: &[SixRaos],
+        raos: &[Rao],
         encounter: &[f64],
         weighted_density: &[f64],
         order: i32,
@@ -261,8 +263,8 @@ mod tests {
         // (b = e3) has m0 = Σ w S ω_e⁴ and m2 = Σ w S ω_e⁶. Two nodes at ω_e = 0.5 and 1.0
         // with w·S = 2 and 3: m0 = 5; acceleration m0 = 2·0.0625 + 3 = 3.125, m2 = 2·0.015625 + 3
         // = 3.03125.
-        let mut rao = [Complex::new(0.0, 0.0); 6];
-        rao[2] = Complex::new(1.0, 0.0);
+        let mut rao = Rao::ZERO;
+        rao[Dof::Heave] = Complex::new(1.0, 0.0);
         let products = HeadingProducts::new(&[rao, rao], &[0.5, 1.0]);
         let cells = CellMomentMatrices::new(&[products.moments(&[2.0, 3.0])]);
         let (mut m0, mut m2) = ([0.0], [0.0]);
@@ -286,7 +288,7 @@ mod tests {
     proptest! {
         #[test]
         fn the_moment_matrix_form_equals_the_direct_loop(
-            raos in proptest::collection::vec(six(complex()), 1..12),
+            raos in proptest::collection::vec(six(complex()).prop_map(Rao::new), 1..12),
             direct in six(-10.0..10.0_f64),
             inertial in six(-10.0..10.0_f64),
             encounter_seed in proptest::collection::vec(-2.0..2.0_f64, 12),
