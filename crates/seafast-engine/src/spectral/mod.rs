@@ -8,8 +8,12 @@
 //!    climate (§4, §5, §8.1);
 //! 3. [`response`]: the RAO of a point's specific force and of the ship's motions (§6, §11);
 //! 4. [`statistics`]: spectral moments in the moment-matrix form (§13), short-term (§7) and
-//!    long-term (§8) statistics.
+//!    long-term (§8) statistics;
+//! 5. the cases that put them together: [`case_grid`] (the grid and the table's coverage),
+//!    [`climate_case`] (long term).
 
+pub mod case_grid;
+pub mod climate_case;
 pub mod raos;
 pub mod response;
 pub mod sea;
