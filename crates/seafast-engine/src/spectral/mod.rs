@@ -10,11 +10,14 @@
 //! 4. [`statistics`]: spectral moments in the moment-matrix form (§13), short-term (§7) and
 //!    long-term (§8) statistics;
 //! 5. the cases that put them together: [`case_grid`] (the grid and the table's coverage),
-//!    [`climate_case`] (long term).
+//!    [`climate_case`] (long term), [`sea_state_case`] (short term), [`regular_wave`] (one
+//!    wave).
 
 pub mod case_grid;
 pub mod climate_case;
 pub mod raos;
+pub mod regular_wave;
 pub mod response;
 pub mod sea;
+pub mod sea_state_case;
 pub mod statistics;
