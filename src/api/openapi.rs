@@ -61,10 +61,11 @@ pub const ACCELERATIONS_EXAMPLE: &str = include_str!("../../openapi/examples/acc
 /// An example request: its name, a one-line summary and its JSON text.
 type NamedExample = (&'static str, &'static str, &'static str);
 
-/// Tagged unions are generated as `allOf [variant, {type}]`, but each variant forbids other
+/// Tagged unions are generated as `allOf [variant, {tag}]`, but each variant forbids other
 /// properties (`deny_unknown_fields`), which makes the pair unsatisfiable in JSON Schema: no
-/// object could carry `type`. Each member is merged into one object schema instead, named as a
-/// component of its own, and the union gets a `discriminator` on `type`.
+/// object could carry the tag. Each member is merged into one object schema instead, named as
+/// a component of its own, and the union gets a `discriminator` on its tag: `type` for most,
+/// `source` for `RaosInput`.
 fn merge_tagged_unions(document: &mut Value) {
     let Some(schemas) = document.pointer("/components/schemas").cloned() else {
         return;
@@ -75,6 +76,7 @@ fn merge_tagged_unions(document: &mut Value) {
     let mut variants = Vec::new();
     for (union_name, schema) in components.iter_mut() {
         let mut mapping = serde_json::Map::new();
+        let mut union_tag = None;
         let Some(Value::Array(members)) = schema.get_mut("oneOf") else {
             continue;
         };
@@ -95,11 +97,19 @@ fn merge_tagged_unions(document: &mut Value) {
             else {
                 continue;
             };
+            let Some((tag_name, tag_value)) = tag_of_member(&tag) else {
+                continue;
+            };
             let Some(mut merged) = schemas.get(name).cloned() else {
                 continue;
             };
-            if let (Some(Value::Object(properties)), Some(Value::Object(tag_properties))) =
-                (merged.get_mut("properties"), tag.get("properties"))
+            // A variant without fields (`PiersonMoskowitzInput {}`) has no `properties` to
+            // add the tag to.
+            if let (Some(variant), Some(Value::Object(tag_properties))) =
+                (merged.as_object_mut(), tag.get("properties"))
+                && let Value::Object(properties) = variant
+                    .entry("properties")
+                    .or_insert_with(|| Value::Object(serde_json::Map::new()))
             {
                 properties.extend(tag_properties.clone());
             }
@@ -120,13 +130,7 @@ fn merge_tagged_unions(document: &mut Value) {
             if let Some(description) = member.get("description").cloned() {
                 merged["description"] = description;
             }
-            let Some(tag_value) = tag
-                .pointer("/properties/type/enum/0")
-                .and_then(Value::as_str)
-                .map(str::to_owned)
-            else {
-                continue;
-            };
+            union_tag = Some(tag_name);
             let member_name = variant_schema_name(union_name, &tag_value);
             mapping.insert(
                 tag_value,
@@ -135,12 +139,23 @@ fn merge_tagged_unions(document: &mut Value) {
             *member = serde_json::json!({"$ref": format!("#/components/schemas/{member_name}")});
             variants.push((member_name, merged));
         }
-        if !mapping.is_empty() {
+        if let Some(tag_name) = union_tag {
             schema["discriminator"] =
-                serde_json::json!({"propertyName": "type", "mapping": mapping});
+                serde_json::json!({"propertyName": tag_name, "mapping": mapping});
         }
     }
     components.extend(variants);
+}
+
+/// The name and value of the tag a union member's `{tag}` schema fixes: its one property, with
+/// one value (`{"properties": {"source": {"enum": ["table"]}}}` gives `source` and `table`).
+fn tag_of_member(tag: &Value) -> Option<(String, String)> {
+    let properties = tag.get("properties")?.as_object()?;
+    let [(name, schema)] = <[_; 1]>::try_from(properties.iter().collect::<Vec<_>>()).ok()?;
+    match schema.get("enum")?.as_array()?.as_slice() {
+        [value] => Some((name.clone(), value.as_str()?.to_owned())),
+        _ => None,
+    }
 }
 
 /// The component name of a tagged union's member: its tag in PascalCase, then the union's name
@@ -305,4 +320,70 @@ pub fn document_text() -> String {
     let mut text = serde_json::to_string_pretty(&document()).unwrap_or_default();
     text.push('\n');
     text
+}
+
+#[cfg(test)]
+mod tests {
+    use serde_json::json;
+
+    use super::*;
+
+    #[test]
+    fn a_union_is_merged_on_its_own_tag_and_an_empty_member_gets_its_tag() {
+        // As utoipa writes `#[serde(tag = "source")] enum ThingInput { Full(Full), Empty(Empty) }`
+        // with `Empty {}` a struct without fields.
+        let tagged = |value: &str| {
+            json!({"type": "object", "required": ["source"],
+                "properties": {"source": {"type": "string", "enum": [value]}}})
+        };
+        let mut document = json!({"components": {"schemas": {
+            "ThingInput": {"oneOf": [
+                {"allOf": [{"$ref": "#/components/schemas/Full"}, tagged("full")],
+                 "description": "A full thing."},
+                {"allOf": [{"$ref": "#/components/schemas/Empty"}, tagged("empty")]},
+            ]},
+            "Full": {"type": "object", "additionalProperties": false, "required": ["size_m"],
+                "properties": {"size_m": {"type": "number"}}},
+            "Empty": {"type": "object", "additionalProperties": false},
+        }}});
+        merge_tagged_unions(&mut document);
+        let schemas = &document["components"]["schemas"];
+        assert_eq!(
+            schemas["ThingInput"],
+            json!({
+                "oneOf": [{"$ref": "#/components/schemas/FullThing"},
+                          {"$ref": "#/components/schemas/EmptyThing"}],
+                "discriminator": {"propertyName": "source", "mapping": {
+                    "full": "#/components/schemas/FullThing",
+                    "empty": "#/components/schemas/EmptyThing"}},
+            })
+        );
+        assert_eq!(
+            schemas["FullThing"],
+            json!({"type": "object", "additionalProperties": false,
+                "required": ["size_m", "source"], "description": "A full thing.",
+                "properties": {"size_m": {"type": "number"},
+                    "source": {"type": "string", "enum": ["full"]}}})
+        );
+        assert_eq!(
+            schemas["EmptyThing"],
+            json!({"type": "object", "additionalProperties": false, "required": ["source"],
+                "properties": {"source": {"type": "string", "enum": ["empty"]}}})
+        );
+    }
+
+    #[test]
+    fn a_member_tag_is_one_property_with_one_value() {
+        let tag = |properties: Value| tag_of_member(&json!({"properties": properties}));
+        assert_eq!(
+            tag(json!({"type": {"enum": ["box"]}})),
+            Some(("type".to_owned(), "box".to_owned()))
+        );
+        assert_eq!(tag(json!({"type": {"enum": ["box", "points"]}})), None);
+        assert_eq!(
+            tag(json!({"type": {"enum": ["box"]}, "source": {"enum": ["table"]}})),
+            None
+        );
+        assert_eq!(tag(json!({"type": {"type": "string"}})), None);
+    }
 }

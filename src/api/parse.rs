@@ -2,9 +2,10 @@
 //!
 //! A valid body is read straight into the wire types. A failing one is read again, first into a
 //! JSON tree (a syntax error is a 400 with its line and column), then into the wire types with
-//! `serde_path_to_error` tracking the path (a wrong shape is a 422 at that path). serde buffers internally tagged unions (`geometry`,
-//! `load_cases/N`) and loses the path inside them, so an error there is located again by
-//! deserializing the tagged object's variant on its own.
+//! `serde_path_to_error` tracking the path (a wrong shape is a 422 at that path). serde buffers
+//! internally tagged unions (`geometry`, `load_cases/N`, `ship/raos`, a spectrum, a spreading)
+//! and loses the path inside them, so an error there is located again by deserializing the
+//! tagged object's variant on its own.
 
 use serde::de::DeserializeOwned;
 use serde_json::Value;
@@ -13,8 +14,10 @@ use utoipa::ToSchema;
 use super::error::{ApiError, FieldError, push_key};
 use super::shape;
 use super::wire::{
-    BoxInput, CompositeInput, CssCaseInput, DnvRulesInput, InstantInput, MotionCaseInput,
-    NobleDentonInput, PointsInput,
+    BoxInput, ClosedFormRaosInput, CompositeInput, Cos2sSpreadingInput, CosNSpreadingInput,
+    CssCaseInput, DnvRulesInput, InstantInput, JonswapInput, MotionCaseInput, NoSpreadingInput,
+    NobleDentonInput, PiersonMoskowitzInput, PointsInput, RaoTableInput, RegularWaveCaseInput,
+    SeaStateCaseInput, SpectralCaseInput,
 };
 
 /// Parses a request body into `T`, whose schema in the OpenAPI document lists every shape
@@ -248,13 +251,22 @@ fn plain_words(message: &str) -> String {
 }
 
 /// Locates an error inside a tagged union at `pointer` by deserializing its variant alone.
+///
+/// A union inside a union's variant (the spectrum of a `load_cases/N` of type `sea_state`) is
+/// met while that variant is read alone, so `pointer` is then relative to the variant
+/// (`/spectrum`): the spectrum and spreading unions are recognised by their field's name, which
+/// no other field of the contract has, wherever they are.
 fn relocate_in_union(tree: &Value, pointer: &str) -> Option<FieldError> {
-    let object = tree.pointer(pointer)?.as_object()?;
-    let tag = object.get("type")?.as_str()?;
-    let mut untagged = object.clone();
-    untagged.remove("type");
-    let variant = Value::Object(untagged);
     let segments: Vec<&str> = pointer.split('/').skip(1).collect();
+    let tag_name = match segments.as_slice() {
+        ["ship", "raos"] => "source",
+        _ => "type",
+    };
+    let object = tree.pointer(pointer)?.as_object()?;
+    let tag = object.get(tag_name)?.as_str()?;
+    let mut untagged = object.clone();
+    untagged.remove(tag_name);
+    let variant = Value::Object(untagged);
     let inner = match (segments.as_slice(), tag) {
         (["cargo", _, "geometry"], "box") => deserialize::<BoxInput>(&variant).err(),
         (["cargo", _, "geometry"], "composite") => deserialize::<CompositeInput>(&variant).err(),
@@ -264,6 +276,18 @@ fn relocate_in_union(tree: &Value, pointer: &str) -> Option<FieldError> {
         (["load_cases", _], "css_annex13") => deserialize::<CssCaseInput>(&variant).err(),
         (["load_cases", _], "noble_denton") => deserialize::<NobleDentonInput>(&variant).err(),
         (["load_cases", _], "dnv_rules") => deserialize::<DnvRulesInput>(&variant).err(),
+        (["load_cases", _], "spectral") => deserialize::<SpectralCaseInput>(&variant).err(),
+        (["load_cases", _], "sea_state") => deserialize::<SeaStateCaseInput>(&variant).err(),
+        (["load_cases", _], "regular_wave") => deserialize::<RegularWaveCaseInput>(&variant).err(),
+        (["ship", "raos"], "table") => deserialize::<RaoTableInput>(&variant).err(),
+        (["ship", "raos"], "closed_form") => deserialize::<ClosedFormRaosInput>(&variant).err(),
+        ([.., "spectrum"], "pierson_moskowitz") => {
+            deserialize::<PiersonMoskowitzInput>(&variant).err()
+        }
+        ([.., "spectrum"], "jonswap") => deserialize::<JonswapInput>(&variant).err(),
+        ([.., "spreading"], "none") => deserialize::<NoSpreadingInput>(&variant).err(),
+        ([.., "spreading"], "cos_n") => deserialize::<CosNSpreadingInput>(&variant).err(),
+        ([.., "spreading"], "cos_2s") => deserialize::<Cos2sSpreadingInput>(&variant).err(),
         _ => None,
     }?;
     Some(FieldError {
@@ -310,6 +334,8 @@ mod tests {
             explained[1].message
         );
     }
+
+    use serde_json::json;
 
     use super::*;
     use crate::api::wire::AnalysisRequest;
@@ -420,5 +446,163 @@ mod tests {
             ApiError::MalformedJson { line, column, .. } => assert_eq!((line, column), (2, 1)),
             other => panic!("{other:?}"),
         }
+    }
+
+    /// An analysis of one box with `ship` and `load_cases`, as text.
+    fn analysis(ship: Value, load_cases: Value) -> String {
+        json!({
+            "ship": ship, "load_cases": load_cases,
+            "cargo": [{"id": "c", "friction_coefficient": 0.3, "geometry": {"type": "box",
+                "mass_t": 1, "center_m": {"x": 0, "y": 0, "z": 0.5}, "length_m": 1,
+                "breadth_m": 1, "height_m": 1}}],
+        })
+        .to_string()
+    }
+
+    /// A ship with `raos`, in still water.
+    fn with_raos(raos: Value) -> String {
+        analysis(
+            json!({"length_pp_m": 120.0, "raos": raos}),
+            json!([{"id": "still", "type": "instant"}]),
+        )
+    }
+
+    /// A ship without RAOs, with one load case.
+    fn with_case(case: Value) -> String {
+        analysis(json!({}), json!([case]))
+    }
+
+    /// The RAO table the HTTP tests read (every convention of §2.2 declared), its `fields`
+    /// replaced or, when null, removed.
+    fn table(fields: Value) -> Value {
+        let mut table: Value =
+            serde_json::from_str(include_str!("../../tests/fixtures/rao-table.json")).unwrap();
+        for (field, value) in fields.as_object().unwrap() {
+            if value.is_null() {
+                table.as_object_mut().unwrap().remove(field);
+            } else {
+                table[field] = value.clone();
+            }
+        }
+        table
+    }
+
+    /// Asserts that both readings of a rejected `body` point at `pointer` alone: serde's own,
+    /// relocated inside the unions, and the schema check that answers first.
+    fn both_readings_point_at(body: &str, pointer: &str) -> (String, String) {
+        let serde_error = only_field_error(body);
+        assert_eq!(
+            serde_error.pointer, pointer,
+            "serde: {}",
+            serde_error.message
+        );
+        let ApiError::InvalidRequest(errors) = error_of(body) else {
+            panic!("a 422");
+        };
+        let pointers: Vec<&str> = errors.iter().map(|error| error.pointer.as_str()).collect();
+        assert_eq!(pointers, [pointer], "{errors:?}");
+        (serde_error.message, errors[0].message.clone())
+    }
+
+    /// Asserts that both readings of a rejected `body` say `message` at `pointer` alone.
+    fn both_readings_say(body: &str, pointer: &str, message: &str) {
+        let (serde_message, schema_message) = both_readings_point_at(body, pointer);
+        assert_eq!(serde_message, message, "serde");
+        assert_eq!(schema_message, message, "schema check");
+    }
+
+    #[test]
+    fn valid_rao_tables_closed_forms_and_spectral_kinds_read() {
+        assert!(parse::<AnalysisRequest>(with_raos(table(json!({}))).as_bytes()).is_ok());
+        let closed_form = json!({"source": "closed_form", "roll_damping_ratio": 0.1});
+        assert!(parse::<AnalysisRequest>(with_raos(closed_form).as_bytes()).is_ok());
+        let cases = json!([
+            {"id": "na", "type": "spectral", "wave_climate": {"preset": "iacs_rec34_north_atlantic",
+                "spectrum": {"type": "jonswap", "gamma": "dnv", "normalisation": "dnv"},
+                "spreading": {"type": "cos_2s", "s": 4}}},
+            {"id": "storm", "type": "sea_state", "significant_wave_height_m": 8.0,
+                "peak_period_s": 12.0, "spectrum": {"type": "pierson_moskowitz"},
+                "spreading": {"type": "none"}, "heading_deg": 150.0, "speed_knots": 5.0},
+            {"id": "swell", "type": "regular_wave", "amplitude_m": 2.0, "period_s": 12.0,
+                "heading_deg": 90.0, "speed_knots": 5.0},
+        ]);
+        let request = parse::<AnalysisRequest>(analysis(json!({}), cases).as_bytes());
+        assert!(request.is_ok(), "{request:?}");
+    }
+
+    #[test]
+    fn a_table_without_a_convention_points_at_it() {
+        let body = with_raos(table(json!({"heading_zero": null})));
+        both_readings_say(&body, "/ship/raos/heading_zero", "is required");
+    }
+
+    #[test]
+    fn an_unknown_convention_word_points_at_its_field() {
+        let body = with_raos(table(json!({"phase_sense": "ahead"})));
+        let (serde_message, schema_message) =
+            both_readings_point_at(&body, "/ship/raos/phase_sense");
+        // serde lists two words as "`lead` or `lag`", the schema check as a list.
+        assert!(
+            serde_message.starts_with("unknown variant `ahead`"),
+            "{serde_message}"
+        );
+        assert_eq!(schema_message, "must be one of `lead`, `lag`");
+        // Deep inside the table, and in the closed form, too.
+        let mut deep = table(json!({}));
+        deep["values"]["surge"]["amplitude"] = json!([["1"]]);
+        both_readings_point_at(&with_raos(deep), "/ship/raos/values/surge/amplitude/0/0");
+        let closed_form = json!({"source": "closed_form", "roll_damping_ratio": 0.1,
+            "cross_checks": "warn"});
+        both_readings_point_at(&with_raos(closed_form), "/ship/raos/cross_checks");
+    }
+
+    #[test]
+    fn an_unknown_rao_source_points_at_the_source() {
+        let body = with_raos(json!({"source": "strip_theory"}));
+        let (serde_message, schema_message) = both_readings_point_at(&body, "/ship/raos/source");
+        assert!(
+            serde_message.starts_with("unknown variant `strip_theory`"),
+            "{serde_message}"
+        );
+        assert_eq!(schema_message, "must be one of `table`, `closed_form`");
+    }
+
+    #[test]
+    fn a_stray_spectrum_parameter_points_at_it_in_a_sea_state() {
+        let body = with_case(json!({"id": "s", "type": "sea_state",
+            "significant_wave_height_m": 4.0, "peak_period_s": 9.0,
+            "spectrum": {"type": "pierson_moskowitz", "gamma": 3}, "heading_deg": 180.0,
+            "speed_knots": 10.0}));
+        both_readings_say(
+            &body,
+            "/load_cases/0/spectrum/gamma",
+            "is not a field of this object",
+        );
+    }
+
+    #[test]
+    fn errors_in_a_climate_point_into_its_spectrum_and_spreading() {
+        let case = |climate: Value| {
+            with_case(json!({"id": "lt", "type": "spectral", "wave_climate": climate}))
+        };
+        let body = case(json!({"preset": "iacs_rec34_north_atlantic",
+            "spreading": {"type": "cos_n"}}));
+        both_readings_point_at(&body, "/load_cases/0/wave_climate/spreading/n");
+        let body = case(json!({"preset": "iacs_rec34_north_atlantic",
+            "spectrum": {"type": "jonswap", "gamma": 3.3, "normalisation": "rough"}}));
+        both_readings_point_at(&body, "/load_cases/0/wave_climate/spectrum/normalisation");
+        let body = case(json!({"preset": "iacs_rec34_north_atlantic",
+            "spreading": {"type": "cos_2s", "s": "wide"}}));
+        both_readings_point_at(&body, "/load_cases/0/wave_climate/spreading/s");
+        let body = case(json!({"preset": "iacs_rec34_north_atlantic",
+            "spreading": {"type": "none", "n": 2}}));
+        both_readings_point_at(&body, "/load_cases/0/wave_climate/spreading/n");
+    }
+
+    #[test]
+    fn a_regular_wave_without_its_amplitude_points_at_it() {
+        let body = with_case(json!({"id": "rw", "type": "regular_wave",
+            "period_s": 12.0, "heading_deg": 90.0, "speed_knots": 5.0}));
+        both_readings_say(&body, "/load_cases/0/amplitude_m", "is required");
     }
 }

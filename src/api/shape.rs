@@ -6,10 +6,11 @@
 //! mistyped field, each at its JSON pointer, in the words a person uses (`is required`, `must
 //! be a number`). Only a rejected body pays for this; a valid one never reaches it.
 //!
-//! The document writes a tagged union (`geometry`, `load_cases/N`) as a `oneOf`, which a
-//! validator can only reject as a whole ("not valid under any of the schemas"). For this check
-//! each union becomes one `if type = tag then member` per member, so the errors inside the
-//! member the `type` names are reported field by field.
+//! The document writes a tagged union (`geometry`, `load_cases/N`, `ship/raos`) as a `oneOf`,
+//! which a validator can only reject as a whole ("not valid under any of the schemas"). For
+//! this check each union becomes one `if <tag> = value then member` per member, so the errors
+//! inside the member its tag (`type`, or `source` for `ship.raos`) names are reported field by
+//! field.
 
 use std::collections::HashMap;
 use std::sync::{Arc, LazyLock, Mutex};
@@ -50,11 +51,17 @@ fn compile(schema: &str) -> Option<Validator> {
     jsonschema::validator_for(&root).ok()
 }
 
-/// Rewrites every `oneOf` whose members each fix `type` to one value into a `type` enum and one
-/// `if`/`then` per member, and every nullable reference (`oneOf` of a schema and `null`) into
-/// "if not null, then the schema".
+/// Rewrites every `oneOf` whose members each fix its tag (the `discriminator`'s property, else
+/// `type`) to one value into an enum of that tag and one `if`/`then` per member, and every
+/// nullable reference (`oneOf` of a schema and `null`) into "if not null, then the schema".
 fn tagged_unions_as_conditions(value: &mut Value, schemas: &Value) {
     if let Value::Object(object) = value {
+        let tag_name = object
+            .get("discriminator")
+            .and_then(|discriminator| discriminator.get("propertyName"))
+            .and_then(Value::as_str)
+            .unwrap_or("type")
+            .to_owned();
         if let Some(schema) = nullable_schema(object.get("oneOf")) {
             let condition = json!({"if": {"not": {"type": "null"}}, "then": schema});
             object.remove("oneOf");
@@ -62,7 +69,7 @@ fn tagged_unions_as_conditions(value: &mut Value, schemas: &Value) {
         } else if let Some(Value::Array(members)) = object.get("oneOf")
             && let Some(tags) = members
                 .iter()
-                .map(|member| tag_of(member, schemas))
+                .map(|member| tag_of(member, &tag_name, schemas))
                 .collect::<Option<Vec<_>>>()
         {
             let conditions: Vec<Value> = members
@@ -72,8 +79,8 @@ fn tagged_unions_as_conditions(value: &mut Value, schemas: &Value) {
                     json!({
                         "if": {
                             "type": "object",
-                            "properties": {"type": {"const": tag}},
-                            "required": ["type"],
+                            "properties": {&tag_name: {"const": tag}},
+                            "required": [&tag_name],
                         },
                         "then": member,
                     })
@@ -81,10 +88,10 @@ fn tagged_unions_as_conditions(value: &mut Value, schemas: &Value) {
                 .collect();
             object.remove("oneOf");
             object.insert("type".to_owned(), json!("object"));
-            object.insert("required".to_owned(), json!(["type"]));
+            object.insert("required".to_owned(), json!([&tag_name]));
             object.insert(
                 "properties".to_owned(),
-                json!({"type": {"type": "string", "enum": tags}}),
+                json!({&tag_name: {"type": "string", "enum": tags}}),
             );
             object.insert("allOf".to_owned(), Value::Array(conditions));
             object.remove("discriminator");
@@ -109,15 +116,17 @@ fn nullable_schema(one_of: Option<&Value>) -> Option<Value> {
     }
 }
 
-/// The one value a union member's `type` property may take; a member given as a `$ref` is
-/// looked up among the component `schemas`.
-fn tag_of(member: &Value, schemas: &Value) -> Option<Value> {
+/// The one value a union member's `tag_name` property may take; a member given as a `$ref`
+/// is looked up among the component `schemas`.
+fn tag_of(member: &Value, tag_name: &str, schemas: &Value) -> Option<Value> {
     let member = match member.get("$ref").and_then(Value::as_str) {
         Some(reference) => schemas.get(reference.strip_prefix("#/components/schemas/")?)?,
         None => member,
     };
     match member
-        .pointer("/properties/type/enum")?
+        .get("properties")?
+        .get(tag_name)?
+        .get("enum")?
         .as_array()?
         .as_slice()
     {
@@ -274,6 +283,57 @@ mod tests {
                 "must be one of `box`, `composite`, `points`".to_owned()
             )]
         );
+    }
+
+    #[test]
+    fn a_union_tagged_by_source_is_checked_member_by_member() {
+        // ship.raos names its member by `source`: the closed form's errors are reported at
+        // their fields, and an unknown source lists the known ones at the source.
+        let closed_form = json!({"source": "closed_form", "roll_period_s": "long",
+            "cross_checks": "warn"});
+        let mut found = pointers_and_messages("RaosInput", closed_form);
+        found.sort();
+        assert_eq!(
+            found,
+            [
+                (
+                    "/cross_checks".to_owned(),
+                    "is not a field of this object".to_owned()
+                ),
+                ("/roll_damping_ratio".to_owned(), "is required".to_owned()),
+                (
+                    "/roll_period_s".to_owned(),
+                    "must be a number or null".to_owned()
+                ),
+            ]
+        );
+        assert_eq!(
+            pointers_and_messages("RaosInput", json!({"source": "strip_theory"})),
+            [(
+                "/source".to_owned(),
+                "must be one of `table`, `closed_form`".to_owned()
+            )]
+        );
+        assert_eq!(
+            pointers_and_messages("RaosInput", json!({"roll_damping_ratio": 0.1})),
+            [("/source".to_owned(), "is required".to_owned())]
+        );
+    }
+
+    #[test]
+    fn a_member_without_fields_takes_its_tag_and_nothing_else() {
+        assert!(errors("SpectrumInput", &json!({"type": "pierson_moskowitz"})).is_empty());
+        assert_eq!(
+            pointers_and_messages(
+                "SpectrumInput",
+                json!({"type": "pierson_moskowitz", "gamma": 3})
+            ),
+            [(
+                "/gamma".to_owned(),
+                "is not a field of this object".to_owned()
+            )]
+        );
+        assert!(errors("SpreadingInput", &json!({"type": "none"})).is_empty());
     }
 
     #[test]

@@ -122,6 +122,16 @@ fn many(cargo: usize, instants: usize) -> Value {
     )
 }
 
+/// `boxed` with `raos` for its ship.
+fn with_raos(raos: Value) -> Value {
+    set(boxed(), "/ship/raos", raos)
+}
+
+/// `boxed` with `case` for its only load case.
+fn with_case(case: Value) -> Value {
+    set(boxed(), "/load_cases/0", case)
+}
+
 // ----------------------------------------------------------------------------------------------
 // The catalogue
 // ----------------------------------------------------------------------------------------------
@@ -713,6 +723,94 @@ fn analysis_cases() -> Vec<Case> {
             ),
             &["/cargo/0/securing/devices/0/deck_point_m"],
         ),
+        // The spectral method's parts (docs/spectral-method.md §12): their shape, read inside
+        // the unions that hold them.
+        case(
+            "an RAO table without heading_zero",
+            with_raos(remove(rao_table(), "/heading_zero")),
+            &["/ship/raos/heading_zero"],
+        ),
+        case(
+            "an unknown phase_sense word",
+            with_raos(set(rao_table(), "/phase_sense", json!("ahead"))),
+            &["/ship/raos/phase_sense"],
+        ),
+        case(
+            "an RAO table in feet",
+            with_raos(set(rao_table(), "/length_unit", json!("ft"))),
+            &["/ship/raos/length_unit"],
+        ),
+        case(
+            "an RAO amplitude given as text",
+            with_raos(set(
+                rao_table(),
+                "/values/roll/amplitude/2/4",
+                json!("large"),
+            )),
+            &["/ship/raos/values/roll/amplitude/2/4"],
+        ),
+        case(
+            "an unknown RAO source",
+            with_raos(set(closed_form_raos(), "/source", json!("strip_theory"))),
+            &["/ship/raos/source"],
+        ),
+        case(
+            "closed-form RAOs with a table's cross_checks",
+            with_raos(set(closed_form_raos(), "/cross_checks", json!("warn"))),
+            &["/ship/raos/cross_checks"],
+        ),
+        case(
+            "a Pierson–Moskowitz spectrum with a gamma, in a sea state",
+            with_case(set(
+                sea_state_case("storm"),
+                "/spectrum",
+                json!({"type": "pierson_moskowitz", "gamma": 3}),
+            )),
+            &["/load_cases/0/spectrum/gamma"],
+        ),
+        case(
+            "a sea state without its spectrum",
+            with_case(remove(sea_state_case("storm"), "/spectrum")),
+            &["/load_cases/0/spectrum"],
+        ),
+        case(
+            "a regular wave without amplitude_m",
+            with_case(remove(regular_wave_case("swell"), "/amplitude_m")),
+            &["/load_cases/0/amplitude_m"],
+        ),
+        case(
+            "a cos_n spreading without n, in a spectral climate",
+            with_case(set(
+                spectral_case("na"),
+                "/wave_climate/spreading",
+                json!({"type": "cos_n"}),
+            )),
+            &["/load_cases/0/wave_climate/spreading/n"],
+        ),
+        case(
+            "an unknown spreading type",
+            with_case(set(
+                sea_state_case("storm"),
+                "/spreading",
+                json!({"type": "cos_squared"}),
+            )),
+            &["/load_cases/0/spreading/type"],
+        ),
+        // Read, but answered by other endpoints until part 2 (docs/spectral-method.md §12.3).
+        case(
+            "a spectral case beside an instant",
+            push(boxed(), "/load_cases", spectral_case("na")),
+            &["/load_cases/1/type"],
+        ),
+        case(
+            "a sea state and a regular wave",
+            set(
+                boxed(),
+                "/load_cases",
+                json!([sea_state_case("storm"), regular_wave_case("swell")]),
+            ),
+            &["/load_cases/0/type", "/load_cases/1/type"],
+        ),
         // Work caps.
         case(
             "400 cargo × 251 instants = 100 400 evaluations (cap 100 000)",
@@ -769,7 +867,50 @@ fn acceleration_cases() -> Vec<Case> {
             body: set(base(), "/options/gravity_m_s2", json!(0.0)),
             pointers: &["/options/gravity_m_s2"],
         },
+        Case {
+            name: "a regular wave, not yet answered here",
+            body: push(base(), "/load_cases", regular_wave_case("swell")),
+            pointers: &["/load_cases/2/type"],
+        },
+        Case {
+            name: "a sea state without its speed",
+            body: push(
+                base(),
+                "/load_cases",
+                remove(sea_state_case("storm"), "/speed_knots"),
+            ),
+            pointers: &["/load_cases/2/speed_knots"],
+        },
     ]
+}
+
+#[tokio::test]
+async fn the_spectral_kinds_are_refused_saying_where_they_are_answered() {
+    let kinds = json!([
+        spectral_case("na"),
+        sea_state_case("storm"),
+        regular_wave_case("swell")
+    ]);
+    let analyses = "spectral, sea_state and regular_wave cases are answered by \
+        POST /v1/accelerations and POST /v1/motion-statistics";
+    let accelerations = "spectral, sea_state and regular_wave cases are not yet supported by \
+        POST /v1/accelerations";
+    for (path, base, message) in [
+        (ANALYSES, boxed(), analyses),
+        (ACCELERATIONS, example("accelerations.json"), accelerations),
+    ] {
+        let body = set(
+            set(base, "/ship/raos", closed_form_raos()),
+            "/load_cases",
+            kinds.clone(),
+        );
+        let answer = post_json(path, &body).await;
+        assert_eq!(answer.status, StatusCode::UNPROCESSABLE_ENTITY, "{path}");
+        let expected: Vec<(String, String)> = (0..3)
+            .map(|index| (format!("/load_cases/{index}/type"), message.to_owned()))
+            .collect();
+        assert_eq!(sorted_errors(&answer), expected, "{path}");
+    }
 }
 
 #[tokio::test]

@@ -155,6 +155,44 @@ pub fn css_box(x: f64) -> Value {
     body
 }
 
+/// Closed-form RAOs (docs/spectral-method.md §3) for a ship with the particulars they need.
+pub fn closed_form_raos() -> Value {
+    serde_json::json!({"source": "closed_form", "roll_damping_ratio": 0.1})
+}
+
+/// The RAO table of `tests/fixtures/rao-table.json`, shaped like the example of
+/// docs/spectral-method.md §12.1: a from-angle table (0 = head seas, 90 = from starboard) of
+/// the starboard half, 3 headings × 5 frequencies, amplitude and phase. Its values are
+/// placeholders for reading the table, not a ship's.
+pub fn rao_table() -> Value {
+    let path = format!(
+        "{}/tests/fixtures/rao-table.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{path}: {error}"));
+    serde_json::from_str(&text).unwrap()
+}
+
+/// A `spectral` load case in the North Atlantic preset (docs/spectral-method.md §12.2).
+pub fn spectral_case(id: &str) -> Value {
+    serde_json::json!({"id": id, "type": "spectral",
+        "wave_climate": {"preset": "iacs_rec34_north_atlantic"}})
+}
+
+/// A `sea_state` load case: a 3-hour storm of Hs 8 m, Tz 10.5 s, from the bow quarter.
+pub fn sea_state_case(id: &str) -> Value {
+    serde_json::json!({"id": id, "type": "sea_state", "significant_wave_height_m": 8.0,
+        "zero_upcrossing_period_s": 10.5, "spectrum": {"type": "pierson_moskowitz"},
+        "heading_deg": 150.0, "spreading": {"type": "cos_n", "n": 2}, "duration_h": 3,
+        "speed_knots": 5.0})
+}
+
+/// A `regular_wave` load case: a beam swell of 2 m amplitude and 12 s period.
+pub fn regular_wave_case(id: &str) -> Value {
+    serde_json::json!({"id": id, "type": "regular_wave", "amplitude_m": 2.0, "period_s": 12.0,
+        "heading_deg": 90.0, "speed_knots": 5.0})
+}
+
 /// Asserts that a JSON number is within `tolerance` of `expected`.
 pub fn close(actual: &Value, expected: f64, tolerance: f64) {
     let actual = actual

@@ -128,3 +128,17 @@ async fn limits_errors_point_into_the_request() {
     };
     assert_all_rejected("/v1/limits", &[case]).await;
 }
+
+#[tokio::test]
+async fn the_assessment_is_a_css_case_so_no_spectral_kind_is_read() {
+    // docs/spectral-method.md §12.3: `/v1/limits` refuses the spectral kinds. Its assessment
+    // is a css_annex13 case without `type`, so a kind named there is a field it does not have.
+    let mut request = example("limits.json");
+    request["assessment"]["type"] = json!("sea_state");
+    let case = Case {
+        name: "an assessment typed as a sea state",
+        body: request,
+        pointers: &["/assessment/type"],
+    };
+    assert_all_rejected("/v1/limits", &[case]).await;
+}

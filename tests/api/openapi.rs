@@ -1,6 +1,7 @@
 //! The committed OpenAPI document is the generated one.
 
 use axum::http::StatusCode;
+use serde_json::{Value, json};
 
 use crate::helpers;
 
@@ -66,6 +67,141 @@ async fn every_example_request_is_accepted() {
     ] {
         let answer = helpers::post_json(path, &helpers::example(name)).await;
         assert_eq!(answer.status, StatusCode::OK, "{name}: {}", answer.body);
+    }
+}
+
+#[tokio::test]
+async fn ship_raos_without_a_spectral_kind_changes_no_answer() {
+    // docs/spectral-method.md §1: every existing request gets the same answer as before; until
+    // a spectral kind reads them, the RAOs are read for their shape and nothing else.
+    for (path, name) in [
+        ("/v1/analyses", "paper-21000teu.json"),
+        ("/v1/analyses", "css-annex13.json"),
+        ("/v1/limits", "limits.json"),
+        ("/v1/accelerations", "accelerations.json"),
+    ] {
+        let request = helpers::example(name);
+        let without = helpers::post_json(path, &request).await;
+        assert_eq!(without.status, StatusCode::OK, "{name}: {}", without.body);
+        for raos in [helpers::closed_form_raos(), helpers::rao_table()] {
+            let mut with = request.clone();
+            with["ship"]["raos"] = raos;
+            let answer = helpers::post_json(path, &with).await;
+            assert_eq!(answer.status, StatusCode::OK, "{name}: {}", answer.body);
+            assert!(answer.body == without.body, "{name}: the answer changed");
+        }
+    }
+}
+
+/// The document's own schema `name`, as a client's validator reads it (unions as `oneOf`).
+fn document_validator(name: &str) -> jsonschema::Validator {
+    let schema = json!({
+        "$ref": format!("#/components/schemas/{name}"),
+        "components": seafast::api::openapi::shared()["components"],
+    });
+    jsonschema::validator_for(&schema).expect("the document's schemas compile")
+}
+
+#[test]
+fn the_spectral_unions_are_discriminated_by_their_tags() {
+    let schemas = &seafast::api::openapi::shared()["components"]["schemas"];
+    let reference = |name: &str| json!(format!("#/components/schemas/{name}"));
+    assert_eq!(
+        schemas["RaosInput"]["discriminator"],
+        json!({"propertyName": "source", "mapping": {
+            "table": reference("TableRaos"), "closed_form": reference("ClosedFormRaos")}})
+    );
+    // Each union's members: one per mapped tag, each an object that requires its tag and
+    // allows it one value, and keeps its own fields (an empty variant gets the tag alone).
+    for (union, tag, members) in [
+        ("RaosInput", "source", &["table", "closed_form"][..]),
+        (
+            "SpectrumInput",
+            "type",
+            &["pierson_moskowitz", "jonswap"][..],
+        ),
+        ("SpreadingInput", "type", &["none", "cos_n", "cos_2s"][..]),
+        (
+            "LoadCaseInput",
+            "type",
+            &[
+                "motion_case",
+                "instant",
+                "css_annex13",
+                "noble_denton",
+                "dnv_rules",
+                "spectral",
+                "sea_state",
+                "regular_wave",
+            ][..],
+        ),
+    ] {
+        let schema = &schemas[union];
+        assert_eq!(schema["discriminator"]["propertyName"], tag, "{union}");
+        let mapping = schema["discriminator"]["mapping"].as_object().unwrap();
+        let one_of: Vec<&Value> = schema["oneOf"].as_array().unwrap().iter().collect();
+        assert_eq!(mapping.len(), members.len(), "{union}");
+        assert_eq!(one_of.len(), members.len(), "{union}");
+        for (value, one) in members.iter().zip(one_of) {
+            let target = &mapping[*value];
+            assert_eq!(one["$ref"], *target, "{union}: {value}");
+            let member = &schemas[target.as_str().unwrap().rsplit('/').next().unwrap()];
+            assert_eq!(member["type"], "object", "{union}: {value}");
+            assert_eq!(member["additionalProperties"], false, "{union}: {value}");
+            assert_eq!(
+                member["properties"][tag]["enum"],
+                json!([value]),
+                "{union}: {value}"
+            );
+            let required = member["required"].as_array().unwrap();
+            assert!(required.contains(&json!(tag)), "{union}: {value}");
+        }
+    }
+    assert_eq!(
+        schemas["ShipInput"]["properties"]["raos"]["oneOf"],
+        json!([{"$ref": reference("RaosInput")}, {"type": "null"}])
+    );
+    assert!(
+        schemas["TableRaos"]["required"]
+            .as_array()
+            .unwrap()
+            .contains(&json!("heading_zero"))
+    );
+}
+
+#[test]
+fn the_spectral_unions_accept_their_members_and_refuse_stray_fields() {
+    let spectrum = document_validator("SpectrumInput");
+    assert!(spectrum.is_valid(&json!({"type": "pierson_moskowitz"})));
+    assert!(
+        spectrum.is_valid(&json!({"type": "jonswap", "gamma": "dnv", "normalisation": "exact"}))
+    );
+    assert!(spectrum.is_valid(&json!({"type": "jonswap", "gamma": 3.3, "normalisation": "dnv"})));
+    assert!(!spectrum.is_valid(&json!({"type": "pierson_moskowitz", "gamma": 3})));
+    assert!(!spectrum.is_valid(&json!({"type": "jonswap", "gamma": 3.3})));
+    assert!(!spectrum.is_valid(&json!({"type": "bretschneider"})));
+    assert!(!spectrum.is_valid(&json!({})));
+    let spreading = document_validator("SpreadingInput");
+    assert!(spreading.is_valid(&json!({"type": "none"})));
+    assert!(spreading.is_valid(&json!({"type": "cos_2s", "s": 15})));
+    assert!(!spreading.is_valid(&json!({"type": "none", "n": 2})));
+    assert!(!spreading.is_valid(&json!({"type": "cos_n"})));
+    let raos = document_validator("RaosInput");
+    assert!(raos.is_valid(&helpers::closed_form_raos()));
+    assert!(raos.is_valid(&helpers::rao_table()));
+    let mut without_source = helpers::rao_table();
+    without_source.as_object_mut().unwrap().remove("source");
+    assert!(!raos.is_valid(&without_source));
+    let mut mixed = helpers::closed_form_raos();
+    mixed["heading_zero"] = json!("head_seas");
+    assert!(!raos.is_valid(&mixed));
+    let load_case = document_validator("LoadCaseInput");
+    for case in [
+        helpers::spectral_case("na"),
+        helpers::sea_state_case("storm"),
+        helpers::regular_wave_case("swell"),
+    ] {
+        assert!(load_case.is_valid(&case), "{case}");
     }
 }
 

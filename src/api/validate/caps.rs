@@ -367,6 +367,11 @@ pub(super) fn field_count(load_cases: &[LoadCaseInput]) -> u64 {
             LoadCaseInput::NobleDenton(_) | LoadCaseInput::DnvRules(_) => {
                 generated_names(case).len() as u64
             }
+            // Statistics, not fields: no endpoint evaluates a field of theirs yet (their
+            // instants, and their own caps, come with docs/spectral-method.md part 2).
+            LoadCaseInput::Spectral(_)
+            | LoadCaseInput::SeaState(_)
+            | LoadCaseInput::RegularWave(_) => 0,
         })
         .sum()
 }
@@ -375,7 +380,7 @@ pub(super) fn field_count(load_cases: &[LoadCaseInput]) -> u64 {
 mod tests {
     use serde_json::json;
 
-    use super::super::testing::{error, run, wire};
+    use super::super::testing::{error, run, spectral_kinds, wire};
     use super::*;
 
     /// A 10 t box, 2 m each way.
@@ -461,6 +466,34 @@ mod tests {
         ]));
         // 2 + 1 + 0 (CSS: no mass point is evaluated) + 8 + 2 + 22.
         assert_eq!(field_count(&cases), 35);
+    }
+
+    #[test]
+    fn the_spectral_kinds_count_no_field() {
+        // Refused on every endpoint that takes load cases until the spectral calculation is
+        // wired in: beside one instant they add nothing to count, so one item passes a cap of
+        // one evaluation, and even a cap of none with them alone.
+        let spectral = spectral_kinds();
+        let cases: Vec<LoadCaseInput> = wire(spectral.clone());
+        assert_eq!(field_count(&cases), 0);
+        assert_eq!(acceleration_answer_bytes(1_000, &cases), 0);
+        let mut with_instant = spectral.as_array().unwrap().clone();
+        with_instant.push(json!({"type": "instant", "id": "still"}));
+        let one_evaluation = RequestCaps {
+            max_evaluations: 1,
+            ..RequestCaps::default()
+        };
+        let beside_an_instant = request(vec![box_cargo("a", None)], json!(with_instant));
+        assert!(passes(&beside_an_instant, &one_evaluation));
+        let none = RequestCaps {
+            max_evaluations: 0,
+            max_work_units: 0,
+            ..RequestCaps::default()
+        };
+        assert!(passes(
+            &request(vec![box_cargo("a", None)], spectral),
+            &none
+        ));
     }
 
     #[test]

@@ -25,12 +25,23 @@ use crate::api::wire::{
 use super::ship::{ShipContext, Statistics};
 use super::{coordinates, non_empty, unique_ids, vector};
 
-/// The load cases, each valid, with unique ids and result labels.
+/// The endpoints that take load cases: each answers the spectral kinds its own way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Endpoint {
+    /// `POST /v1/analyses`, and `POST /v1/limits`, whose assessment is read as a one-case
+    /// analysis (a `css_annex13` case by its wire type, so never a spectral kind).
+    Analyses,
+    /// `POST /v1/accelerations`.
+    Accelerations,
+}
+
+/// The load cases of a request to `endpoint`, each valid, with unique ids and result labels.
 pub(super) fn load_cases(
     errors: &mut Errors,
     pointer: &Pointer,
     cases: &[LoadCaseInput],
     context: &ShipContext,
+    endpoint: Endpoint,
 ) -> Option<Vec<LoadCase>> {
     non_empty(errors, pointer, cases);
     unique_ids(errors, pointer, cases.iter().map(LoadCaseInput::id));
@@ -38,7 +49,7 @@ pub(super) fn load_cases(
     let converted: Vec<Option<LoadCase>> = cases
         .iter()
         .enumerate()
-        .map(|(index, case)| load_case(errors, &pointer.index(index), case, context))
+        .map(|(index, case)| load_case(errors, &pointer.index(index), case, context, endpoint))
         .collect();
     converted.into_iter().collect()
 }
@@ -57,6 +68,11 @@ fn unique_labels(errors: &mut Errors, pointer: &Pointer, cases: &[LoadCaseInput]
                 .iter()
                 .map(|name| generated_label(case.id(), name))
                 .collect(),
+            // No result of their own on any endpoint yet (their instants come with
+            // docs/spectral-method.md part 2); their ids are unique all the same.
+            LoadCaseInput::Spectral(_)
+            | LoadCaseInput::SeaState(_)
+            | LoadCaseInput::RegularWave(_) => Vec::new(),
         };
         for label in own {
             match labels.get(&label) {
@@ -101,6 +117,7 @@ fn load_case(
     pointer: &Pointer,
     case: &LoadCaseInput,
     context: &ShipContext,
+    endpoint: Endpoint,
 ) -> Option<LoadCase> {
     let source = match case {
         LoadCaseInput::NobleDenton(nd) => noble_denton_source(errors, pointer, nd, context),
@@ -110,11 +127,35 @@ fn load_case(
         LoadCaseInput::MotionCase(motion_case) => {
             motion_case_source(errors, pointer, motion_case, &context.statistics)
         }
+        LoadCaseInput::Spectral(_) | LoadCaseInput::SeaState(_) | LoadCaseInput::RegularWave(_) => {
+            spectral_kind(errors, pointer, endpoint)
+        }
     }?;
     Some(LoadCase {
         id: case.id().to_owned(),
         source,
     })
+}
+
+/// A `spectral`, `sea_state` or `regular_wave` case on `endpoint`: refused at its `type`, in
+/// this one place, until the spectral calculation answers it there (docs/spectral-method.md
+/// §12.3: part 1 on `POST /v1/accelerations`, part 2 on `POST /v1/analyses`).
+fn spectral_kind(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    endpoint: Endpoint,
+) -> Option<LoadCaseSource> {
+    let message = match endpoint {
+        Endpoint::Analyses => {
+            "spectral, sea_state and regular_wave cases are answered by POST /v1/accelerations \
+             and POST /v1/motion-statistics"
+        }
+        Endpoint::Accelerations => {
+            "spectral, sea_state and regular_wave cases are not yet supported by \
+             POST /v1/accelerations"
+        }
+    };
+    errors.reject(&pointer.key("type"), message)
 }
 
 /// A `noble_denton` case: the vessel class's criteria with the case's overrides, about its
@@ -401,19 +442,29 @@ mod tests {
     use seafast_engine::{ShipPoint, ShipVector};
 
     use super::super::ship;
-    use super::super::testing::{error, run, wire};
+    use super::super::testing::{error, run, spectral_kinds, wire};
     use super::*;
     use crate::api::wire::ShipInput;
 
-    /// The load cases validated against the ship, as a request gives them.
-    fn validate(ship_json: Value, cases: Value) -> (Option<Vec<LoadCase>>, Vec<(String, String)>) {
+    /// The load cases of a request to `endpoint` validated against the ship, as the request
+    /// gives them.
+    fn validate_on(
+        endpoint: Endpoint,
+        ship_json: Value,
+        cases: Value,
+    ) -> (Option<Vec<LoadCase>>, Vec<(String, String)>) {
         let ship_input: ShipInput = wire(ship_json);
         let cases: Vec<LoadCaseInput> = wire(cases);
         run(|errors| {
             let root = Pointer::root();
             let context = ship::context(errors, &root.key("ship"), &ship_input, &cases);
-            load_cases(errors, &root.key("load_cases"), &cases, &context)
+            load_cases(errors, &root.key("load_cases"), &cases, &context, endpoint)
         })
+    }
+
+    /// The load cases of an analysis validated against the ship.
+    fn validate(ship_json: Value, cases: Value) -> (Option<Vec<LoadCase>>, Vec<(String, String)>) {
+        validate_on(Endpoint::Analyses, ship_json, cases)
     }
 
     /// The only load case's source, for a request that must pass.
@@ -677,6 +728,54 @@ mod tests {
                 "/load_cases/1/id",
                 "duplicates the id of /load_cases/0/id"
             )]
+        );
+    }
+
+    #[test]
+    fn the_spectral_kinds_are_refused_at_their_type_with_the_endpoint_named() {
+        let closed_form = json!({"length_pp_m": 120.0, "breadth_m": 22.0, "draught_m": 7.0,
+            "block_coefficient": 0.7, "gm_m": 1.5,
+            "raos": {"source": "closed_form", "roll_damping_ratio": 0.1}});
+        let analyses = "spectral, sea_state and regular_wave cases are answered by \
+            POST /v1/accelerations and POST /v1/motion-statistics";
+        let accelerations = "spectral, sea_state and regular_wave cases are not yet supported by \
+            POST /v1/accelerations";
+        for (endpoint, message) in [
+            (Endpoint::Analyses, analyses),
+            (Endpoint::Accelerations, accelerations),
+        ] {
+            let (cases, errors) = validate_on(endpoint, closed_form.clone(), spectral_kinds());
+            assert!(cases.is_none(), "{endpoint:?}");
+            assert_eq!(
+                errors,
+                [
+                    error("/load_cases/0/type", message),
+                    error("/load_cases/1/type", message),
+                    error("/load_cases/2/type", message),
+                ],
+                "{endpoint:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_spectral_kind_keeps_the_other_cases_checked_and_its_id_unique() {
+        // Beside a refused spectral case, an instant's own error and a repeated id are still
+        // reported, each once.
+        let (_, errors) = validate(
+            json!({}),
+            json!([{"type": "instant", "id": "swell", "roll_deg": 95.0},
+                   {"id": "swell", "type": "regular_wave", "amplitude_m": 2.0,
+                    "period_s": 12.0, "heading_deg": 90.0, "speed_knots": 5.0}]),
+        );
+        let pointers: Vec<&str> = errors.iter().map(|(pointer, _)| pointer.as_str()).collect();
+        assert_eq!(
+            pointers,
+            [
+                "/load_cases/1/id",
+                "/load_cases/0/roll_deg",
+                "/load_cases/1/type"
+            ]
         );
     }
 }

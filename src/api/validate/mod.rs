@@ -30,6 +30,7 @@ use super::wire::{
 };
 use caps::{within_answer_cap, within_evaluation_cap};
 use cargo::CargoNeeds;
+use load_case::Endpoint;
 
 /// Longest accepted id, in characters.
 const MAX_ID_CHARS: usize = 256;
@@ -101,6 +102,7 @@ pub fn analysis(
         &request.ship,
         &request.load_cases,
         request.options.gravity_m_s2,
+        Endpoint::Analyses,
     );
     let include_mass_points = request.options.include_mass_points;
     let safety_factor = securing::safety_factor(
@@ -215,6 +217,7 @@ pub fn accelerations(
         &request.ship,
         &request.load_cases,
         request.options.gravity_m_s2,
+        Endpoint::Accelerations,
     );
     let points_pointer = root.key("points");
     non_empty(&mut errors, &points_pointer, &request.points);
@@ -349,17 +352,19 @@ pub fn limits(request: &LimitsRequest, limits: &RequestCaps) -> Result<LimitsQue
     }))
 }
 
-/// The ship, load cases and gravity, validated together (motion cases need the ship's
-/// statistics).
+/// The ship, load cases and gravity of a request to `endpoint`, validated together (motion
+/// cases need the ship's statistics).
 fn motions(
     errors: &mut Errors,
     ship_input: &ShipInput,
     cases: &[LoadCaseInput],
     gravity_m_s2: f64,
+    endpoint: Endpoint,
 ) -> Option<LoadCaseSet> {
     let root = Pointer::root();
     let context = ship::context(errors, &root.key("ship"), ship_input, cases);
-    let load_cases = load_case::load_cases(errors, &root.key("load_cases"), cases, &context);
+    let load_cases =
+        load_case::load_cases(errors, &root.key("load_cases"), cases, &context, endpoint);
     let gravity = errors.check(
         &root.key("options").key("gravity_m_s2"),
         Gravity::new(gravity_m_s2),
@@ -462,6 +467,20 @@ mod testing {
     /// One error as the tests write it.
     pub(super) fn error(pointer: &str, message: &str) -> (String, String) {
         (pointer.to_owned(), message.to_owned())
+    }
+
+    /// One case of each spectral kind (`spectral`, `sea_state`, `regular_wave`), as
+    /// docs/spectral-method.md §12.2 writes them.
+    pub(super) fn spectral_kinds() -> serde_json::Value {
+        serde_json::json!([
+            {"id": "na", "type": "spectral",
+                "wave_climate": {"preset": "iacs_rec34_north_atlantic"}},
+            {"id": "storm", "type": "sea_state", "significant_wave_height_m": 8.0,
+                "zero_upcrossing_period_s": 10.5, "spectrum": {"type": "pierson_moskowitz"},
+                "heading_deg": 150.0, "speed_knots": 5.0},
+            {"id": "swell", "type": "regular_wave", "amplitude_m": 2.0, "period_s": 12.0,
+                "heading_deg": 90.0, "speed_knots": 5.0},
+        ])
     }
 }
 

@@ -1,10 +1,11 @@
-//! Load cases in (motion cases, instants, CSS Annex 13, the rule generators), and the
-//! description of each field they produce out.
+//! Load cases in (motion cases, instants, CSS Annex 13, the rule generators, and the kinds of
+//! the spectral method, whose parts are in [`super::spectral`]), and the description of each
+//! field they produce out.
 
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::Coordinates;
+use super::{Coordinates, RegularWaveCaseInput, SeaStateCaseInput, SpectralCaseInput};
 
 from_objects_only!(
     NobleDentonInput,
@@ -36,6 +37,15 @@ pub enum LoadCaseInput {
     NobleDenton(NobleDentonInput),
     /// DNV-RU-SHIP Pt.3 Ch.4 dynamic load cases: up to 22 generated cases.
     DnvRules(DnvRulesInput),
+    /// The spectral method's long term (docs/spectral-method.md §8, §12.2): the ship's RAOs
+    /// (`ship.raos`) in a wave climate; gives statistics, not a field of its own.
+    Spectral(SpectralCaseInput),
+    /// One sea state of the spectral method (§7, §12.2): short-term statistics of the
+    /// responses to it; gives statistics, not a field of its own.
+    SeaState(SeaStateCaseInput),
+    /// A regular wave of the spectral method (§10.3, §12.2): the amplitude and phase of each
+    /// response to it.
+    RegularWave(RegularWaveCaseInput),
 }
 
 /// Vessel classes of the Noble Denton default criteria.
@@ -199,6 +209,9 @@ impl LoadCaseInput {
             LoadCaseInput::CssAnnex13(case) => &case.id,
             LoadCaseInput::NobleDenton(case) => &case.id,
             LoadCaseInput::DnvRules(case) => &case.id,
+            LoadCaseInput::Spectral(case) => &case.id,
+            LoadCaseInput::SeaState(case) => &case.id,
+            LoadCaseInput::RegularWave(case) => &case.id,
         }
     }
 }

@@ -3,7 +3,7 @@
 use serde::Deserialize;
 use utoipa::ToSchema;
 
-use super::Coordinates;
+use super::{Coordinates, RaosInput};
 
 from_objects_only!(
     ShipInput,
@@ -70,6 +70,13 @@ pub struct ShipInput {
     /// Long-term single amplitudes of motion and acceleration; required by motion cases.
     #[serde(default)]
     pub motion_statistics: Option<MotionStatisticsInput>,
+    /// The ship's six RAOs at its motion reference point (docs/spectral-method.md §12.1): a
+    /// supplier's table with every convention declared (`source: table`, §2.2), or the
+    /// closed-form estimate from the main particulars (`source: closed_form`, §3). Required by
+    /// the `spectral`, `sea_state` and `regular_wave` load cases; requires `length_pp_m`, and
+    /// the closed form also `breadth_m`, `draught_m` and `block_coefficient`.
+    #[serde(default)]
+    pub raos: Option<RaosInput>,
 }
 
 /// The ship's long-term (e.g. 10⁻⁸ exceedance) motion statistics.
