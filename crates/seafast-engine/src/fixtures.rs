@@ -59,3 +59,24 @@ pub const DNV_TEST_VECTOR_SHIP: crate::sources::rules::dnv::DnvParticulars =
         gm_m: 0.07 * 30.2,
         bilge_keels: true,
     };
+
+/// Closed-form RAOs (`docs/spectral-method.md` §3) of the paper's 21 000 TEU ship: 386 × 58.6 ×
+/// 16.1 m, C_B 0.65, a natural roll period of 20 s and a roll damping ratio of 0.08.
+pub fn paper_ship_raos() -> crate::spectral::raos::rao::ShipRaos {
+    use crate::spectral::raos::closed_form::{
+        ClosedFormParticulars, ClosedFormRaos, RollPeriodInput,
+    };
+    let particulars = ClosedFormParticulars {
+        length_pp_m: 386.0,
+        breadth_m: 58.6,
+        draught_m: 16.1,
+        block_coefficient: 0.65,
+        roll_period: RollPeriodInput::Given {
+            roll_period_s: 20.0,
+        },
+        roll_damping_ratio: 0.08,
+    };
+    let raos = ClosedFormRaos::new(&particulars, crate::quantities::Gravity::STANDARD)
+        .expect("the paper's ship is within the closed form's ranges");
+    crate::spectral::raos::rao::ShipRaos::ClosedForm(raos)
+}

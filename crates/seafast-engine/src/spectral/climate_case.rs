@@ -78,9 +78,7 @@ impl ClimateCase {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spectral::raos::closed_form::{
-        ClosedFormParticulars, ClosedFormRaos, RollPeriodInput,
-    };
+    use crate::fixtures::paper_ship_raos as paper_ship;
     use crate::spectral::sea::climate::{
         MainHeadingInput, MainHeadings, PeriodParameter, ScatterDiagram, WaveClimateInput,
     };
@@ -88,22 +86,6 @@ mod tests {
     use crate::spectral::sea::spectrum::Spectrum;
     use crate::spectral::sea::spreading::SpreadingFunction;
     use proptest::prelude::*;
-
-    /// The closed-form RAOs of the paper's 21 000 TEU ship (386 × 58.6 × 16.1 m, C_B 0.65,
-    /// T_n 20 s, ζ 0.08).
-    fn paper_ship() -> ShipRaos {
-        let particulars = ClosedFormParticulars {
-            length_pp_m: 386.0,
-            breadth_m: 58.6,
-            draught_m: 16.1,
-            block_coefficient: 0.65,
-            roll_period: RollPeriodInput::Given {
-                roll_period_s: 20.0,
-            },
-            roll_damping_ratio: 0.08,
-        };
-        ShipRaos::ClosedForm(ClosedFormRaos::new(&particulars, Gravity::STANDARD).unwrap())
-    }
 
     /// A climate of the given (Hs, Tz, occurrences) classes, long-crested, at one main heading.
     fn climate(classes: &[(f64, f64, f64)], heading_deg: f64, height_scale: f64) -> WaveClimate {

@@ -35,6 +35,9 @@ use std::f64::consts::PI;
 use std::fmt;
 use std::ops::Deref;
 
+/// A term e⁻⁴⁰ (4·10⁻¹⁸) below the largest of its kind is negligible in any sum over cells.
+const NEGLIGIBLE_EXPONENT: f64 = 40.0;
+
 /// Seconds in a year, Y_s = 365.25·86 400 s.
 pub const SECONDS_PER_YEAR: f64 = 365.25 * 86_400.0;
 /// A cell with m0 at most this fraction of the largest cell m0 is left out.
@@ -269,9 +272,28 @@ pub struct LongTermWorkspace {
     /// The solve's cells after dropping: π_c and k_c.
     active_weight: Vec<f64>,
     active_decay: Vec<f64>,
+    /// The active cells' terms π_c·e^{−k_c t} at the solve's current t.
+    terms: Vec<f64>,
 }
 
 impl LongTermWorkspace {
+    /// The exponent k_c·t above which a kept cell's terms at t = x² are below e⁻⁴⁰ (4·10⁻¹⁸)
+    /// of the terms of the cell of smallest k_c, whatever its weight and rate: such cells add
+    /// at most 10⁻¹⁴ of any sum over a climate's cells, so [`LongTermDistribution::at_level`]
+    /// skips their exponentials. ∞ when no cell carries weight.
+    fn negligible_exponent(&self, t: f64) -> f64 {
+        let Some(slowest) = (0..self.cell.len())
+            .filter(|&i| self.weight[i] > 0.0 && self.rate[i] > 0.0)
+            .min_by(|&a, &b| self.decay[a].total_cmp(&self.decay[b]))
+        else {
+            return f64::INFINITY;
+        };
+        let largest = |values: &[f64]| values.iter().copied().fold(0.0, f64::max);
+        let ratio = (largest(&self.weight) / self.weight[slowest])
+            .max(largest(&self.rate) / self.rate[slowest]);
+        self.decay[slowest] * t + ratio.ln() + NEGLIGIBLE_EXPONENT
+    }
+
     /// An empty workspace.
     pub fn new() -> Self {
         Self::default()
@@ -404,7 +426,11 @@ impl LongTermDistribution<'_> {
         let workspace = &*self.workspace;
         let (mut weighted, mut rated) = (0.0, 0.0);
         let mut contributions = TopContributions::EMPTY;
+        let skip_above = workspace.negligible_exponent(t);
         for i in 0..workspace.cell.len() {
+            if workspace.decay[i] * t > skip_above {
+                continue;
+            }
             let decay = (-workspace.decay[i] * t).exp();
             weighted += workspace.weight[i] * decay;
             let term = workspace.rate[i] * decay;
@@ -482,27 +508,29 @@ impl LongTermDistribution<'_> {
         } else {
             0.0
         };
-        // Drop after one evaluation at the lower end; the limit also bounds the dropped sum
-        // for very many cells.
-        let term_l = weight_l * (-decay_l * lower).exp();
-        let limit = term_l * DROP_FRACTION.min(DROPPED_SHARE / workspace.cell.len() as f64);
+        // Cells whose term falls below `fraction` of L's are dropped wherever t is known to lie
+        // below the root (their ratio to L's term only falls as t grows); the fraction also
+        // bounds the dropped sum for very many cells.
+        let fraction = DROP_FRACTION.min(DROPPED_SHARE / workspace.cell.len() as f64);
+        // Every weight is at most the largest, so a cell with k_c·t above
+        // ln(largest weight/(fraction·L's term)) is dropped at the lower end without its
+        // exponential: most cells of a climate are screened out so.
+        let largest_weight = workspace.weight.iter().copied().fold(0.0, f64::max);
+        let screen = (largest_weight / (fraction * weight_l)).ln() + decay_l * lower;
         workspace.active_weight.clear();
         workspace.active_decay.clear();
         for i in 0..workspace.cell.len() {
             let (weight, decay) = (workspace.weight[i], workspace.decay[i]);
-            if weight > 0.0 && weight * (-decay * lower).exp() >= limit {
+            if weight > 0.0 && decay * lower <= screen {
                 workspace.active_weight.push(weight);
                 workspace.active_decay.push(decay);
             }
         }
-        Ok(solve_squared_level(
-            &workspace.active_weight,
-            &workspace.active_decay,
-            q.ln(),
-            lower,
-            upper,
-        )
-        .sqrt())
+        let slowest = Term {
+            weight: weight_l,
+            decay: decay_l,
+        };
+        Ok(solve_squared_level(workspace, slowest, fraction, q.ln(), (lower, upper)).sqrt())
     }
 
     /// The level x (u) with n(x)·`return_period_years` = 1 (cycles weighting only), and the
@@ -543,15 +571,32 @@ fn decayed_sum(factors: &[f64], decays: &[f64], t: f64) -> f64 {
         .sum()
 }
 
-/// t = x² with `ln Σ π_c e^{−k_c t} = ln_q` inside [lower, upper]: Newton from the lower end,
-/// bisection whenever a step would leave the bracket.
-fn solve_squared_level(weights: &[f64], decays: &[f64], ln_q: f64, lower: f64, upper: f64) -> f64 {
-    let (mut below, mut above) = (lower, upper);
-    let mut t = lower;
+/// One cell's normalised weight π_c and decay k_c (1/u²).
+#[derive(Debug, Clone, Copy)]
+struct Term {
+    weight: f64,
+    decay: f64,
+}
+
+/// t = x² with `ln Σ π_c e^{−k_c t} = ln_q` inside `bracket` over the workspace's active
+/// cells: Newton from the lower end, bisection whenever a step would leave the bracket. At
+/// every t found below the root, the cells whose term is below `fraction` of the `slowest`
+/// cell's (L's) are dropped from the active arrays: their share only falls further.
+fn solve_squared_level(
+    workspace: &mut LongTermWorkspace,
+    slowest: Term,
+    fraction: f64,
+    ln_q: f64,
+    bracket: (f64, f64),
+) -> f64 {
+    let (mut below, mut above) = bracket;
+    let mut t = below;
     for _ in 0..MAX_SOLVE_STEPS {
         let (mut sum, mut slope) = (0.0, 0.0);
-        for (weight, decay) in weights.iter().zip(decays) {
+        workspace.terms.clear();
+        for (weight, decay) in workspace.active_weight.iter().zip(&workspace.active_decay) {
             let term = weight * (-decay * t).exp();
+            workspace.terms.push(term);
             sum += term;
             slope += decay * term;
         }
@@ -561,6 +606,17 @@ fn solve_squared_level(weights: &[f64], decays: &[f64], ln_q: f64, lower: f64, u
         }
         if residual > 0.0 {
             below = t;
+            let limit = fraction * slowest.weight * (-slowest.decay * t).exp();
+            let mut kept = 0;
+            for index in 0..workspace.terms.len() {
+                if workspace.terms[index] >= limit {
+                    workspace.active_weight[kept] = workspace.active_weight[index];
+                    workspace.active_decay[kept] = workspace.active_decay[index];
+                    kept += 1;
+                }
+            }
+            workspace.active_weight.truncate(kept);
+            workspace.active_decay.truncate(kept);
         } else {
             above = t;
         }
