@@ -30,7 +30,13 @@ pub fn run(body: &[u8], calculation: &Calculation<'_>) -> Result<AccelerationRes
             })
         })
         .collect();
-    Ok(AccelerationResponse { results })
+    Ok(AccelerationResponse {
+        results,
+        spectral: Vec::new(),
+        spectral_cases: Vec::new(),
+        ship_raos: None,
+        warnings: Vec::new(),
+    })
 }
 
 /// Specific force at points of the ship.

@@ -3,7 +3,10 @@
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::{Coordinates, LoadCaseInput, ShipInput};
+use super::{
+    Coordinates, LoadCaseInput, ShipInput, ShipRaosOutput, SpectralCaseOutput, SpectralPointOutput,
+    SpectralWarningOutput,
+};
 
 from_objects_only!(FieldPointInput, AccelerationOptions, AccelerationRequest);
 
@@ -26,11 +29,17 @@ pub struct FieldPointInput {
 pub struct AccelerationOptions {
     /// Gravity, in m/s² (default 9.81).
     pub gravity_m_s2: f64,
+    /// Whether `ship_raos.canonical` echoes the table after its conversion to the canonical
+    /// conventions (default false; docs/spectral-method.md §12.4).
+    pub echo_canonical_raos: bool,
 }
 
 impl Default for AccelerationOptions {
     fn default() -> Self {
-        Self { gravity_m_s2: 9.81 }
+        Self {
+            gravity_m_s2: 9.81,
+            echo_canonical_raos: false,
+        }
     }
 }
 
@@ -76,6 +85,27 @@ pub struct FieldPointOutput {
 /// The response of `POST /v1/accelerations`.
 #[derive(Debug, Clone, Serialize, ToSchema)]
 pub struct AccelerationResponse {
-    /// One per point × load case × extreme, point-major, in request order.
+    /// One per point × load case × extreme, point-major, in request order (spectral-kind
+    /// cases have no field and no row here).
     pub results: Vec<FieldPointOutput>,
+    /// The statistics of the dynamic specific force per point × spectral-kind case
+    /// (`spectral`, `sea_state`, `regular_wave`), point-major, in request order; absent
+    /// without such a case (docs/spectral-method.md §12.3).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[schema(nullable = false)]
+    pub spectral: Vec<SpectralPointOutput>,
+    /// Each spectral-kind case as resolved; absent without one.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[schema(nullable = false)]
+    pub spectral_cases: Vec<SpectralCaseOutput>,
+    /// The ship's RAOs as used, with the table's checks and coverage; absent without a
+    /// spectral-kind case.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
+    pub ship_raos: Option<ShipRaosOutput>,
+    /// Warnings of the spectral method (closed-form RAOs, table coverage, large roll);
+    /// absent without a spectral-kind case.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[schema(nullable = false)]
+    pub warnings: Vec<SpectralWarningOutput>,
 }

@@ -71,6 +71,21 @@ impl RegularWave {
         Ok(wave)
     }
 
+    /// a, in m.
+    pub fn amplitude_m(&self) -> f64 {
+        self.amplitude_m
+    }
+
+    /// The wave period 2π/ω, in s.
+    pub fn period_s(&self) -> f64 {
+        2.0 * PI / self.frequency_rad_s
+    }
+
+    /// β, the direction the wave travels to, in degrees.
+    pub fn heading_deg(&self) -> f64 {
+        self.heading_deg
+    }
+
     /// ω, in rad/s.
     pub fn frequency_rad_s(&self) -> f64 {
         self.frequency_rad_s
