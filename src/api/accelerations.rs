@@ -1,12 +1,26 @@
-//! `POST /v1/accelerations`: the specific force, and its gravity part, at given points.
+//! `POST /v1/accelerations`: the specific force, and its gravity part, at given points; and,
+//! for the spectral kinds, the statistics of its dynamic part (`docs/spectral-method.md` §6,
+//! §12.3).
 
 use axum::extract::State;
+
+use seafast_engine::ShipPoint;
+use seafast_engine::quantities::Gravity;
+use seafast_engine::spectral::climate_case::ClimateCase;
+use seafast_engine::spectral::response::point::specific_force;
+use seafast_engine::spectral::sea_state_case::SeaStateCase;
 
 use super::body::{AnswerEncoding, JsonBody, JsonResponse};
 use super::error::{ApiError, BodyProblems};
 use super::parse::{explain_underflow, parse};
+use super::spectral;
 use super::validate;
-use super::wire::{AccelerationRequest, AccelerationResponse, FieldPointOutput};
+use super::validate::spectral::{SpectralCase, ValidRaos};
+use super::wire::{
+    AccelerationRequest, AccelerationResponse, FieldPointOutput, RegularWaveOutput,
+    RegularWaveResponseOutput, SpectralCaseOutput, SpectralComponentOutput, SpectralKindOutput,
+    SpectralPointOutput, SpectralSpecificForceOutput, SpectralWarningOutput,
+};
 use super::{AppState, Calculation};
 
 /// Runs an acceleration request from its JSON bytes.
@@ -30,13 +44,279 @@ pub fn run(body: &[u8], calculation: &Calculation<'_>) -> Result<AccelerationRes
             })
         })
         .collect();
-    Ok(AccelerationResponse {
+    let mut response = AccelerationResponse {
         results,
         spectral: Vec::new(),
         spectral_cases: Vec::new(),
         ship_raos: None,
         warnings: Vec::new(),
-    })
+    };
+    if let Some(raos) = &valid.raos {
+        // Each spectral case's place among the request's load cases, for a refusal's pointer.
+        let pointers = valid
+            .spectral
+            .iter()
+            .map(|case| {
+                let id = case_id(case);
+                let index = request
+                    .load_cases
+                    .iter()
+                    .position(|input| input.id() == id)
+                    .unwrap_or_default();
+                format!("/load_cases/{index}")
+            })
+            .collect();
+        let spectral = Spectral {
+            raos,
+            pointers,
+            points: &valid.points,
+            reference: valid.motions.motion_reference,
+            gravity: valid.motions.gravity,
+            stop_requested: calculation.stop_requested,
+        };
+        spectral.answer(&valid.spectral, &mut response)?;
+    }
+    Ok(response)
+}
+
+/// The spectral-kind cases of one request against its points.
+struct Spectral<'a> {
+    raos: &'a ValidRaos,
+    /// `/load_cases/N` of each spectral case.
+    pointers: Vec<String>,
+    points: &'a [(String, ShipPoint)],
+    reference: ShipPoint,
+    gravity: Gravity,
+    stop_requested: &'a (dyn Fn() -> bool + Sync),
+}
+
+impl Spectral<'_> {
+    /// Fills the spectral parts of `response`: per case, the statistics at every point, then
+    /// point-major rows.
+    fn answer(
+        &self,
+        cases: &[SpectralCase],
+        response: &mut AccelerationResponse,
+    ) -> Result<(), ApiError> {
+        let mut warnings: Vec<SpectralWarningOutput> = self.raos.warnings.clone();
+        let mut echo = self.raos.echo.clone();
+        let mut per_case: Vec<Vec<SpectralSpecificForceOutput>> = Vec::with_capacity(cases.len());
+        let mut kinds = Vec::with_capacity(cases.len());
+        for (position, case) in cases.iter().enumerate() {
+            let (kind, output, rows) = self.case(position, case, &mut echo, &mut warnings)?;
+            kinds.push((case_id(case), kind));
+            response.spectral_cases.push(output);
+            per_case.push(rows);
+        }
+        for (point, (point_id, _)) in self.points.iter().enumerate() {
+            for ((load_case_id, kind), rows) in kinds.iter().zip(&per_case) {
+                response.spectral.push(SpectralPointOutput {
+                    point_id: point_id.clone(),
+                    load_case_id: load_case_id.clone(),
+                    kind: *kind,
+                    specific_force: rows[point].clone(),
+                });
+            }
+        }
+        response.ship_raos = Some(echo);
+        response.warnings = warnings;
+        Ok(())
+    }
+
+    /// One case: its kind, its resolved echo and the statistics at every point.
+    fn case(
+        &self,
+        position: usize,
+        case: &SpectralCase,
+        echo: &mut super::wire::ShipRaosOutput,
+        warnings: &mut Vec<SpectralWarningOutput>,
+    ) -> Result<
+        (
+            SpectralKindOutput,
+            SpectralCaseOutput,
+            Vec<SpectralSpecificForceOutput>,
+        ),
+        ApiError,
+    > {
+        let raos = &self.raos.raos;
+        let pointer = &self.pointers[position];
+        match case {
+            SpectralCase::LongTerm {
+                id,
+                climate,
+                exceedance,
+                motion_statistics,
+            } => {
+                let long_term = ClimateCase::new(climate.climate.clone(), raos, self.gravity)
+                    .map_err(|error| spectral::case_refused(pointer, &error))?;
+                *echo = spectral::raos_for_case(
+                    &ValidRaos {
+                        raos: raos.clone(),
+                        echo: echo.clone(),
+                        warnings: Vec::new(),
+                    },
+                    long_term.grid(),
+                    warnings,
+                );
+                let mut output = spectral::long_term_case(
+                    Some(id.clone()),
+                    climate,
+                    exceedance,
+                    long_term.grid(),
+                );
+                if *motion_statistics {
+                    let (statistics, details) =
+                        spectral::motion_statistics(&long_term, exceedance)?;
+                    spectral::large_roll(statistics.amplitudes.roll_deg, warnings);
+                    output.motion_statistics = Some(statistics);
+                    output.motion_statistics_details = Some(details);
+                }
+                let mut solver = long_term.solver(exceedance.weighting, exceedance.exceedance);
+                let rows = self.each_point(|offset| {
+                    let [x, y, z] = specific_force(offset, self.gravity).map(|component| {
+                        solver
+                            .solve(&component)
+                            .map(|statistic| SpectralComponentOutput {
+                                long_term: Some(spectral::long_term(
+                                    &statistic,
+                                    long_term.climate(),
+                                    exceedance,
+                                )),
+                                short_term: None,
+                                regular_wave: None,
+                            })
+                    });
+                    Ok(SpectralSpecificForceOutput {
+                        x: x.map_err(spectral::internal)?,
+                        y: y.map_err(spectral::internal)?,
+                        z: z.map_err(spectral::internal)?,
+                    })
+                })?;
+                Ok((SpectralKindOutput::Spectral, output, rows))
+            }
+            SpectralCase::SeaState {
+                id,
+                exposure,
+                speed_knots,
+                echo: sea_state,
+            } => {
+                let short_term = SeaStateCase::new(exposure.clone(), raos, self.gravity)
+                    .map_err(|error| spectral::case_refused(pointer, &error))?;
+                *echo = spectral::raos_for_case(
+                    &ValidRaos {
+                        raos: raos.clone(),
+                        echo: echo.clone(),
+                        warnings: Vec::new(),
+                    },
+                    short_term.grid(),
+                    warnings,
+                );
+                let duration_h = exposure.duration_s / 3600.0;
+                let rows = self.each_point(|offset| {
+                    let [x, y, z] = specific_force(offset, self.gravity).map(|component| {
+                        short_term
+                            .statistics(&component)
+                            .map(|statistic| SpectralComponentOutput {
+                                long_term: None,
+                                short_term: Some(spectral::short_term(&statistic, duration_h)),
+                                regular_wave: None,
+                            })
+                            .map_err(|_| ApiError::Internal)
+                    });
+                    Ok(SpectralSpecificForceOutput {
+                        x: x?,
+                        y: y?,
+                        z: z?,
+                    })
+                })?;
+                let output = SpectralCaseOutput {
+                    load_case_id: Some(id.clone()),
+                    kind: SpectralKindOutput::SeaState,
+                    speed_knots: *speed_knots,
+                    speed_origin: super::wire::SpeedOriginOutput::Request,
+                    climate: None,
+                    frequency_grid: Some(spectral::frequency_grid(short_term.grid())),
+                    exceedance: None,
+                    sea_state: Some(spectral::discretised(sea_state, &short_term)),
+                    regular_wave: None,
+                    motion_statistics: None,
+                    motion_statistics_details: None,
+                };
+                Ok((SpectralKindOutput::SeaState, output, rows))
+            }
+            SpectralCase::RegularWave {
+                id,
+                wave,
+                speed_knots,
+            } => {
+                let at_wave = wave.raos(raos);
+                let rows = self.each_point(|offset| {
+                    let [x, y, z] = specific_force(offset, self.gravity).map(|component| {
+                        let value = wave.response(&at_wave, &component);
+                        SpectralComponentOutput {
+                            long_term: None,
+                            short_term: None,
+                            regular_wave: Some(RegularWaveResponseOutput {
+                                amplitude_m_s2: value.norm(),
+                                phase_deg: value.arg().to_degrees(),
+                            }),
+                        }
+                    });
+                    Ok(SpectralSpecificForceOutput { x, y, z })
+                })?;
+                let output = SpectralCaseOutput {
+                    load_case_id: Some(id.clone()),
+                    kind: SpectralKindOutput::RegularWave,
+                    speed_knots: *speed_knots,
+                    speed_origin: super::wire::SpeedOriginOutput::Request,
+                    climate: None,
+                    frequency_grid: None,
+                    exceedance: None,
+                    sea_state: None,
+                    regular_wave: Some(RegularWaveOutput {
+                        amplitude_m: wave.amplitude_m(),
+                        period_s: wave.period_s(),
+                        heading_deg: wave.heading_deg(),
+                        wave_frequency_rad_s: wave.frequency_rad_s(),
+                        wavelength_m: wave.wavelength_m(),
+                        steepness: wave.steepness(),
+                        encounter_frequency_rad_s: wave.encounter_frequency_rad_s(),
+                        encounter_period_s: wave.encounter_period_s(),
+                    }),
+                    motion_statistics: None,
+                    motion_statistics_details: None,
+                };
+                Ok((SpectralKindOutput::RegularWave, output, rows))
+            }
+        }
+    }
+
+    /// `statistics` at every point (its offset from R), stopping when the calculation is told
+    /// to.
+    fn each_point(
+        &self,
+        mut statistics: impl FnMut(
+            seafast_engine::ShipVector,
+        ) -> Result<SpectralSpecificForceOutput, ApiError>,
+    ) -> Result<Vec<SpectralSpecificForceOutput>, ApiError> {
+        let mut rows = Vec::with_capacity(self.points.len());
+        for (_, point) in self.points {
+            if (self.stop_requested)() {
+                return Err(ApiError::Stopped);
+            }
+            rows.push(statistics(point - self.reference)?);
+        }
+        Ok(rows)
+    }
+}
+
+/// A spectral-kind case's id.
+fn case_id(case: &SpectralCase) -> String {
+    match case {
+        SpectralCase::LongTerm { id, .. }
+        | SpectralCase::SeaState { id, .. }
+        | SpectralCase::RegularWave { id, .. } => id.clone(),
+    }
 }
 
 /// Specific force at points of the ship.
@@ -47,7 +327,7 @@ pub fn run(body: &[u8], calculation: &Calculation<'_>) -> Result<AccelerationRes
     tag = "analysis",
     request_body(content = AccelerationRequest, description = "Ship, points and load cases"),
     responses(
-        (status = 200, description = "Specific force and its gravity part per point × load case", body = AccelerationResponse),
+        (status = 200, description = "Specific force and its gravity part per point × load case, and the statistics of its dynamic part per point × spectral-kind case", body = AccelerationResponse),
         BodyProblems,
     )
 )]
@@ -56,6 +336,7 @@ pub async fn create(
     encoding: AnswerEncoding,
     body: JsonBody,
 ) -> Result<JsonResponse, ApiError> {
-    // Points × fields, bounded by the caps to milliseconds: nothing to stop.
+    // Points × fields, bounded by the caps to milliseconds; spectral cases check for a stop
+    // between points.
     state.calculate(encoding, body, run).await
 }

@@ -2,7 +2,7 @@
 //! the tests alike.
 //!
 //! Routes: `POST /v1/analyses`, `POST /v1/accelerations`, `POST /v1/limits`,
-//! `GET /v1/rule-sets`, `GET /healthz`, `GET /openapi.json`, `GET /metrics`, `GET /docs`
+//! `POST /v1/motion-statistics`, `GET /v1/rule-sets`, `GET /healthz`, `GET /openapi.json`, `GET /metrics`, `GET /docs`
 //! (Swagger UI, served from the binary). Every rejection is an RFC 9457 problem document (see
 //! [`error`]).
 //!
@@ -18,10 +18,12 @@ pub mod gate;
 pub mod limits;
 pub mod meta;
 pub mod metrics;
+pub mod motion_statistics;
 pub mod openapi;
 pub mod parse;
 pub mod rule_sets;
 pub mod shape;
+pub mod spectral;
 pub mod validate;
 pub mod wire;
 
@@ -244,6 +246,7 @@ pub(crate) fn documented_routes() -> OpenApiRouter<AppState> {
         .routes(routes!(analyses::create))
         .routes(routes!(accelerations::create))
         .routes(routes!(limits::create))
+        .routes(routes!(motion_statistics::create))
         .routes(routes!(rule_sets::list))
         .routes(routes!(meta::health))
         .routes(routes!(meta::openapi_document))

@@ -8,7 +8,7 @@ use utoipa::OpenApi;
 
 use super::error::{FieldError, Problem};
 use super::validate::RequestCaps;
-use super::{Calculation, accelerations, analyses, limits};
+use super::{Calculation, accelerations, analyses, limits, motion_statistics};
 
 #[derive(OpenApi)]
 #[openapi(
@@ -57,6 +57,15 @@ pub const ELASTIC_EXAMPLE: &str = include_str!("../../openapi/examples/elastic-s
 pub const LIMITS_EXAMPLE: &str = include_str!("../../openapi/examples/limits.json");
 /// A small `/v1/accelerations` request.
 pub const ACCELERATIONS_EXAMPLE: &str = include_str!("../../openapi/examples/accelerations.json");
+/// The spectral kinds at two deck points: North Atlantic long term, a 3-hour storm, a swell.
+pub const SPECTRAL_ACCELERATIONS_EXAMPLE: &str =
+    include_str!("../../openapi/examples/spectral-accelerations.json");
+/// The 21 000 TEU ship's motion statistics from closed-form RAOs in the IACS North Atlantic.
+pub const MOTION_STATISTICS_EXAMPLE: &str =
+    include_str!("../../openapi/examples/motion-statistics.json");
+/// A 100 m ship's motion statistics from a small supplier RAO table.
+pub const MOTION_STATISTICS_TABLE_EXAMPLE: &str =
+    include_str!("../../openapi/examples/motion-statistics-table.json");
 
 /// An example request: its name, a one-line summary and its JSON text.
 type NamedExample = (&'static str, &'static str, &'static str);
@@ -214,7 +223,7 @@ pub fn document() -> Value {
     let mut document = serde_json::to_value(api).unwrap_or(Value::Null);
     merge_tagged_unions(&mut document);
     hoist_nullable_reference_descriptions(&mut document);
-    let examples: [(&str, &[NamedExample]); 3] = [
+    let examples: [(&str, &[NamedExample]); 4] = [
         (
             "/v1/analyses",
             &[
@@ -245,11 +254,33 @@ pub fn document() -> Value {
         ),
         (
             "/v1/accelerations",
-            &[(
-                "points",
-                "Two deck points in a motion case and a heel",
-                ACCELERATIONS_EXAMPLE,
-            )],
+            &[
+                (
+                    "points",
+                    "Two deck points in a motion case and a heel",
+                    ACCELERATIONS_EXAMPLE,
+                ),
+                (
+                    "spectral",
+                    "Two deck points: North Atlantic long term, a 3-hour storm, a swell",
+                    SPECTRAL_ACCELERATIONS_EXAMPLE,
+                ),
+            ],
+        ),
+        (
+            "/v1/motion-statistics",
+            &[
+                (
+                    "paper_ship_closed_form",
+                    "The 21000 TEU ship from closed-form RAOs, IACS North Atlantic",
+                    MOTION_STATISTICS_EXAMPLE,
+                ),
+                (
+                    "supplier_table",
+                    "A 100 m ship from a supplier's RAO table at 12 kn",
+                    MOTION_STATISTICS_TABLE_EXAMPLE,
+                ),
+            ],
         ),
     ];
     for (path, named) in examples {
@@ -304,6 +335,9 @@ fn answer(path: &str, request: &str) -> Option<Value> {
             serde_json::to_value(accelerations::run(body, &calculation).ok()?).ok()
         }
         "/v1/limits" => serde_json::to_value(limits::run(body, &calculation).ok()?).ok(),
+        "/v1/motion-statistics" => {
+            serde_json::to_value(motion_statistics::run(body, &calculation).ok()?).ok()
+        }
         _ => None,
     }
 }

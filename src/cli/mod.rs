@@ -1,5 +1,5 @@
 //! The command line: `seafast serve`, one subcommand per body endpoint (`analyze`,
-//! `accelerations`, `limits`, each `FILE|-`), `seafast openapi`.
+//! `accelerations`, `limits`, `motion-statistics`, each `FILE|-`), `seafast openapi`.
 
 mod table;
 
@@ -46,6 +46,10 @@ enum Command {
     ///
     /// Exit status: 0 done, 2 invalid input.
     Limits(BodyArgs),
+    /// The ship's twelve long-term motion statistics (the body of POST /v1/motion-statistics).
+    ///
+    /// Exit status: 0 done, 2 invalid input.
+    MotionStatistics(BodyArgs),
     /// Print the OpenAPI document.
     Openapi,
 }
@@ -67,6 +71,9 @@ struct LimitArgs {
     /// Most bytes of one answer, estimated from the request before any work (past it, 422).
     #[arg(long, env = "SEAFAST_MAX_ANSWER_BYTES", default_value_t = RequestCaps::default().max_answer_bytes)]
     max_answer_bytes: u64,
+    /// Most cell responses in one request: Σ over its long-term spectral cases of cells (sea states × main headings) × responses (3 per point, or the 12 motion statistics).
+    #[arg(long, env = "SEAFAST_MAX_SPECTRAL_CELL_RESPONSES", default_value_t = RequestCaps::default().max_spectral_cell_responses)]
+    max_spectral_cell_responses: u64,
 }
 
 impl LimitArgs {
@@ -77,6 +84,7 @@ impl LimitArgs {
             max_evaluations: self.max_evaluations,
             max_work_units: self.max_work_units,
             max_answer_bytes: self.max_answer_bytes,
+            max_spectral_cell_responses: self.max_spectral_cell_responses,
         }
     }
 }
@@ -166,6 +174,10 @@ pub fn run() -> ExitCode {
         }
         Command::Limits(args) => answer(&args, api::limits::run, table::limits)
             .map_or_else(|code| code, |_| ExitCode::SUCCESS),
+        Command::MotionStatistics(args) => {
+            answer(&args, api::motion_statistics::run, table::motion_statistics)
+                .map_or_else(|code| code, |_| ExitCode::SUCCESS)
+        }
         Command::Openapi => match write_stdout(&api::openapi::document_text()) {
             Ok(()) => ExitCode::SUCCESS,
             Err(code) => code,

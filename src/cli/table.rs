@@ -1,7 +1,9 @@
 //! `--format table`: the answers as a person reads them, one row per cargo item (or point),
 //! columns padded to their widest cell.
 
-use crate::api::wire::{AccelerationResponse, AnalysisResponse, LimitsResponse};
+use crate::api::wire::{
+    AccelerationResponse, AnalysisResponse, LimitsResponse, MotionStatisticsResponse,
+};
 
 use super::json_name;
 
@@ -128,6 +130,38 @@ pub fn accelerations(response: &AccelerationResponse) -> String {
         &["point", "label", "f_x (m/s²)", "f_y (m/s²)", "f_z (m/s²)"],
         &rows,
     )
+}
+
+/// The twelve motion statistics with their units and mean periods.
+pub fn motion_statistics(response: &MotionStatisticsResponse) -> String {
+    let details = &response.details;
+    let rows: Vec<Vec<String>> = [
+        ("surge", &details.surge_m),
+        ("sway", &details.sway_m),
+        ("heave", &details.heave_m),
+        ("roll", &details.roll_deg),
+        ("pitch", &details.pitch_deg),
+        ("yaw", &details.yaw_deg),
+        ("surge acceleration", &details.surge_m_s2),
+        ("sway acceleration", &details.sway_m_s2),
+        ("heave acceleration", &details.heave_m_s2),
+        ("roll acceleration", &details.roll_rad_s2),
+        ("pitch acceleration", &details.pitch_rad_s2),
+        ("yaw acceleration", &details.yaw_rad_s2),
+    ]
+    .into_iter()
+    .map(|(name, detail)| {
+        vec![
+            name.to_owned(),
+            format!("{:.4}", detail.value),
+            json_name(&detail.unit),
+            detail
+                .mean_zero_upcrossing_period_s
+                .map_or_else(|| "-".to_owned(), |period| format!("{period:.2}")),
+        ]
+    })
+    .collect();
+    render(&["quantity", "value", "unit", "mean period (s)"], &rows)
 }
 
 #[cfg(test)]

@@ -18,37 +18,6 @@ const ACCELERATIONS: &str = "/v1/accelerations";
 // Editing bodies
 // ----------------------------------------------------------------------------------------------
 
-/// `body` with the member or element at `pointer` set to `value` (a member is added if absent).
-fn set(mut body: Value, pointer: &str, value: Value) -> Value {
-    let (parent, last) = pointer
-        .rsplit_once('/')
-        .unwrap_or_else(|| panic!("`{pointer}` is not a pointer"));
-    match body.pointer_mut(parent) {
-        Some(Value::Object(members)) => {
-            members.insert(last.to_owned(), value);
-        }
-        Some(Value::Array(items)) => {
-            let index: usize = last.parse().unwrap();
-            items[index] = value;
-        }
-        _ => panic!("no object or array at `{parent}`"),
-    }
-    body
-}
-
-/// `body` without the member at `pointer`.
-fn remove(mut body: Value, pointer: &str) -> Value {
-    let (parent, last) = pointer
-        .rsplit_once('/')
-        .unwrap_or_else(|| panic!("`{pointer}` is not a pointer"));
-    let removed = body
-        .pointer_mut(parent)
-        .and_then(Value::as_object_mut)
-        .and_then(|members| members.remove(last));
-    assert!(removed.is_some(), "no member at `{pointer}`");
-    body
-}
-
 /// `body` with a JSON array appended at `pointer`.
 fn push(mut body: Value, pointer: &str, value: Value) -> Value {
     body.pointer_mut(pointer)
@@ -868,9 +837,9 @@ fn acceleration_cases() -> Vec<Case> {
             pointers: &["/options/gravity_m_s2"],
         },
         Case {
-            name: "a regular wave, not yet answered here",
+            name: "a regular wave without ship.raos",
             body: push(base(), "/load_cases", regular_wave_case("swell")),
-            pointers: &["/load_cases/2/type"],
+            pointers: &["/ship/raos"],
         },
         Case {
             name: "a sea state without its speed",
@@ -886,31 +855,26 @@ fn acceleration_cases() -> Vec<Case> {
 
 #[tokio::test]
 async fn the_spectral_kinds_are_refused_saying_where_they_are_answered() {
+    // Trend probabilities, design waves and the phase sweep on cargo items are part 2 of the
+    // spectral method: analyses send the client to the endpoints that answer them.
     let kinds = json!([
         spectral_case("na"),
         sea_state_case("storm"),
         regular_wave_case("swell")
     ]);
-    let analyses = "spectral, sea_state and regular_wave cases are answered by \
+    let message = "spectral, sea_state and regular_wave cases are answered by \
         POST /v1/accelerations and POST /v1/motion-statistics";
-    let accelerations = "spectral, sea_state and regular_wave cases are not yet supported by \
-        POST /v1/accelerations";
-    for (path, base, message) in [
-        (ANALYSES, boxed(), analyses),
-        (ACCELERATIONS, example("accelerations.json"), accelerations),
-    ] {
-        let body = set(
-            set(base, "/ship/raos", closed_form_raos()),
-            "/load_cases",
-            kinds.clone(),
-        );
-        let answer = post_json(path, &body).await;
-        assert_eq!(answer.status, StatusCode::UNPROCESSABLE_ENTITY, "{path}");
-        let expected: Vec<(String, String)> = (0..3)
-            .map(|index| (format!("/load_cases/{index}/type"), message.to_owned()))
-            .collect();
-        assert_eq!(sorted_errors(&answer), expected, "{path}");
-    }
+    let body = set(
+        set(boxed(), "/ship/raos", closed_form_raos()),
+        "/load_cases",
+        kinds,
+    );
+    let answer = post_json(ANALYSES, &body).await;
+    assert_eq!(answer.status, StatusCode::UNPROCESSABLE_ENTITY);
+    let expected: Vec<(String, String)> = (0..3)
+        .map(|index| (format!("/load_cases/{index}/type"), message.to_owned()))
+        .collect();
+    assert_eq!(sorted_errors(&answer), expected);
 }
 
 #[tokio::test]

@@ -256,3 +256,34 @@ pub async fn assert_all_rejected(path: &str, cases: &[Case]) {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// `body` with the member or element at `pointer` set to `value` (a member is added if absent).
+pub fn set(mut body: Value, pointer: &str, value: Value) -> Value {
+    let (parent, last) = pointer
+        .rsplit_once('/')
+        .unwrap_or_else(|| panic!("`{pointer}` is not a pointer"));
+    match body.pointer_mut(parent) {
+        Some(Value::Object(members)) => {
+            members.insert(last.to_owned(), value);
+        }
+        Some(Value::Array(items)) => {
+            let index: usize = last.parse().unwrap();
+            items[index] = value;
+        }
+        _ => panic!("no object or array at `{parent}`"),
+    }
+    body
+}
+
+/// `body` without the member at `pointer`.
+pub fn remove(mut body: Value, pointer: &str) -> Value {
+    let (parent, last) = pointer
+        .rsplit_once('/')
+        .unwrap_or_else(|| panic!("`{pointer}` is not a pointer"));
+    let removed = body
+        .pointer_mut(parent)
+        .and_then(Value::as_object_mut)
+        .and_then(|members| members.remove(last));
+    assert!(removed.is_some(), "no member at `{pointer}`");
+    body
+}

@@ -64,6 +64,9 @@ async fn every_example_request_is_accepted() {
         ("/v1/analyses", "elastic-securing.json"),
         ("/v1/limits", "limits.json"),
         ("/v1/accelerations", "accelerations.json"),
+        ("/v1/accelerations", "spectral-accelerations.json"),
+        ("/v1/motion-statistics", "motion-statistics.json"),
+        ("/v1/motion-statistics", "motion-statistics-table.json"),
     ] {
         let answer = helpers::post_json(path, &helpers::example(name)).await;
         assert_eq!(answer.status, StatusCode::OK, "{name}: {}", answer.body);

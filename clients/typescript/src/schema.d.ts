@@ -106,6 +106,23 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/motion-statistics": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** The ship's twelve long-term motion statistics from its RAOs and a wave climate. */
+        post: operations["createMotionStatistics"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/v1/rule-sets": {
         parameters: {
             query?: never;
@@ -130,6 +147,12 @@ export interface components {
         /** @description Options of `POST /v1/accelerations`. */
         AccelerationOptions: {
             /**
+             * @description Whether `ship_raos.canonical` echoes the table after its conversion to the canonical
+             *     conventions (default false; docs/spectral-method.md §12.4).
+             * @default false
+             */
+            echo_canonical_raos: boolean;
+            /**
              * Format: double
              * @description Gravity, in m/s² (default 9.81).
              * @default 9.81
@@ -149,8 +172,29 @@ export interface components {
         };
         /** @description The response of `POST /v1/accelerations`. */
         AccelerationResponse: {
-            /** @description One per point × load case × extreme, point-major, in request order. */
+            /**
+             * @description One per point × load case × extreme, point-major, in request order (spectral-kind
+             *     cases have no field and no row here).
+             */
             results: components["schemas"]["FieldPointOutput"][];
+            /**
+             * @description The ship's RAOs as used, with the table's checks and coverage; absent without a
+             *     spectral-kind case.
+             */
+            ship_raos?: components["schemas"]["ShipRaosOutput"];
+            /**
+             * @description The statistics of the dynamic specific force per point × spectral-kind case
+             *     (`spectral`, `sea_state`, `regular_wave`), point-major, in request order; absent
+             *     without such a case (docs/spectral-method.md §12.3).
+             */
+            spectral?: components["schemas"]["SpectralPointOutput"][];
+            /** @description Each spectral-kind case as resolved; absent without one. */
+            spectral_cases?: components["schemas"]["SpectralCaseOutput"][];
+            /**
+             * @description Warnings of the spectral method (closed-form RAOs, table coverage, large roll);
+             *     absent without a spectral-kind case.
+             */
+            warnings?: components["schemas"]["SpectralWarningOutput"][];
         };
         /**
          * @description What an elastic device holds against.
@@ -211,6 +255,11 @@ export interface components {
             /** @description One per cargo item. */
             summary: components["schemas"]["CargoSummary"][];
         };
+        /**
+         * @description An angle unit.
+         * @enum {string}
+         */
+        AngleUnitInput: "deg" | "rad";
         /** @description Angular velocity at one instant. */
         AngularVelocityInput: {
             /**
@@ -325,6 +374,33 @@ export interface components {
              * @description Weight part (tipping checks: the restoring moment, in kN·m).
              */
             weight: number | null;
+        };
+        /**
+         * @description The six canonical RAOs, per unit wave amplitude, time dependence e^{+iω_e t}, lead over
+         *     the crest at R.
+         */
+        CanonicalRaoValuesOutput: {
+            /** @description H3, in m/m. */
+            heave: components["schemas"]["ComplexTableOutput"];
+            /** @description H5, in rad/m. */
+            pitch: components["schemas"]["ComplexTableOutput"];
+            /** @description H4, in rad/m. */
+            roll: components["schemas"]["ComplexTableOutput"];
+            /** @description H1, in m/m. */
+            surge: components["schemas"]["ComplexTableOutput"];
+            /** @description H2, in m/m. */
+            sway: components["schemas"]["ComplexTableOutput"];
+            /** @description H6, in rad/m. */
+            yaw: components["schemas"]["ComplexTableOutput"];
+        };
+        /** @description The canonical table (§12.4): after §2.3 steps 1–5, at R, full circle. */
+        CanonicalRaosOutput: {
+            /** @description The table's frequencies as ω, ascending, in rad/s. */
+            frequencies_rad_s: number[];
+            /** @description The canonical headings β, in degrees, ascending in [0, 360). */
+            headings_deg: number[];
+            /** @description The six RAOs, each `[heading][frequency]` in the order above. */
+            values: components["schemas"]["CanonicalRaoValuesOutput"];
         };
         /** @description A cargo item. */
         CargoInput: {
@@ -498,6 +574,97 @@ export interface components {
             /** @description By the direct method (null without devices or direct load cases). */
             direct: components["schemas"]["GoverningCheck"] | null;
         };
+        /**
+         * @description A climate value a preset can supply (§8.1).
+         * @enum {string}
+         */
+        ClimateValueOutput: "spectrum" | "spreading" | "spreading_step_deg" | "main_headings" | "speed_knots";
+        /**
+         * @description The closed-form estimate from the main particulars (§3): for preliminary planning, not
+         *     a seakeeping calculation.
+         */
+        ClosedFormRaos: {
+            /**
+             * Format: double
+             * @description Roll damping ratio ζ, dimensionless (0.02–0.5); no default, since it governs beam-sea
+             *     roll.
+             */
+            roll_damping_ratio: number;
+            /**
+             * Format: double
+             * @description Natural roll period T_n, in s (3–60); default 2.3·π·k_r/√(g·GM) from `ship.gm_m` and
+             *     `ship.roll_radius_of_gyration_m`.
+             */
+            roll_period_s?: number | null;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            source: "closed_form";
+        };
+        /**
+         * @description The closed-form RAOs (§3), from `ship.length_pp_m`, `breadth_m`, `draught_m` and
+         *     `block_coefficient`; evaluated at each case's speed.
+         */
+        ClosedFormRaosInput: {
+            /**
+             * Format: double
+             * @description Roll damping ratio ζ, dimensionless (0.02–0.5); no default, since it governs beam-sea
+             *     roll.
+             */
+            roll_damping_ratio: number;
+            /**
+             * Format: double
+             * @description Natural roll period T_n, in s (3–60); default 2.3·π·k_r/√(g·GM) from `ship.gm_m` and
+             *     `ship.roll_radius_of_gyration_m`.
+             */
+            roll_period_s?: number | null;
+        };
+        /** @description The closed form's inputs as used (§3). */
+        ClosedFormRaosOutput: {
+            /**
+             * Format: double
+             * @description C_B, dimensionless.
+             */
+            block_coefficient: number;
+            /**
+             * Format: double
+             * @description B, in m.
+             */
+            breadth_m: number;
+            /**
+             * Format: double
+             * @description T, in m.
+             */
+            draught_m: number;
+            /**
+             * Format: double
+             * @description GM, in m, when T_n comes from it; else null.
+             */
+            gm_m: number | null;
+            /**
+             * Format: double
+             * @description L, in m.
+             */
+            length_pp_m: number;
+            /**
+             * Format: double
+             * @description The roll damping ratio ζ, dimensionless.
+             */
+            roll_damping_ratio: number;
+            /** @description Where T_n comes from. */
+            roll_period_origin: components["schemas"]["RollPeriodOriginOutput"];
+            /**
+             * Format: double
+             * @description The natural roll period T_n used, in s.
+             */
+            roll_period_s: number;
+            /**
+             * Format: double
+             * @description k_r, in m, when T_n comes from GM; else null.
+             */
+            roll_radius_of_gyration_m: number | null;
+        };
         /** @description Combination factors per specific-force component; dimensionless. */
         CombinationFactorsInput: {
             /** @description Factors of f_x. */
@@ -506,6 +673,13 @@ export interface components {
             y?: components["schemas"]["TransverseFactorsInput"];
             /** @description Factors of f_z. */
             z?: components["schemas"]["VerticalFactorsInput"];
+        };
+        /** @description A complex table `[heading][frequency]`, by its real and imaginary parts. */
+        ComplexTableOutput: {
+            /** @description Imaginary parts. */
+            im: number[][];
+            /** @description Real parts. */
+            re: number[][];
         };
         /** @description Several uniform boxes (e.g. a transformer on a steel base). */
         CompositeGeometry: {
@@ -521,6 +695,40 @@ export interface components {
         CompositeInput: {
             /** @description The boxes (at least one). */
             parts: components["schemas"]["BoxInput"][];
+        };
+        /**
+         * @description A cell's share of the expected exceedances of a level (§8).
+         * @example {
+         *       "hs_m": 9.5,
+         *       "main_heading_deg": 90,
+         *       "period_parameter": "tz",
+         *       "period_s": 11.5,
+         *       "share": 0.083
+         *     }
+         */
+        ContributionOutput: {
+            /**
+             * Format: double
+             * @description The sea state's Hs, in m.
+             */
+            hs_m: number;
+            /**
+             * Format: double
+             * @description The cell's main heading β, in degrees.
+             */
+            main_heading_deg: number;
+            /** @description Which period `period_s` is. */
+            period_parameter: components["schemas"]["PeriodParameterInput"];
+            /**
+             * Format: double
+             * @description The sea state's period, in s: Tz or Tp by `period_parameter`.
+             */
+            period_s: number;
+            /**
+             * Format: double
+             * @description p_c ν_c e^{−x²/(2m0_c)} / Σ (…), dimensionless.
+             */
+            share: number;
         };
         /**
          * @description A point or vector in ship axes: x forward, y to port, z up. The unit is in the name of
@@ -543,6 +751,53 @@ export interface components {
              */
             z: number;
         };
+        /** @description cos^{2s}(θ/2) over the full circle (S14); s = 1 is not cos². */
+        Cos2sSpreading: {
+            /**
+             * Format: double
+             * @description The exponent s, dimensionless (1–100).
+             */
+            s: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "cos_2s";
+        };
+        /** @description The parameter of cos-2s spreading. */
+        Cos2sSpreadingInput: {
+            /**
+             * Format: double
+             * @description The exponent s, dimensionless (1–100).
+             */
+            s: number;
+        };
+        /** @description cosⁿθ over the half circle (S13); n = 2 is the cos² of IACS and LR. */
+        CosNSpreading: {
+            /**
+             * Format: double
+             * @description The exponent n, dimensionless (1–50).
+             */
+            n: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "cos_n";
+        };
+        /** @description The parameter of cosⁿ spreading. */
+        CosNSpreadingInput: {
+            /**
+             * Format: double
+             * @description The exponent n, dimensionless (1–50).
+             */
+            n: number;
+        };
+        /**
+         * @description What a failed cross-check does (§2.4).
+         * @enum {string}
+         */
+        CrossChecksInput: "enforce" | "warn";
         /** @description The IMO CSS Code Annex 13 assessment; gives one result per cargo item. */
         CssAnnex13LoadCase: {
             /** @description Unique, non-empty id. */
@@ -641,6 +896,11 @@ export interface components {
          * @enum {string}
          */
         CssMethodInput: "balance_of_forces" | "alternative";
+        /**
+         * @description One of the six degrees of freedom of the ship at R.
+         * @enum {string}
+         */
+        DegreeOfFreedomOutput: "surge" | "sway" | "heave" | "roll" | "pitch" | "yaw";
         /** @description A device's angles. */
         DeviceAnglesInput: {
             /**
@@ -766,6 +1026,11 @@ export interface components {
          * @enum {string}
          */
         DevicePresetInput: "chain_13mm_grade_8" | "wire_rope_16mm_6x19" | "wire_rope_18mm_6x19" | "web_lashing_50kn_polyester" | "lashing_rod_25mm";
+        /**
+         * @description A directional motion trend (§9.1): one sense of one model trend.
+         * @enum {string}
+         */
+        DirectionalTrendInput: "slide_forward" | "slide_aft" | "slide_port" | "slide_starboard" | "lift" | "tip_port" | "tip_starboard" | "tip_forward" | "tip_aft" | "twist_counterclockwise" | "twist_clockwise";
         /** @description DNV-RU-SHIP Pt.3 Ch.4 dynamic load cases from the ship's particulars. */
         DnvRulesInput: {
             /**
@@ -1566,6 +1831,34 @@ export interface components {
             /** @description `summary[].securing.tip_<way>`, copied; null where absent. */
             rigid_tip: components["schemas"]["CheckComparison"] | null;
         };
+        /** @description Equally spaced, equally likely main headings. */
+        EquallySpacedHeadingsInput: {
+            /**
+             * Format: int32
+             * @description Their number n, dividing 360 / `spreading_step_deg`.
+             */
+            equally_spaced: number;
+        };
+        /** @description The long-term exceedance level asked for (§8). */
+        ExceedanceOutput: {
+            /**
+             * Format: double
+             * @description The design life, in years; null on `POST /v1/motion-statistics`, which has none.
+             */
+            design_life_years: number | null;
+            /**
+             * Format: double
+             * @description q per cycle (default 10⁻⁸); null with a return period.
+             */
+            exceedance_probability_per_cycle: number | null;
+            /**
+             * Format: double
+             * @description T_R, in years; null with a probability.
+             */
+            return_period_years: number | null;
+            /** @description `cycles` or `time`. */
+            weighting: components["schemas"]["WeightingInput"];
+        };
         /** @description Areas exposed to wind and sea sloshing, in m². */
         ExposedAreasInput: {
             /**
@@ -1675,10 +1968,46 @@ export interface components {
             length_m: number;
         };
         /**
+         * @description What a table's frequency axis holds (§2.2). No encounter-frequency axis: such a table
+         *     cannot be inverted in following seas.
+         * @enum {string}
+         */
+        FrequencyAxisInput: "wave_frequency_rad_s" | "wave_frequency_hz" | "wave_period_s";
+        /** @description The calculation's frequency grid (§4.4). */
+        FrequencyGridOutput: {
+            /** @description The number of nodes. */
+            count: number;
+            /**
+             * Format: double
+             * @description The largest fraction of a sea state's m0 outside the grid (at most 0.001).
+             */
+            max_energy_outside_fraction: number;
+            /**
+             * Format: double
+             * @description ω_b, in rad/s.
+             */
+            max_rad_s: number;
+            /**
+             * Format: double
+             * @description ω_a, in rad/s.
+             */
+            min_rad_s: number;
+        };
+        /**
          * @description Friction at the supports under sea loads.
          * @enum {string}
          */
         FrictionModelInput: "coulomb" | "none";
+        /**
+         * @description Where a JONSWAP γ comes from.
+         * @enum {string}
+         */
+        GammaOriginOutput: "request" | "dnv";
+        /**
+         * @description A rule giving γ per sea state.
+         * @enum {string}
+         */
+        GammaRuleInput: "dnv";
         /** @description A mass distribution. */
         GeometryInput: components["schemas"]["BoxGeometry"] | components["schemas"]["CompositeGeometry"] | components["schemas"]["PointsGeometry"];
         /** @description The governing result of a securing check by one method. */
@@ -1777,6 +2106,22 @@ export interface components {
              */
             nz: number;
         };
+        /**
+         * @description The sense in which a table's headings grow, seen from above (§2.2): s of
+         *     β = (β₀ + s·h) mod 360°.
+         * @enum {string}
+         */
+        HeadingRotationInput: "counterclockwise_from_above" | "clockwise_from_above";
+        /**
+         * @description The direction heading 0 of a table stands for (§2.2): β₀ of β = (β₀ + s·h) mod 360°.
+         * @enum {string}
+         */
+        HeadingZeroInput: "following_seas" | "head_seas" | "from_starboard" | "from_port";
+        /**
+         * @description The headings a table covers (§2.2).
+         * @enum {string}
+         */
+        HeadingsProvidedInput: "full_circle" | "starboard_half" | "port_half";
         /** @description The response of `GET /healthz`. */
         Health: {
             /**
@@ -1962,6 +2307,37 @@ export interface components {
             /** @description Pass or fail. */
             verdict: components["schemas"]["Verdict"];
         };
+        /** @description A JONSWAP peak enhancement factor γ: a number, or the DNV rule. */
+        JonswapGammaInput: number | components["schemas"]["GammaRuleInput"];
+        /** @description The parameters of a JONSWAP spectrum. */
+        JonswapInput: {
+            /** @description The peak enhancement factor γ: a number (1–10) or `"dnv"` (from Tp/√Hs; needs Tp). */
+            gamma: components["schemas"]["JonswapGammaInput"];
+            /** @description How the spectrum is scaled to the sea state's Hs. */
+            normalisation: components["schemas"]["JonswapNormalisationInput"];
+        };
+        /**
+         * @description How a JONSWAP spectrum is scaled (§4.1); no default.
+         * @enum {string}
+         */
+        JonswapNormalisationInput: "dnv" | "exact";
+        /** @description JONSWAP after DNV-RP-C205 §3.5.5 (S12). */
+        JonswapSpectrum: {
+            /** @description The peak enhancement factor γ: a number (1–10) or `"dnv"` (from Tp/√Hs; needs Tp). */
+            gamma: components["schemas"]["JonswapGammaInput"];
+            /** @description How the spectrum is scaled to the sea state's Hs. */
+            normalisation: components["schemas"]["JonswapNormalisationInput"];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "jonswap";
+        };
+        /**
+         * @description The unit of lengths in a table (§2.2): metres only, so any other word is refused.
+         * @enum {string}
+         */
+        LengthUnitInput: "m";
         /** @description Options of `POST /v1/limits`. */
         LimitsOptions: {
             /**
@@ -2001,7 +2377,111 @@ export interface components {
             results: components["schemas"]["CargoLimitsOutput"][];
         };
         /** @description A load case. */
-        LoadCaseInput: components["schemas"]["MotionCaseLoadCase"] | components["schemas"]["InstantLoadCase"] | components["schemas"]["CssAnnex13LoadCase"] | components["schemas"]["NobleDentonLoadCase"] | components["schemas"]["DnvRulesLoadCase"];
+        LoadCaseInput: components["schemas"]["MotionCaseLoadCase"] | components["schemas"]["InstantLoadCase"] | components["schemas"]["CssAnnex13LoadCase"] | components["schemas"]["NobleDentonLoadCase"] | components["schemas"]["DnvRulesLoadCase"] | components["schemas"]["SpectralLoadCase"] | components["schemas"]["SeaStateLoadCase"] | components["schemas"]["RegularWaveLoadCase"];
+        /** @description The long-term statistics of a specific-force component (§8). */
+        LongTermStatisticsOutput: {
+            /**
+             * @description The five cells contributing most to the exceedances of the design value, largest
+             *     first.
+             */
+            contributions: components["schemas"]["ContributionOutput"][];
+            /**
+             * Format: double
+             * @description n(0), the response's expected cycles per year (S23).
+             */
+            cycles_per_year: number;
+            /** @description What Q, the probability per cycle, means, in words and symbols (S22). */
+            definition: string;
+            /**
+             * Format: double
+             * @description x_q, the cycle amplitude exceeded with the case's probability (Q(x_q) = q) or once in
+             *     its return period (n(x)·T_R = 1), in m/s².
+             */
+            design_value_m_s2: number;
+            /**
+             * Format: double
+             * @description 1/(T_R·n(0)), the probability per cycle of this response equivalent to the return
+             *     period; null with a probability.
+             */
+            equivalent_exceedance_probability_per_cycle: number | null;
+            /**
+             * Format: double
+             * @description q, the case's probability per cycle; null with a return period.
+             */
+            exceedance_probability_per_cycle: number | null;
+            /**
+             * Format: double
+             * @description Σ p_c / Σ p_c ν_c, in s (encounter time); null when no cell has a response.
+             */
+            mean_zero_upcrossing_period_s: number | null;
+            /**
+             * Format: double
+             * @description T_R, in years; null with a probability.
+             */
+            return_period_years: number | null;
+            /** @description `cycles` or `time`. */
+            weighting: components["schemas"]["WeightingInput"];
+        };
+        /** @description One degree of freedom at one heading of the long-wave check. */
+        LongWaveCheckItemOutput: {
+            /** @description The degree of freedom. */
+            degree_of_freedom: components["schemas"]["DegreeOfFreedomOutput"];
+            /**
+             * Format: double
+             * @description The canonical heading β, in degrees.
+             */
+            heading_deg: number;
+            /**
+             * Format: double
+             * @description 1.5 (surge, sway, heave) or 5 (roll, pitch).
+             */
+            max_magnitude: number;
+            /**
+             * Format: double
+             * @description 0.5 (surge, sway, heave) or 0.2 (roll, pitch).
+             */
+            min_magnitude: number;
+            /** @description Whether Re r > 0 and |r| is within the bounds. */
+            passed: boolean;
+            /**
+             * Format: double
+             * @description Im r, dimensionless.
+             */
+            ratio_im: number;
+            /**
+             * Format: double
+             * @description |r|, dimensionless: must be in [`min_magnitude`, `max_magnitude`].
+             */
+            ratio_magnitude: number;
+            /**
+             * Format: double
+             * @description Re r, r = H_j(ω₁, β)/H_raft,j(ω₁, β), dimensionless: must be positive.
+             */
+            ratio_re: number;
+        };
+        /**
+         * @description The long-wave check (§2.4): at ω₁, each degree of freedom with a significant raft value
+         *     against it.
+         */
+        LongWaveCheckOutput: {
+            /**
+             * Format: double
+             * @description ω₁, the lowest table frequency, in rad/s.
+             */
+            frequency_rad_s: number;
+            /**
+             * @description One per table heading and checked degree of freedom (heave always; surge and pitch
+             *     where |cos β| ≥ 0.5; sway and roll where |sin β| ≥ 0.5); empty when not applicable.
+             */
+            items: components["schemas"]["LongWaveCheckItemOutput"][];
+            /** @description Passed, failed, or not applicable (k₁·L > π/2). */
+            status: components["schemas"]["RaoCheckStatusOutput"];
+            /**
+             * Format: double
+             * @description k₁·L = ω₁²·L/g, dimensionless: the check applies when it is at most π/2.
+             */
+            wave_number_times_length: number;
+        };
         /** @description Factors of f_x. */
         LongitudinalFactorsInput: {
             /**
@@ -2034,6 +2514,38 @@ export interface components {
          * @enum {string}
          */
         LongitudinalWayInput: "forward" | "aft";
+        /** @description A main heading and its probability. */
+        MainHeadingInput: {
+            /**
+             * Format: double
+             * @description The heading β the waves travel to, in degrees, counter-clockwise from +x ([0, 360),
+             *     180 head seas), a multiple of `spreading_step_deg`.
+             */
+            heading_deg: number;
+            /**
+             * Format: double
+             * @description Its probability (the list sums to 1 ± 10⁻⁶).
+             */
+            probability: number;
+        };
+        /** @description A main heading as used. */
+        MainHeadingOutput: {
+            /**
+             * Format: double
+             * @description β, in degrees.
+             */
+            heading_deg: number;
+            /**
+             * Format: double
+             * @description Its probability p_k.
+             */
+            probability: number;
+        };
+        /**
+         * @description The main headings of a climate and their probabilities (§4.3): equally spaced and equally
+         *     likely, or listed.
+         */
+        MainHeadingsInput: components["schemas"]["EquallySpacedHeadingsInput"] | components["schemas"]["MainHeadingInput"][];
         /** @description A point mass. */
         MassPointInput: {
             /**
@@ -2057,6 +2569,47 @@ export interface components {
             position_m: components["schemas"]["Coordinates"];
             /** @description Specific force, in m/s². */
             specific_force_m_s2: components["schemas"]["Coordinates"];
+        };
+        /** @description One degree of freedom at one pair of mirror headings, at its worst frequency. */
+        MirrorCheckItemOutput: {
+            /** @description The degree of freedom. */
+            degree_of_freedom: components["schemas"]["DegreeOfFreedomOutput"];
+            /**
+             * Format: double
+             * @description The frequency of the largest difference, in rad/s.
+             */
+            frequency_rad_s: number;
+            /**
+             * Format: double
+             * @description The canonical heading β, in degrees.
+             */
+            heading_deg: number;
+            /**
+             * Format: double
+             * @description Its mirror 360° − β, in degrees.
+             */
+            mirror_heading_deg: number;
+            /** @description Whether it is at most 0.05 at every frequency. */
+            passed: boolean;
+            /**
+             * Format: double
+             * @description |H_j(ω, 360° − β) − σ_j·H_j(ω, β)| / max|H_j| there, dimensionless: must be at most
+             *     0.05.
+             */
+            relative_difference: number;
+        };
+        /**
+         * @description The mirror check (§2.4): H_j(ω, 360° − β) against σ_j·H_j(ω, β), σ = (+1, −1, +1, −1, +1,
+         *     −1).
+         */
+        MirrorCheckOutput: {
+            /**
+             * @description One per degree of freedom and table heading whose mirror is tabulated; empty when not
+             *     applicable.
+             */
+            items: components["schemas"]["MirrorCheckItemOutput"][];
+            /** @description Passed, failed, or not applicable (half table, reference point off the centre line). */
+            status: components["schemas"]["RaoCheckStatusOutput"];
         };
         /** @description Single amplitudes of acceleration. */
         MotionAccelerationsInput: {
@@ -2088,6 +2641,39 @@ export interface components {
             /**
              * Format: double
              * @description Yaw acceleration A_yaw, in rad/s².
+             */
+            yaw_rad_s2: number;
+        };
+        /** @description Long-term single amplitudes of acceleration at R: of −ω_e²·H_j. */
+        MotionAccelerationsOutput: {
+            /**
+             * Format: double
+             * @description A_heave, in m/s².
+             */
+            heave_m_s2: number;
+            /**
+             * Format: double
+             * @description A_pitch, in rad/s².
+             */
+            pitch_rad_s2: number;
+            /**
+             * Format: double
+             * @description A_roll, in rad/s².
+             */
+            roll_rad_s2: number;
+            /**
+             * Format: double
+             * @description A_surge, in m/s².
+             */
+            surge_m_s2: number;
+            /**
+             * Format: double
+             * @description A_sway, in m/s².
+             */
+            sway_m_s2: number;
+            /**
+             * Format: double
+             * @description A_yaw, in rad/s².
              */
             yaw_rad_s2: number;
         };
@@ -2127,6 +2713,39 @@ export interface components {
              */
             yaw_deg?: number | null;
         };
+        /** @description Long-term single amplitudes of motion at R. */
+        MotionAmplitudesOutput: {
+            /**
+             * Format: double
+             * @description Heave, in m.
+             */
+            heave_m: number;
+            /**
+             * Format: double
+             * @description Pitch Θ, in degrees.
+             */
+            pitch_deg: number;
+            /**
+             * Format: double
+             * @description Roll Φ, in degrees.
+             */
+            roll_deg: number;
+            /**
+             * Format: double
+             * @description Surge, in m.
+             */
+            surge_m: number;
+            /**
+             * Format: double
+             * @description Sway, in m.
+             */
+            sway_m: number;
+            /**
+             * Format: double
+             * @description Yaw, in degrees.
+             */
+            yaw_deg: number;
+        };
         /** @description A motion case (Han et al. [P5, P6]); factors not given are 0. */
         MotionCaseInput: {
             /** @description Combination factors per specific-force component. */
@@ -2146,6 +2765,63 @@ export interface components {
              */
             type: "motion_case";
         };
+        /**
+         * @description The unit of a motion statistic, as in its name.
+         * @enum {string}
+         */
+        MotionQuantityUnitOutput: "m" | "deg" | "m/s²" | "rad/s²";
+        /** @description One motion statistic with what it comes from. */
+        MotionStatisticsDetail: {
+            /** @description The five cells contributing most to its exceedances, largest first. */
+            contributions: components["schemas"]["ContributionOutput"][];
+            /**
+             * Format: double
+             * @description 1/(T_R·n(0)) of this response, with a return period; else null.
+             */
+            equivalent_exceedance_probability_per_cycle: number | null;
+            /**
+             * Format: double
+             * @description Σ p_c / Σ p_c ν_c, in s (encounter time); null when no cell has a response.
+             */
+            mean_zero_upcrossing_period_s: number | null;
+            /** @description Its unit. */
+            unit: components["schemas"]["MotionQuantityUnitOutput"];
+            /**
+             * Format: double
+             * @description The design value, as in `motion_statistics`, in `unit`.
+             */
+            value: number;
+        };
+        /**
+         * @description Each of the twelve motion statistics with what it comes from, by its name in
+         *     `motion_statistics`.
+         */
+        MotionStatisticsDetailsOutput: {
+            /** @description `amplitudes.heave_m`. */
+            heave_m: components["schemas"]["MotionStatisticsDetail"];
+            /** @description `accelerations.heave_m_s2`. */
+            heave_m_s2: components["schemas"]["MotionStatisticsDetail"];
+            /** @description `amplitudes.pitch_deg`. */
+            pitch_deg: components["schemas"]["MotionStatisticsDetail"];
+            /** @description `accelerations.pitch_rad_s2`. */
+            pitch_rad_s2: components["schemas"]["MotionStatisticsDetail"];
+            /** @description `amplitudes.roll_deg`. */
+            roll_deg: components["schemas"]["MotionStatisticsDetail"];
+            /** @description `accelerations.roll_rad_s2`. */
+            roll_rad_s2: components["schemas"]["MotionStatisticsDetail"];
+            /** @description `amplitudes.surge_m`. */
+            surge_m: components["schemas"]["MotionStatisticsDetail"];
+            /** @description `accelerations.surge_m_s2`. */
+            surge_m_s2: components["schemas"]["MotionStatisticsDetail"];
+            /** @description `amplitudes.sway_m`. */
+            sway_m: components["schemas"]["MotionStatisticsDetail"];
+            /** @description `accelerations.sway_m_s2`. */
+            sway_m_s2: components["schemas"]["MotionStatisticsDetail"];
+            /** @description `amplitudes.yaw_deg`. */
+            yaw_deg: components["schemas"]["MotionStatisticsDetail"];
+            /** @description `accelerations.yaw_rad_s2`. */
+            yaw_rad_s2: components["schemas"]["MotionStatisticsDetail"];
+        };
         /** @description The ship's long-term (e.g. 10⁻⁸ exceedance) motion statistics. */
         MotionStatisticsInput: {
             /** @description Single amplitudes of acceleration. */
@@ -2153,6 +2829,75 @@ export interface components {
             /** @description Single amplitudes of motion. */
             amplitudes: components["schemas"]["MotionAmplitudesInput"];
         };
+        /** @description Options of `POST /v1/motion-statistics`. */
+        MotionStatisticsOptions: {
+            /**
+             * @description Return the canonical RAO table in `ship_raos.canonical` (default false).
+             * @default false
+             */
+            echo_canonical_raos: boolean;
+            /**
+             * Format: double
+             * @description Gravity, in m/s² (default 9.81).
+             * @default 9.81
+             */
+            gravity_m_s2: number;
+        };
+        /**
+         * @description The twelve long-term motion statistics (§11) in the shape of `ship.motion_statistics`, so
+         *     that they can be pasted into a request unchanged.
+         */
+        MotionStatisticsOutput: {
+            /** @description Single amplitudes of acceleration. */
+            accelerations: components["schemas"]["MotionAccelerationsOutput"];
+            /** @description Single amplitudes of motion. */
+            amplitudes: components["schemas"]["MotionAmplitudesOutput"];
+        };
+        /**
+         * @description The body of `POST /v1/motion-statistics`: the twelve long-term motion statistics of a ship
+         *     in a wave climate (§11), in the shape of `ship.motion_statistics`.
+         */
+        MotionStatisticsRequest: {
+            /**
+             * Format: double
+             * @description The design probability q per response cycle (10⁻¹²–0.1); default 10⁻⁸; not with
+             *     `return_period_years`.
+             */
+            exceedance_probability_per_cycle?: number | null;
+            /** @description Options. */
+            options?: components["schemas"]["MotionStatisticsOptions"];
+            /**
+             * Format: double
+             * @description The return period T_R of the statistics, in years (0.01–10 000); not with
+             *     `exceedance_probability_per_cycle`, nor with `weighting: time`.
+             */
+            return_period_years?: number | null;
+            /** @description The ship, with its `raos`. */
+            ship: components["schemas"]["ShipInput"];
+            /** @description The wave climate. */
+            wave_climate: components["schemas"]["WaveClimateInput"];
+            /** @description `cycles` (default) or `time`. */
+            weighting?: components["schemas"]["WeightingInput"];
+        };
+        /** @description The answer of `POST /v1/motion-statistics` (§11, §12.3). */
+        MotionStatisticsResponse: {
+            /** @description Each statistic's period and contributions. */
+            details: components["schemas"]["MotionStatisticsDetailsOutput"];
+            /** @description The twelve statistics, ready for `ship.motion_statistics`. */
+            motion_statistics: components["schemas"]["MotionStatisticsOutput"];
+            /** @description R, the point they refer to, in m. */
+            reference_m: components["schemas"]["Coordinates"];
+            /** @description The RAOs as used. */
+            ship_raos: components["schemas"]["ShipRaosOutput"];
+            /** @description The standard or method the numbers come from. */
+            source: components["schemas"]["SourceOutput"];
+            /** @description The climate, grid and exceedance level as used. */
+            spectral_case: components["schemas"]["SpectralCaseOutput"];
+            /** @description The warnings. */
+            warnings: components["schemas"]["SpectralWarningOutput"][];
+        };
+        /** @description Long-crested seas have no spreading parameter. */
+        NoSpreadingInput: Record<string, never>;
         /** @description Noble Denton 0030/ND default motion criteria, with optional site-specific overrides. */
         NobleDentonInput: {
             /** @description Direction of heave (default the earth vertical). */
@@ -2230,6 +2975,44 @@ export interface components {
             /** @description The vessel class whose defaults apply. */
             vessel_class: components["schemas"]["VesselClassInput"];
         };
+        /** @description Long-crested: every wave on the main heading. */
+        NoneSpreading: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "none";
+        };
+        /**
+         * @description The RAOs outside a table's frequency band [ω₁, ω_n] (§2.3 step 7).
+         * @enum {string}
+         */
+        OutsideRangeInput: "zero" | "raft" | "reject";
+        /**
+         * @description Which period a scatter diagram's columns are.
+         * @enum {string}
+         */
+        PeriodParameterInput: "tz" | "tp";
+        /**
+         * @description The wave event phases are measured from (§2.2).
+         * @enum {string}
+         */
+        PhaseReferenceEventInput: "crest" | "trough";
+        /**
+         * @description Whether a tabulated phase is a lead or a lag (§2.2).
+         * @enum {string}
+         */
+        PhaseSenseInput: "lead" | "lag";
+        /** @description The Pierson–Moskowitz spectrum has no parameter but the sea state's. */
+        PiersonMoskowitzInput: Record<string, never>;
+        /** @description Pierson–Moskowitz (S11), the two-parameter form of IACS Rec. 34. */
+        PiersonMoskowitzSpectrum: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "pierson_moskowitz";
+        };
         /** @description Explicit mass points. */
         PointsGeometry: {
             /** @description The points (at least one). */
@@ -2245,6 +3028,54 @@ export interface components {
             /** @description The points (at least one). */
             points: components["schemas"]["MassPointInput"][];
         };
+        /**
+         * @description The positive sense of each degree of freedom in a table (§2.2); a non-canonical sense
+         *     changes the sign of that degree of freedom.
+         */
+        PositiveDirectionsInput: {
+            /** @description Positive heave. */
+            heave: components["schemas"]["PositiveHeaveInput"];
+            /** @description Positive pitch. */
+            pitch: components["schemas"]["PositivePitchInput"];
+            /** @description Positive roll. */
+            roll: components["schemas"]["PositiveRollInput"];
+            /** @description Positive surge. */
+            surge: components["schemas"]["PositiveSurgeInput"];
+            /** @description Positive sway. */
+            sway: components["schemas"]["PositiveSwayInput"];
+            /** @description Positive yaw. */
+            yaw: components["schemas"]["PositiveYawInput"];
+        };
+        /**
+         * @description Positive heave.
+         * @enum {string}
+         */
+        PositiveHeaveInput: "up" | "down";
+        /**
+         * @description Positive pitch.
+         * @enum {string}
+         */
+        PositivePitchInput: "bow_down" | "bow_up";
+        /**
+         * @description Positive roll.
+         * @enum {string}
+         */
+        PositiveRollInput: "starboard_down" | "port_down";
+        /**
+         * @description Positive surge.
+         * @enum {string}
+         */
+        PositiveSurgeInput: "forward" | "aft";
+        /**
+         * @description Positive sway.
+         * @enum {string}
+         */
+        PositiveSwayInput: "port" | "starboard";
+        /**
+         * @description Positive yaw.
+         * @enum {string}
+         */
+        PositiveYawInput: "bow_to_port" | "bow_to_starboard";
         /**
          * @description Where the devices' pretension is measured.
          * @enum {string}
@@ -2281,10 +3112,402 @@ export interface components {
             transverse?: components["schemas"]["TransverseSideInput"] | null;
         };
         /**
+         * @description The outcome of a cross-check as a whole (§2.4).
+         * @enum {string}
+         */
+        RaoCheckStatusOutput: "passed" | "failed" | "not_applicable";
+        /** @description The cross-checks of a table (§2.4). */
+        RaoChecksOutput: {
+            /** @description The long-wave check against the raft RAO (S2) at the lowest table frequency. */
+            long_wave: components["schemas"]["LongWaveCheckOutput"];
+            /** @description The mirror check of a full-circle table. */
+            mirror: components["schemas"]["MirrorCheckOutput"];
+        };
+        /** @description An RAO table's declared conventions (§2.2), as given. */
+        RaoConventionsOutput: {
+            /** @description `enforce` or `warn`. */
+            cross_checks: components["schemas"]["CrossChecksInput"];
+            /** @description `translating_equilibrium`. */
+            frame: components["schemas"]["RaoFrameInput"];
+            /** @description What the frequencies are. */
+            frequency_axis: components["schemas"]["FrequencyAxisInput"];
+            /**
+             * Format: double
+             * @description The table's heading of waves from the starboard beam, in `heading_unit`.
+             */
+            heading_of_beam_sea_from_starboard: number;
+            /** @description The sense of the table's headings. */
+            heading_positive_rotation: components["schemas"]["HeadingRotationInput"];
+            /** @description The unit of the table's headings. */
+            heading_unit: components["schemas"]["AngleUnitInput"];
+            /** @description The direction of the table's heading 0. */
+            heading_zero: components["schemas"]["HeadingZeroInput"];
+            /** @description The headings covered. */
+            headings_provided: components["schemas"]["HeadingsProvidedInput"];
+            /** @description Displacement, velocity or acceleration. */
+            kind: components["schemas"]["RaoKindInput"];
+            /** @description `m`. */
+            length_unit: components["schemas"]["LengthUnitInput"];
+            /** @description The table's reference point R_t, in m. */
+            motion_reference_point_m: components["schemas"]["Coordinates"];
+            /** @description The RAOs outside the table's band. */
+            outside_range: components["schemas"]["OutsideRangeInput"];
+            /** @description Per wave amplitude or per wave height. */
+            per: components["schemas"]["RaoPerInput"];
+            /** @description The table's phase origin, in m. */
+            phase_origin_m: components["schemas"]["Coordinates"];
+            /** @description `crest` or `trough`. */
+            phase_reference_event: components["schemas"]["PhaseReferenceEventInput"];
+            /** @description Lead or lag (amplitude_phase); else null. */
+            phase_sense: components["schemas"]["PhaseSenseInput"] | null;
+            /** @description The unit of the phases (amplitude_phase); else null. */
+            phase_unit: components["schemas"]["AngleUnitInput"] | null;
+            /** @description The positive sense of each degree of freedom. */
+            positive_directions: components["schemas"]["PositiveDirectionsInput"];
+            /** @description Per wave amplitude or per wave slope. */
+            rotation_per: components["schemas"]["RotationPerInput"];
+            /** @description The unit of the rotations. */
+            rotation_unit: components["schemas"]["AngleUnitInput"];
+            /** @description The time dependence (real_imaginary); else null. */
+            time_dependence: components["schemas"]["TimeDependenceInput"] | null;
+            /** @description `amplitude_phase` or `real_imaginary`. */
+            value_format: components["schemas"]["RaoValueFormatInput"];
+        };
+        /** @description How much of the sea states' energy falls outside a table's frequencies (§2.3 step 7). */
+        RaoCoverageOutput: {
+            /**
+             * Format: double
+             * @description The largest fraction of a sea state's m0 outside [ω₁, ω_n], over every sea state used;
+             *     above 0.001 a warning `energy_outside_table` is given.
+             */
+            max_energy_outside_fraction: number;
+            /**
+             * Format: double
+             * @description ω_n, the highest table frequency, in rad/s.
+             */
+            max_frequency_rad_s: number;
+            /**
+             * Format: double
+             * @description ω₁, the lowest table frequency, in rad/s.
+             */
+            min_frequency_rad_s: number;
+            /** @description What the RAOs are out there, as declared. */
+            outside_range: components["schemas"]["OutsideRangeInput"];
+        };
+        /**
+         * @description One degree of freedom's values, each array `[heading][frequency]`: `amplitude` and `phase`
+         *     with `value_format: amplitude_phase`, `re` and `im` with `real_imaginary`. All four are
+         *     read, so that the value checks can say which one is missing or does not belong.
+         */
+        RaoDegreeOfFreedomValuesInput: {
+            /** @description Amplitudes (≥ 0), in the degree of freedom's unit. */
+            amplitude?: number[][] | null;
+            /** @description Imaginary parts, in the degree of freedom's unit. */
+            im?: number[][] | null;
+            /** @description Phases, in `phase_unit`, a lead or a lag by `phase_sense`. */
+            phase?: number[][] | null;
+            /** @description Real parts, in the degree of freedom's unit. */
+            re?: number[][] | null;
+        };
+        /**
+         * @description The frame a table's motions are relative to (§2.2): the steadily translating equilibrium
+         *     frame only.
+         * @enum {string}
+         */
+        RaoFrameInput: "translating_equilibrium";
+        /**
+         * @description What a table's values are of (§2.2).
+         * @enum {string}
+         */
+        RaoKindInput: "displacement" | "velocity" | "acceleration";
+        /**
+         * @description What a table's values are per (§2.2).
+         * @enum {string}
+         */
+        RaoPerInput: "wave_amplitude" | "wave_height";
+        /**
+         * @description Where a ship's RAOs come from.
+         * @enum {string}
+         */
+        RaoSourceOutput: "table" | "closed_form";
+        /**
+         * @description An RAO table (§2.2): the supplier's values and every convention needed to read them. No
+         *     convention has a default.
+         */
+        RaoTableInput: {
+            /**
+             * @description What a failed long-wave or mirror check does (§2.4): a 422 (`enforce`, default) or a
+             *     warning `cross_check_failed` (`warn`).
+             */
+            cross_checks?: components["schemas"]["CrossChecksInput"];
+            /** @description The frame the motions are relative to: `translating_equilibrium` only. */
+            frame: components["schemas"]["RaoFrameInput"];
+            /**
+             * @description The table's frequencies (5–500), in the unit of `frequency_axis`, strictly monotone and
+             *     positive.
+             */
+            frequencies: number[];
+            /** @description What `frequencies` are: wave frequencies in rad/s or Hz, or wave periods in s. */
+            frequency_axis: components["schemas"]["FrequencyAxisInput"];
+            /**
+             * Format: double
+             * @description The table's heading of waves from the starboard beam, in `heading_unit`: must map to
+             *     90° (±0.01°), whatever `cross_checks` says.
+             */
+            heading_of_beam_sea_from_starboard: number;
+            /** @description The sense in which the table's headings grow, seen from above. */
+            heading_positive_rotation: components["schemas"]["HeadingRotationInput"];
+            /** @description The unit of `headings` and `heading_of_beam_sea_from_starboard`. */
+            heading_unit: components["schemas"]["AngleUnitInput"];
+            /** @description The direction the table's heading 0 stands for. */
+            heading_zero: components["schemas"]["HeadingZeroInput"];
+            /** @description The table's headings (at most 73), in `heading_unit`, in the table's own zero and sense. */
+            headings: number[];
+            /** @description Which headings the table covers; a half is mirrored to the full circle. */
+            headings_provided: components["schemas"]["HeadingsProvidedInput"];
+            /** @description Whether the values are of displacement, velocity or acceleration. */
+            kind: components["schemas"]["RaoKindInput"];
+            /** @description The unit of lengths in the table: `m` only. */
+            length_unit: components["schemas"]["LengthUnitInput"];
+            /** @description The point whose motions the table gives, in the request's frame, in m. */
+            motion_reference_point_m: components["schemas"]["Coordinates"];
+            /** @description The RAOs outside the table's frequency band (§2.3 step 7). */
+            outside_range: components["schemas"]["OutsideRangeInput"];
+            /** @description What the values are per: the wave amplitude or the wave height. */
+            per: components["schemas"]["RaoPerInput"];
+            /**
+             * @description Where the wave event of `phase_reference_event` passes, in the request's frame, in m
+             *     (z ignored).
+             */
+            phase_origin_m: components["schemas"]["Coordinates"];
+            /** @description The wave event phases are measured from, at `phase_origin_m`. */
+            phase_reference_event: components["schemas"]["PhaseReferenceEventInput"];
+            /**
+             * @description Whether a phase is a lead or a lag; required with `amplitude_phase`, refused with
+             *     `real_imaginary`.
+             */
+            phase_sense?: components["schemas"]["PhaseSenseInput"] | null;
+            /** @description The unit of the phases; required with `amplitude_phase`, refused with `real_imaginary`. */
+            phase_unit?: components["schemas"]["AngleUnitInput"] | null;
+            /** @description The positive sense of each degree of freedom in the table. */
+            positive_directions: components["schemas"]["PositiveDirectionsInput"];
+            /** @description What the rotations are per: the wave amplitude, or its maximum slope k·a. */
+            rotation_per: components["schemas"]["RotationPerInput"];
+            /** @description The unit of the rotations (roll, pitch, yaw). */
+            rotation_unit: components["schemas"]["AngleUnitInput"];
+            /**
+             * Format: double
+             * @description The ship's speed the table was computed at, in knots (0–40); every case using the
+             *     table must sail at it.
+             */
+            speed_knots: number;
+            /**
+             * @description The time dependence of the complex values; required with `real_imaginary`, refused
+             *     with `amplitude_phase`.
+             */
+            time_dependence?: components["schemas"]["TimeDependenceInput"] | null;
+            /** @description How each value is given: `{amplitude, phase}` or `{re, im}` per degree of freedom. */
+            value_format: components["schemas"]["RaoValueFormatInput"];
+            /**
+             * @description The values, per degree of freedom, each array `[heading][frequency]` in the order of
+             *     `headings` and `frequencies`.
+             */
+            values: components["schemas"]["RaoValuesInput"];
+        };
+        /**
+         * @description How a table's complex values are written (§2.2).
+         * @enum {string}
+         */
+        RaoValueFormatInput: "amplitude_phase" | "real_imaginary";
+        /** @description A table's values for each of the six degrees of freedom, all required. */
+        RaoValuesInput: {
+            /** @description Heave, in m per unit of `per`. */
+            heave: components["schemas"]["RaoDegreeOfFreedomValuesInput"];
+            /** @description Pitch, in `rotation_unit` per unit of `rotation_per`. */
+            pitch: components["schemas"]["RaoDegreeOfFreedomValuesInput"];
+            /** @description Roll, in `rotation_unit` per unit of `rotation_per`. */
+            roll: components["schemas"]["RaoDegreeOfFreedomValuesInput"];
+            /** @description Surge, in m per unit of `per`. */
+            surge: components["schemas"]["RaoDegreeOfFreedomValuesInput"];
+            /** @description Sway, in m per unit of `per`. */
+            sway: components["schemas"]["RaoDegreeOfFreedomValuesInput"];
+            /** @description Yaw, in `rotation_unit` per unit of `rotation_per`. */
+            yaw: components["schemas"]["RaoDegreeOfFreedomValuesInput"];
+        };
+        /**
+         * @description The ship's six RAOs at its motion reference point (`docs/spectral-method.md` §2, §3):
+         *     a supplier's table with every convention declared, or the closed-form estimate.
+         */
+        RaosInput: components["schemas"]["TableRaos"] | components["schemas"]["ClosedFormRaos"];
+        /** @description A regular wave swept through its phases (§10.3, §12.2). */
+        RegularWaveCaseInput: {
+            /**
+             * Format: double
+             * @description The wave amplitude a, in m (0 < a ≤ 30); steeper than 1/7 (2a/λ) is refused.
+             */
+            amplitude_m: number;
+            /**
+             * Format: double
+             * @description The heading β the wave travels to, in degrees, counter-clockwise from +x ([0, 360),
+             *     180 head seas).
+             */
+            heading_deg: number;
+            /** @description Unique, non-empty id; its instants are labelled `<id>:phase:<trend>`. */
+            id: string;
+            /**
+             * Format: double
+             * @description The wave period 2π/ω, in s (1–60), in earth-fixed time.
+             */
+            period_s: number;
+            /**
+             * Format: double
+             * @description The step of the phase sweep, in degrees (0.5–30, divides 360); default 5.
+             */
+            phase_step_deg?: number | null;
+            /**
+             * Format: double
+             * @description The ship's speed, in knots (0–40).
+             */
+            speed_knots: number;
+            /** @description The directional trends to assess; default all eleven. */
+            trends?: components["schemas"]["DirectionalTrendInput"][] | null;
+        };
+        /**
+         * @description A regular wave of the spectral method (§10.3, §12.2): the amplitude and phase of each
+         *     response to it.
+         */
+        RegularWaveLoadCase: {
+            /**
+             * Format: double
+             * @description The wave amplitude a, in m (0 < a ≤ 30); steeper than 1/7 (2a/λ) is refused.
+             */
+            amplitude_m: number;
+            /**
+             * Format: double
+             * @description The heading β the wave travels to, in degrees, counter-clockwise from +x ([0, 360),
+             *     180 head seas).
+             */
+            heading_deg: number;
+            /** @description Unique, non-empty id; its instants are labelled `<id>:phase:<trend>`. */
+            id: string;
+            /**
+             * Format: double
+             * @description The wave period 2π/ω, in s (1–60), in earth-fixed time.
+             */
+            period_s: number;
+            /**
+             * Format: double
+             * @description The step of the phase sweep, in degrees (0.5–30, divides 360); default 5.
+             */
+            phase_step_deg?: number | null;
+            /**
+             * Format: double
+             * @description The ship's speed, in knots (0–40).
+             */
+            speed_knots: number;
+            /** @description The directional trends to assess; default all eleven. */
+            trends?: components["schemas"]["DirectionalTrendInput"][] | null;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "regular_wave";
+        };
+        /** @description A regular wave as used (§10.3). */
+        RegularWaveOutput: {
+            /**
+             * Format: double
+             * @description a, in m.
+             */
+            amplitude_m: number;
+            /**
+             * Format: double
+             * @description ω_e = ω − ω²·U·cos β/g (S16), in rad/s; negative when the ship overtakes the wave.
+             */
+            encounter_frequency_rad_s: number;
+            /**
+             * Format: double
+             * @description 2π/|ω_e|, in s; null when ω_e = 0.
+             */
+            encounter_period_s: number | null;
+            /**
+             * Format: double
+             * @description β, in degrees.
+             */
+            heading_deg: number;
+            /**
+             * Format: double
+             * @description The wave period 2π/ω, in s.
+             */
+            period_s: number;
+            /**
+             * Format: double
+             * @description 2a/λ, dimensionless.
+             */
+            steepness: number;
+            /**
+             * Format: double
+             * @description ω, in rad/s.
+             */
+            wave_frequency_rad_s: number;
+            /**
+             * Format: double
+             * @description λ = 2πg/ω², in m.
+             */
+            wavelength_m: number;
+        };
+        /** @description A specific-force component in a regular wave (§10.3). */
+        RegularWaveResponseOutput: {
+            /**
+             * Format: double
+             * @description a·|F|, its amplitude, in m/s².
+             */
+            amplitude_m_s2: number;
+            /**
+             * Format: double
+             * @description arg F, its lead over the wave crest at R, in degrees.
+             */
+            phase_deg: number;
+        };
+        /** @description A wave climate as used (§4, §8.1). */
+        ResolvedClimateOutput: {
+            /** @description The cells: sea states of non-zero probability × main headings. */
+            cell_count: number;
+            /** @description The values that came from the preset rather than the request (empty for a scatter). */
+            from_preset: components["schemas"]["ClimateValueOutput"][];
+            /** @description The main headings with their probabilities. */
+            main_headings: components["schemas"]["MainHeadingOutput"][];
+            /** @description The period of the sea states: Tz or Tp. */
+            period_parameter: components["schemas"]["PeriodParameterInput"];
+            /** @description The preset; null for a scatter diagram. */
+            preset: components["schemas"]["WaveClimatePresetInput"] | null;
+            /** @description The sea states of non-zero probability. */
+            sea_state_count: number;
+            /** @description The spectrum. */
+            spectrum: components["schemas"]["SpectrumOutput"];
+            /** @description The spreading. */
+            spreading: components["schemas"]["SpreadingOutput"];
+            /**
+             * Format: double
+             * @description The step of the spreading's discretisation, in degrees.
+             */
+            spreading_step_deg: number;
+        };
+        /**
          * @description How much of an analysis to return.
          * @enum {string}
          */
         ResultsDetail: "full" | "summary";
+        /**
+         * @description Where the closed form's natural roll period comes from (§3).
+         * @enum {string}
+         */
+        RollPeriodOriginOutput: "request" | "gm_formula";
+        /**
+         * @description What a table's rotations are per (§2.2).
+         * @enum {string}
+         */
+        RotationPerInput: "wave_amplitude" | "wave_slope";
         /**
          * @description Whether the Code's factors are rounded to two decimals as in its tables.
          * @enum {string}
@@ -2320,6 +3543,176 @@ export interface components {
         RuleSetsResponse: {
             /** @description The generators. */
             rule_sets: components["schemas"]["RuleSetOutput"][];
+        };
+        /** @description A scatter diagram: occurrences per (Hs, period) class, each class at its mid-values. */
+        ScatterInput: {
+            /** @description The significant wave heights of the rows, in m, positive and strictly increasing. */
+            hs_m: number[];
+            /**
+             * @description Occurrences, one row per `hs_m`, one column per `period_s` (≥ 0, total > 0); the
+             *     probabilities are occurrences / total.
+             */
+            occurrences: number[][];
+            /** @description Which period `period_s` holds. */
+            period_parameter: components["schemas"]["PeriodParameterInput"];
+            /** @description The periods of the columns, in s, positive and strictly increasing. */
+            period_s: number[];
+        };
+        /** @description A short-term case (§7, §12.2): one sea state, one main heading, one speed. */
+        SeaStateCaseInput: {
+            /**
+             * Format: double
+             * @description The duration of the sea state, in h (0.1–1000); default 3.
+             */
+            duration_h?: number | null;
+            /**
+             * Format: double
+             * @description The main heading β the waves travel to, in degrees, counter-clockwise from +x
+             *     ([0, 360), 180 head seas).
+             */
+            heading_deg: number;
+            /**
+             * Format: double
+             * @description The step of the directions of horizontal sliding, in degrees (divides 90); default 45.
+             */
+            horizontal_direction_step_deg?: number | null;
+            /** @description Unique, non-empty id. */
+            id: string;
+            /**
+             * Format: double
+             * @description Spectral peak period Tp, in s (1–30); or `zero_upcrossing_period_s`.
+             */
+            peak_period_s?: number | null;
+            /**
+             * Format: double
+             * @description Significant wave height Hs, in m (0 < Hs ≤ 30).
+             */
+            significant_wave_height_m: number;
+            /** @description The wave spectrum. */
+            spectrum: components["schemas"]["SpectrumInput"];
+            /**
+             * Format: double
+             * @description The ship's speed, in knots (0–40).
+             */
+            speed_knots: number;
+            /** @description The directional spreading around it; default long-crested (`none`). */
+            spreading?: components["schemas"]["SpreadingInput"] | null;
+            /**
+             * Format: double
+             * @description The step of the spreading's discretisation, in degrees (1–30, divides 360); default
+             *     10.
+             */
+            spreading_step_deg?: number | null;
+            /** @description The directional trends to assess; default all eleven. */
+            trends?: components["schemas"]["DirectionalTrendInput"][] | null;
+            /**
+             * Format: double
+             * @description Zero up-crossing period Tz of the waves, in s (1–30); or `peak_period_s`.
+             */
+            zero_upcrossing_period_s?: number | null;
+        };
+        /**
+         * @description One sea state of the spectral method (§7, §12.2): short-term statistics of the
+         *     responses to it; gives statistics, not a field of its own.
+         */
+        SeaStateLoadCase: {
+            /**
+             * Format: double
+             * @description The duration of the sea state, in h (0.1–1000); default 3.
+             */
+            duration_h?: number | null;
+            /**
+             * Format: double
+             * @description The main heading β the waves travel to, in degrees, counter-clockwise from +x
+             *     ([0, 360), 180 head seas).
+             */
+            heading_deg: number;
+            /**
+             * Format: double
+             * @description The step of the directions of horizontal sliding, in degrees (divides 90); default 45.
+             */
+            horizontal_direction_step_deg?: number | null;
+            /** @description Unique, non-empty id. */
+            id: string;
+            /**
+             * Format: double
+             * @description Spectral peak period Tp, in s (1–30); or `zero_upcrossing_period_s`.
+             */
+            peak_period_s?: number | null;
+            /**
+             * Format: double
+             * @description Significant wave height Hs, in m (0 < Hs ≤ 30).
+             */
+            significant_wave_height_m: number;
+            /** @description The wave spectrum. */
+            spectrum: components["schemas"]["SpectrumInput"];
+            /**
+             * Format: double
+             * @description The ship's speed, in knots (0–40).
+             */
+            speed_knots: number;
+            /** @description The directional spreading around it; default long-crested (`none`). */
+            spreading?: components["schemas"]["SpreadingInput"] | null;
+            /**
+             * Format: double
+             * @description The step of the spreading's discretisation, in degrees (1–30, divides 360); default
+             *     10.
+             */
+            spreading_step_deg?: number | null;
+            /** @description The directional trends to assess; default all eleven. */
+            trends?: components["schemas"]["DirectionalTrendInput"][] | null;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "sea_state";
+            /**
+             * Format: double
+             * @description Zero up-crossing period Tz of the waves, in s (1–30); or `peak_period_s`.
+             */
+            zero_upcrossing_period_s?: number | null;
+        };
+        /** @description A sea state as used (§7). */
+        SeaStateOutput: {
+            /**
+             * Format: double
+             * @description The duration D, in h.
+             */
+            duration_h: number;
+            /**
+             * Format: double
+             * @description The main heading β, in degrees.
+             */
+            heading_deg: number;
+            /**
+             * Format: double
+             * @description m0 of the discretised wave spectrum, in m².
+             */
+            m0_m2: number;
+            /**
+             * Format: double
+             * @description Tp of the discretised wave spectrum, in s.
+             */
+            peak_period_s: number;
+            /**
+             * Format: double
+             * @description Hs, in m.
+             */
+            significant_wave_height_m: number;
+            /** @description The spectrum. */
+            spectrum: components["schemas"]["SpectrumOutput"];
+            /** @description The spreading. */
+            spreading: components["schemas"]["SpreadingOutput"];
+            /**
+             * Format: double
+             * @description The step of the spreading's discretisation, in degrees.
+             */
+            spreading_step_deg: number;
+            /**
+             * Format: double
+             * @description Tz = 2π√(m0/m2) of the discretised wave spectrum, in s.
+             */
+            zero_upcrossing_period_s: number;
         };
         /** @description One securing check: the trend shape plus its breakdown. */
         SecuringCheck: {
@@ -2499,6 +3892,14 @@ export interface components {
             /** @description A name for reports. */
             name?: string | null;
             /**
+             * @description The ship's six RAOs at its motion reference point (docs/spectral-method.md §12.1): a
+             *     supplier's table with every convention declared (`source: table`, §2.2), or the
+             *     closed-form estimate from the main particulars (`source: closed_form`, §3). Required by
+             *     the `spectral`, `sea_state` and `regular_wave` load cases; requires `length_pp_m`, and
+             *     the closed form also `breadth_m`, `draught_m` and `block_coefficient`.
+             */
+            raos?: components["schemas"]["RaosInput"] | null;
+            /**
              * Format: double
              * @description Roll radius of gyration k_r, in m (default 0.39 × breadth; DNV generator).
              */
@@ -2519,6 +3920,89 @@ export interface components {
              */
             speed_knots?: number | null;
         };
+        /**
+         * @description The ship's RAOs as used (§12.3, §12.4): where they come from, what was declared, how they
+         *     passed the cross-checks and how well the table covers the sea states.
+         */
+        ShipRaosOutput: {
+            /** @description The canonical table, with `options.echo_canonical_raos: true` and a table; else null. */
+            canonical: components["schemas"]["CanonicalRaosOutput"] | null;
+            /**
+             * @description The long-wave and mirror checks of a table (§2.4), whatever `cross_checks` says; null
+             *     for the closed form, which passes them by construction.
+             */
+            checks: components["schemas"]["RaoChecksOutput"] | null;
+            /** @description The closed form's inputs as used; null for a table. */
+            closed_form: components["schemas"]["ClosedFormRaosOutput"] | null;
+            /** @description The table's declared conventions, echoed; null for the closed form. */
+            conventions: components["schemas"]["RaoConventionsOutput"] | null;
+            /** @description How much wave energy falls outside the table's frequencies; null for the closed form. */
+            coverage: components["schemas"]["RaoCoverageOutput"] | null;
+            /** @description How the implementation was established and checked. */
+            provenance: string;
+            /** @description R, the point the canonical RAOs refer to (`ship.motion_reference_m`), in m. */
+            reference_m: components["schemas"]["Coordinates"];
+            /** @description A table or the closed form. */
+            source: components["schemas"]["RaoSourceOutput"];
+            /**
+             * Format: double
+             * @description The table's speed, in knots; null for the closed form, evaluated at each case's speed.
+             */
+            speed_knots: number | null;
+            /**
+             * @description The standard or method, e.g. that the closed form is an estimate for preliminary
+             *     planning, not a seakeeping calculation.
+             */
+            standard: string;
+        };
+        /** @description The short-term statistics of a specific-force component (§7), in encounter time. */
+        ShortTermStatisticsOutput: {
+            /**
+             * Format: double
+             * @description N = D/Tz (0 without a period).
+             */
+            cycles_in_duration: number;
+            /**
+             * Format: double
+             * @description The duration D, in h.
+             */
+            duration_h: number;
+            /**
+             * Format: double
+             * @description √m0·(√(2 ln N) + 0.5772/√(2 ln N)), in m/s²; null when N ≤ 1.
+             */
+            expected_maximum_m_s2: number | null;
+            /**
+             * Format: double
+             * @description The zeroth spectral moment m0, in (m/s²)².
+             */
+            m0_m2_s4: number;
+            /**
+             * Format: double
+             * @description The second spectral moment m2 (S21), in (m/s²)²/s².
+             */
+            m2_m2_s6: number;
+            /**
+             * Format: double
+             * @description √(2m0·ln N), the mode of the maximum in D, in m/s²; null when N ≤ 1.
+             */
+            most_probable_maximum_m_s2: number | null;
+            /**
+             * Format: double
+             * @description 2√m0, in m/s² (the significant double amplitude 4√m0 is not reported).
+             */
+            significant_amplitude_m_s2: number;
+            /**
+             * Format: double
+             * @description √m0, in m/s².
+             */
+            standard_deviation_m_s2: number;
+            /**
+             * Format: double
+             * @description Tz = 2π√(m0/m2), in s; null when m0 or m2 is 0.
+             */
+            zero_upcrossing_period_s: number | null;
+        };
         /** @description Where a field comes from. */
         SourceOutput: {
             /** @description How the implementation was established and checked. */
@@ -2526,6 +4010,241 @@ export interface components {
             /** @description The standard or method, e.g. `DNV-RU-SHIP Pt.3 Ch.4`. */
             standard: string;
         };
+        /** @description A long-term spectral case (§8, §9, §12.2): the ship's RAOs in a wave climate. */
+        SpectralCaseInput: {
+            /**
+             * Format: double
+             * @description The design life the expected occurrences are counted over, in years (1–100); default
+             *     20.
+             */
+            design_life_years?: number | null;
+            /**
+             * Format: double
+             * @description The design probability q per response cycle (10⁻¹²–0.1); default 10⁻⁸; not with
+             *     `return_period_years`.
+             */
+            exceedance_probability_per_cycle?: number | null;
+            /**
+             * Format: double
+             * @description The step of the directions of horizontal sliding, in degrees (divides 90); default 45.
+             */
+            horizontal_direction_step_deg?: number | null;
+            /** @description Unique, non-empty id; its instants are labelled `<id>:edw:<trend>_1` etc. */
+            id: string;
+            /**
+             * @description What to produce, non-empty and unique; default `["trend_probabilities"]`; only
+             *     `motion_statistics` on `POST /v1/accelerations`.
+             */
+            outputs?: components["schemas"]["SpectralOutputInput"][] | null;
+            /**
+             * Format: double
+             * @description The return period T_R of the design values, in years (0.01–10 000); not with
+             *     `exceedance_probability_per_cycle`, nor with `weighting: time`.
+             */
+            return_period_years?: number | null;
+            /** @description The directional trends to assess; default all eleven. */
+            trends?: components["schemas"]["DirectionalTrendInput"][] | null;
+            /** @description The wave climate. */
+            wave_climate: components["schemas"]["WaveClimateInput"];
+            /** @description `cycles` (default) or `time`. */
+            weighting?: components["schemas"]["WeightingInput"];
+        };
+        /**
+         * @description A spectral-kind case as resolved (§12.3 `spectral_cases`): `climate`, `frequency_grid`
+         *     and `exceedance` for `spectral`, `frequency_grid` and `sea_state` for `sea_state`,
+         *     `regular_wave` for `regular_wave`; the others null.
+         */
+        SpectralCaseOutput: {
+            /** @description The wave climate (spectral); else null. */
+            climate: components["schemas"]["ResolvedClimateOutput"] | null;
+            /** @description The exceedance level (spectral); else null. */
+            exceedance: components["schemas"]["ExceedanceOutput"] | null;
+            /** @description The frequency grid (spectral, sea_state); else null. */
+            frequency_grid: components["schemas"]["FrequencyGridOutput"] | null;
+            /** @description The case's id; null on `POST /v1/motion-statistics`, whose body has no case. */
+            load_case_id: string | null;
+            /**
+             * @description The twelve long-term motion statistics, when `outputs` asks for them; else null (and
+             *     on `POST /v1/motion-statistics`, which gives them beside the case).
+             */
+            motion_statistics: components["schemas"]["MotionStatisticsOutput"] | null;
+            /** @description Their periods and contributions, with `motion_statistics`; else null. */
+            motion_statistics_details: components["schemas"]["MotionStatisticsDetailsOutput"] | null;
+            /** @description The wave (regular_wave); else null. */
+            regular_wave: components["schemas"]["RegularWaveOutput"] | null;
+            /** @description The sea state (sea_state); else null. */
+            sea_state: components["schemas"]["SeaStateOutput"] | null;
+            /**
+             * Format: double
+             * @description The ship's speed, in knots.
+             */
+            speed_knots: number;
+            /** @description Where it comes from. */
+            speed_origin: components["schemas"]["SpeedOriginOutput"];
+            /** @description Its kind. */
+            type: components["schemas"]["SpectralKindOutput"];
+        };
+        /** @description The statistics of one component: exactly one part is non-null, by the case's `type`. */
+        SpectralComponentOutput: {
+            /** @description Long term (spectral); else null. */
+            long_term: components["schemas"]["LongTermStatisticsOutput"] | null;
+            /** @description Amplitude and phase (regular_wave); else null. */
+            regular_wave: components["schemas"]["RegularWaveResponseOutput"] | null;
+            /** @description Short term (sea_state); else null. */
+            short_term: components["schemas"]["ShortTermStatisticsOutput"] | null;
+        };
+        /**
+         * @description The kind of a spectral load case.
+         * @enum {string}
+         */
+        SpectralKindOutput: "spectral" | "sea_state" | "regular_wave";
+        /**
+         * @description The spectral method's long term (docs/spectral-method.md §8, §12.2): the ship's RAOs
+         *     (`ship.raos`) in a wave climate; gives statistics, not a field of its own.
+         */
+        SpectralLoadCase: {
+            /**
+             * Format: double
+             * @description The design life the expected occurrences are counted over, in years (1–100); default
+             *     20.
+             */
+            design_life_years?: number | null;
+            /**
+             * Format: double
+             * @description The design probability q per response cycle (10⁻¹²–0.1); default 10⁻⁸; not with
+             *     `return_period_years`.
+             */
+            exceedance_probability_per_cycle?: number | null;
+            /**
+             * Format: double
+             * @description The step of the directions of horizontal sliding, in degrees (divides 90); default 45.
+             */
+            horizontal_direction_step_deg?: number | null;
+            /** @description Unique, non-empty id; its instants are labelled `<id>:edw:<trend>_1` etc. */
+            id: string;
+            /**
+             * @description What to produce, non-empty and unique; default `["trend_probabilities"]`; only
+             *     `motion_statistics` on `POST /v1/accelerations`.
+             */
+            outputs?: components["schemas"]["SpectralOutputInput"][] | null;
+            /**
+             * Format: double
+             * @description The return period T_R of the design values, in years (0.01–10 000); not with
+             *     `exceedance_probability_per_cycle`, nor with `weighting: time`.
+             */
+            return_period_years?: number | null;
+            /** @description The directional trends to assess; default all eleven. */
+            trends?: components["schemas"]["DirectionalTrendInput"][] | null;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            type: "spectral";
+            /** @description The wave climate. */
+            wave_climate: components["schemas"]["WaveClimateInput"];
+            /** @description `cycles` (default) or `time`. */
+            weighting?: components["schemas"]["WeightingInput"];
+        };
+        /**
+         * @description One of the outputs a `spectral` case can produce (§9, §10, §11).
+         * @enum {string}
+         */
+        SpectralOutputInput: "trend_probabilities" | "design_waves" | "concurrent_values" | "motion_statistics";
+        /** @description The statistics of the dynamic specific force at one point in one spectral-kind case. */
+        SpectralPointOutput: {
+            /** @description The load case's id. */
+            load_case_id: string;
+            /** @description The point's id. */
+            point_id: string;
+            /** @description The dynamic part of the specific force f − (0, 0, −g) (S19), component by component. */
+            specific_force: components["schemas"]["SpectralSpecificForceOutput"];
+            /** @description Its kind, which says which statistics each component has. */
+            type: components["schemas"]["SpectralKindOutput"];
+        };
+        /** @description The statistics of each component of the dynamic specific force. */
+        SpectralSpecificForceOutput: {
+            /** @description f_x, forward. */
+            x: components["schemas"]["SpectralComponentOutput"];
+            /** @description f_y, to port. */
+            y: components["schemas"]["SpectralComponentOutput"];
+            /** @description f_z, up. */
+            z: components["schemas"]["SpectralComponentOutput"];
+        };
+        /**
+         * @description What a spectral warning is about.
+         * @enum {string}
+         */
+        SpectralWarningCodeOutput: "closed_form_raos" | "cross_check_failed" | "long_wave_check_not_applicable" | "energy_outside_table" | "steep_design_wave" | "breaking_design_wave" | "large_roll";
+        /**
+         * @description A warning of the spectral method: the answer stands, but read it with this in mind.
+         * @example {
+         *       "code": "closed_form_raos",
+         *       "message": "the closed-form RAOs are an estimate for preliminary planning",
+         *       "pointer": "/ship/raos"
+         *     }
+         */
+        SpectralWarningOutput: {
+            /** @description What it is about. */
+            code: components["schemas"]["SpectralWarningCodeOutput"];
+            /** @description What it means and what to do, in words. */
+            message: string;
+            /** @description The JSON pointer of the request field it concerns. */
+            pointer: string;
+        };
+        /** @description A wave spectrum (§4.1), one-sided in ω. */
+        SpectrumInput: components["schemas"]["PiersonMoskowitzSpectrum"] | components["schemas"]["JonswapSpectrum"];
+        /** @description A spectrum as used. */
+        SpectrumOutput: {
+            /** @description Where γ comes from (JONSWAP); else null. */
+            gamma_origin: components["schemas"]["GammaOriginOutput"] | null;
+            /**
+             * Format: double
+             * @description The largest γ used over the sea states, dimensionless (equal to `min_gamma` for a
+             *     given number); else null.
+             */
+            max_gamma: number | null;
+            /**
+             * Format: double
+             * @description The smallest γ used over the sea states, dimensionless (JONSWAP); else null.
+             */
+            min_gamma: number | null;
+            /** @description The scaling (JONSWAP); else null. */
+            normalisation: components["schemas"]["JonswapNormalisationInput"] | null;
+            /** @description Its form. */
+            type: components["schemas"]["SpectrumTypeOutput"];
+        };
+        /**
+         * @description A wave spectrum's form.
+         * @enum {string}
+         */
+        SpectrumTypeOutput: "pierson_moskowitz" | "jonswap";
+        /**
+         * @description Where a case's speed comes from.
+         * @enum {string}
+         */
+        SpeedOriginOutput: "request" | "preset";
+        /** @description Directional spreading around a main heading (§4.2). */
+        SpreadingInput: components["schemas"]["NoneSpreading"] | components["schemas"]["CosNSpreading"] | components["schemas"]["Cos2sSpreading"];
+        /** @description A directional spreading as used. */
+        SpreadingOutput: {
+            /**
+             * Format: double
+             * @description The exponent n (cos_n); else null.
+             */
+            n: number | null;
+            /**
+             * Format: double
+             * @description The exponent s (cos_2s); else null.
+             */
+            s: number | null;
+            /** @description Its form. */
+            type: components["schemas"]["SpreadingTypeOutput"];
+        };
+        /**
+         * @description A directional spreading's form.
+         * @enum {string}
+         */
+        SpreadingTypeOutput: "none" | "cos_n" | "cos_2s";
         /** @description A stopper (chock, welded stop): a compression-only spring with a gap and a capacity (§2.5). */
         StopperInput: {
             /** @description The way it stops the cargo from moving; or `push_direction`. */
@@ -2597,6 +4316,100 @@ export interface components {
              */
             tangential_stiffness_kn_per_mm?: number | null;
         };
+        /**
+         * @description A table from a seakeeping code, its conventions declared field by field (§2.2).
+         *     Boxed: it is some 30 times the size of the closed form.
+         */
+        TableRaos: {
+            /**
+             * @description What a failed long-wave or mirror check does (§2.4): a 422 (`enforce`, default) or a
+             *     warning `cross_check_failed` (`warn`).
+             */
+            cross_checks?: components["schemas"]["CrossChecksInput"];
+            /** @description The frame the motions are relative to: `translating_equilibrium` only. */
+            frame: components["schemas"]["RaoFrameInput"];
+            /**
+             * @description The table's frequencies (5–500), in the unit of `frequency_axis`, strictly monotone and
+             *     positive.
+             */
+            frequencies: number[];
+            /** @description What `frequencies` are: wave frequencies in rad/s or Hz, or wave periods in s. */
+            frequency_axis: components["schemas"]["FrequencyAxisInput"];
+            /**
+             * Format: double
+             * @description The table's heading of waves from the starboard beam, in `heading_unit`: must map to
+             *     90° (±0.01°), whatever `cross_checks` says.
+             */
+            heading_of_beam_sea_from_starboard: number;
+            /** @description The sense in which the table's headings grow, seen from above. */
+            heading_positive_rotation: components["schemas"]["HeadingRotationInput"];
+            /** @description The unit of `headings` and `heading_of_beam_sea_from_starboard`. */
+            heading_unit: components["schemas"]["AngleUnitInput"];
+            /** @description The direction the table's heading 0 stands for. */
+            heading_zero: components["schemas"]["HeadingZeroInput"];
+            /** @description The table's headings (at most 73), in `heading_unit`, in the table's own zero and sense. */
+            headings: number[];
+            /** @description Which headings the table covers; a half is mirrored to the full circle. */
+            headings_provided: components["schemas"]["HeadingsProvidedInput"];
+            /** @description Whether the values are of displacement, velocity or acceleration. */
+            kind: components["schemas"]["RaoKindInput"];
+            /** @description The unit of lengths in the table: `m` only. */
+            length_unit: components["schemas"]["LengthUnitInput"];
+            /** @description The point whose motions the table gives, in the request's frame, in m. */
+            motion_reference_point_m: components["schemas"]["Coordinates"];
+            /** @description The RAOs outside the table's frequency band (§2.3 step 7). */
+            outside_range: components["schemas"]["OutsideRangeInput"];
+            /** @description What the values are per: the wave amplitude or the wave height. */
+            per: components["schemas"]["RaoPerInput"];
+            /**
+             * @description Where the wave event of `phase_reference_event` passes, in the request's frame, in m
+             *     (z ignored).
+             */
+            phase_origin_m: components["schemas"]["Coordinates"];
+            /** @description The wave event phases are measured from, at `phase_origin_m`. */
+            phase_reference_event: components["schemas"]["PhaseReferenceEventInput"];
+            /**
+             * @description Whether a phase is a lead or a lag; required with `amplitude_phase`, refused with
+             *     `real_imaginary`.
+             */
+            phase_sense?: components["schemas"]["PhaseSenseInput"] | null;
+            /** @description The unit of the phases; required with `amplitude_phase`, refused with `real_imaginary`. */
+            phase_unit?: components["schemas"]["AngleUnitInput"] | null;
+            /** @description The positive sense of each degree of freedom in the table. */
+            positive_directions: components["schemas"]["PositiveDirectionsInput"];
+            /** @description What the rotations are per: the wave amplitude, or its maximum slope k·a. */
+            rotation_per: components["schemas"]["RotationPerInput"];
+            /** @description The unit of the rotations (roll, pitch, yaw). */
+            rotation_unit: components["schemas"]["AngleUnitInput"];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            source: "table";
+            /**
+             * Format: double
+             * @description The ship's speed the table was computed at, in knots (0–40); every case using the
+             *     table must sail at it.
+             */
+            speed_knots: number;
+            /**
+             * @description The time dependence of the complex values; required with `real_imaginary`, refused
+             *     with `amplitude_phase`.
+             */
+            time_dependence?: components["schemas"]["TimeDependenceInput"] | null;
+            /** @description How each value is given: `{amplitude, phase}` or `{re, im}` per degree of freedom. */
+            value_format: components["schemas"]["RaoValueFormatInput"];
+            /**
+             * @description The values, per degree of freedom, each array `[heading][frequency]` in the order of
+             *     `headings` and `frequencies`.
+             */
+            values: components["schemas"]["RaoValuesInput"];
+        };
+        /**
+         * @description The time dependence of a table's complex values (§2.2).
+         * @enum {string}
+         */
+        TimeDependenceInput: "exp_plus_i_omega_t" | "exp_minus_i_omega_t";
         /** @description Factors of f_y. */
         TransverseFactorsInput: {
             /**
@@ -2734,6 +4547,50 @@ export interface components {
          * @enum {string}
          */
         VesselClassInput: "small_cargo_barge" | "large_cargo_barge" | "small_vessel" | "large_vessel";
+        /**
+         * @description A long-term wave climate (§4, §8, §12.2): sea states with probabilities, spectrum,
+         *     spreading, main headings with probabilities, speed. Exactly one of `preset` or `scatter`;
+         *     with a `scatter`, `spectrum`, `spreading`, `main_headings` and `speed_knots` are required,
+         *     with a preset each one given overrides the preset's.
+         */
+        WaveClimateInput: {
+            /** @description The main headings and their probabilities. */
+            main_headings?: components["schemas"]["MainHeadingsInput"] | null;
+            /** @description A published climate, with its spectrum, spreading, headings and speed (§8.1). */
+            preset?: components["schemas"]["WaveClimatePresetInput"] | null;
+            /** @description A scatter diagram of one's own. */
+            scatter?: components["schemas"]["ScatterInput"] | null;
+            /** @description The wave spectrum of every sea state. */
+            spectrum?: components["schemas"]["SpectrumInput"] | null;
+            /**
+             * Format: double
+             * @description The ship's speed in this climate, in knots (0–40).
+             */
+            speed_knots?: number | null;
+            /** @description The directional spreading around each main heading. */
+            spreading?: components["schemas"]["SpreadingInput"] | null;
+            /**
+             * Format: double
+             * @description The step of the spreading's discretisation, in degrees (1–30, divides 360 and every
+             *     main heading); default 10.
+             */
+            spreading_step_deg?: number | null;
+            /**
+             * Format: double
+             * @description Reserved: finite water depth is not supported, so any value is refused.
+             */
+            water_depth_m?: number | null;
+        };
+        /**
+         * @description A published wave climate (§8.1).
+         * @enum {string}
+         */
+        WaveClimatePresetInput: "iacs_rec34_north_atlantic";
+        /**
+         * @description How the long-term exceedance of a cycle amplitude is averaged over the cells (§8).
+         * @enum {string}
+         */
+        WeightingInput: "cycles" | "time";
     };
     responses: never;
     parameters: never;
@@ -2898,7 +4755,7 @@ export interface operations {
             };
         };
         responses: {
-            /** @description Specific force and its gravity part per point × load case */
+            /** @description Specific force and its gravity part per point × load case, and the statistics of its dynamic part per point × spectral-kind case */
             200: {
                 headers: {
                     [name: string]: unknown;
@@ -3117,6 +4974,112 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["LimitsResponse"];
+                };
+            };
+            /** @description The body is not JSON */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The body did not arrive within the request timeout */
+            408: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The body exceeds the size limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The request target exceeds 8 KiB */
+            414: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The body is not declared as application/json in UTF-8, or its Content-Encoding is neither absent nor gzip */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Wrong shape or invalid values, with a pointer to each */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description The header fields exceed 32 KiB in all (past 64 KiB, or 100 fields, the connection's own parser answers 431 with an empty body and closes) */
+            431: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description A fault of the service (a bug): the problem carries the request id to report */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Busy (every calculation slot and the queue are taken, or the memory budget for bodies and unread answers is full) or the calculation passed its deadline; retry after the Retry-After header's seconds */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    createMotionStatistics: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** @description Ship with RAOs, wave climate and exceedance level */
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["MotionStatisticsRequest"];
+            };
+        };
+        responses: {
+            /** @description The twelve long-term motion statistics in the shape of ship.motion_statistics, with periods, contributions and the resolved case */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["MotionStatisticsResponse"];
                 };
             };
             /** @description The body is not JSON */

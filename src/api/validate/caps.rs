@@ -2,12 +2,17 @@
 
 use seafast_engine::securing::elastic::{DEFAULT_BED_CELLS, MAX_BED_CELLS};
 
+use seafast_engine::spectral::raos::table::MAX_HEADINGS;
+use seafast_engine::spectral::sea::iacs;
+
 use crate::api::error::{Errors, Pointer};
 use crate::api::wire::{
-    AnalysisRequest, CargoInput, GeometryInput, LoadCaseInput, ResultsDetail, SecuringModelInput,
+    AnalysisRequest, CargoInput, GeometryInput, LoadCaseInput, MainHeadingsInput,
+    MotionStatisticsRequest, RaosInput, ResultsDetail, SecuringModelInput, WaveClimateInput,
 };
 
 use super::load_case::generated_names;
+use super::spectral::is_spectral_kind;
 
 /// How many mass points a continuum box part counts for in the work budget. Set when a part
 /// that the lift-off plane crossed was integrated by quadtree (19 µs, 2 500 points at 7.8 ns);
@@ -43,6 +48,34 @@ pub const SUMMARY_ITEM_BYTES: u64 = 4_000;
 /// At most this many bytes make one per-point row, or one `/v1/accelerations` row (209 and
 /// 250 bytes measured).
 pub const POINT_ROW_BYTES: u64 = 400;
+/// At most this many bytes make one row of `spectral` on `/v1/accelerations` (a point × a
+/// spectral-kind case): 3.3 kB measured for a long-term row with 5 contributions per
+/// component and ids of 64 characters (the test below), about twice that.
+pub const SPECTRAL_POINT_ROW_BYTES: u64 = 6_500;
+/// At most this many bytes make one entry of `spectral_cases` besides its main headings: the
+/// resolved climate, grid and level, and the twelve motion statistics with 5 contributions
+/// each (about 10 kB), with its warnings, about twice that.
+pub const SPECTRAL_CASE_BYTES: u64 = 24_000;
+/// At most this many bytes one main heading adds to a case's resolved climate (45 measured).
+pub const MAIN_HEADING_ROW_BYTES: u64 = 100;
+/// At most this many bytes make `ship_raos` besides its checks and canonical table: the
+/// conventions or the closed form's inputs, and the texts.
+pub const SHIP_RAOS_BYTES: u64 = 8_000;
+/// At most this many bytes one canonical heading adds to `ship_raos`: its long-wave items (5
+/// DOFs) and mirror items (6 DOFs), about 250 bytes each, and a warning of about 600 bytes for
+/// each that fails under `cross_checks: warn`.
+pub const RAO_HEADING_BYTES: u64 = 10_000;
+/// At most this many bytes one number of the canonical table adds to `ship_raos.canonical`.
+pub const CANONICAL_NUMBER_BYTES: u64 = 25;
+/// At most this many bytes make the answer of `/v1/motion-statistics` besides its case's
+/// main headings and `ship_raos`: the twelve statistics twice over, with their details.
+pub const MOTION_STATISTICS_ANSWER_BYTES: u64 = 32_000;
+/// The responses of one point on `/v1/accelerations`: f_x, f_y and f_z.
+pub const POINT_RESPONSES: u64 = 3;
+/// The responses of `/v1/motion-statistics`: six motions and six accelerations.
+pub const MOTION_STATISTICS_RESPONSES: u64 = 12;
+/// The most main headings a climate can have: one per degree, the smallest step.
+const MAX_MAIN_HEADINGS: u64 = 360;
 
 /// Caps on the work one request may ask for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -60,6 +93,11 @@ pub struct RequestCaps {
     pub max_work_units: u64,
     /// Most bytes of one answer, estimated from the request before any work.
     pub max_answer_bytes: u64,
+    /// Most cell responses of one request: Σ over its long-term cases of the climate's cells
+    /// (sea states × main headings) × the responses evaluated in each (3 per point on
+    /// `/v1/accelerations`, 12 on `/v1/motion-statistics`), counted from the request
+    /// (docs/spectral-method.md §12.4, "Caps").
+    pub max_spectral_cell_responses: u64,
 }
 
 impl Default for RequestCaps {
@@ -70,6 +108,7 @@ impl Default for RequestCaps {
             max_evaluations: 100_000,
             max_work_units: 500_000_000,
             max_answer_bytes: 64 * 1024 * 1024,
+            max_spectral_cell_responses: 1_000_000_000,
         }
     }
 }
@@ -228,26 +267,191 @@ fn analysis_answer_bytes(
     bytes
 }
 
-/// An upper bound on the bytes of a `/v1/accelerations` answer: one row per point and field.
-pub(super) fn acceleration_answer_bytes(points: usize, load_cases: &[LoadCaseInput]) -> u64 {
-    (points as u64)
+/// An upper bound on the bytes of a `/v1/accelerations` answer: one row per point and field,
+/// and with spectral-kind cases one row per point and such case, an entry of
+/// `spectral_cases` per case and the ship's `ship_raos` (with its canonical table when
+/// `echo_canonical`).
+pub(super) fn acceleration_answer_bytes(
+    points: usize,
+    load_cases: &[LoadCaseInput],
+    raos: Option<&RaosInput>,
+    echo_canonical: bool,
+) -> u64 {
+    let points = points as u64;
+    let fields = points
         .saturating_mul(field_count(load_cases))
-        .saturating_mul(POINT_ROW_BYTES)
+        .saturating_mul(POINT_ROW_BYTES);
+    let spectral_cases = spectral_case_count(load_cases);
+    if spectral_cases == 0 {
+        return fields;
+    }
+    let cases = load_cases
+        .iter()
+        .filter(|case| is_spectral_kind(case))
+        .map(|case| {
+            let headings = match case {
+                LoadCaseInput::Spectral(case) => main_heading_count(&case.wave_climate),
+                _ => 0,
+            };
+            SPECTRAL_CASE_BYTES.saturating_add(headings.saturating_mul(MAIN_HEADING_ROW_BYTES))
+        })
+        .fold(0, u64::saturating_add);
+    fields
+        .saturating_add(
+            points
+                .saturating_mul(spectral_cases)
+                .saturating_mul(SPECTRAL_POINT_ROW_BYTES),
+        )
+        .saturating_add(cases)
+        .saturating_add(raos.map_or(0, |raos| ship_raos_bytes(raos, echo_canonical)))
+}
+
+/// An upper bound on the bytes of a `/v1/motion-statistics` answer.
+pub(super) fn motion_statistics_answer_bytes(request: &MotionStatisticsRequest) -> u64 {
+    MOTION_STATISTICS_ANSWER_BYTES
+        .saturating_add(
+            main_heading_count(&request.wave_climate).saturating_mul(MAIN_HEADING_ROW_BYTES),
+        )
+        .saturating_add(request.ship.raos.as_ref().map_or(0, |raos| {
+            ship_raos_bytes(raos, request.options.echo_canonical_raos)
+        }))
+}
+
+/// An upper bound on the bytes of `ship_raos`, with the canonical table when `echo_canonical`:
+/// a half table is mirrored to at most twice its headings.
+fn ship_raos_bytes(raos: &RaosInput, echo_canonical: bool) -> u64 {
+    let RaosInput::Table(table) = raos else {
+        return SHIP_RAOS_BYTES;
+    };
+    let headings = (table.headings.len().min(MAX_HEADINGS) as u64).saturating_mul(2);
+    let canonical = if echo_canonical {
+        // Each table point: 6 DOFs × re and im.
+        headings
+            .saturating_mul(table.frequencies.len() as u64)
+            .saturating_mul(12)
+            .saturating_add(table.frequencies.len() as u64)
+            .saturating_mul(CANONICAL_NUMBER_BYTES)
+    } else {
+        0
+    };
+    SHIP_RAOS_BYTES
+        .saturating_add(headings.saturating_mul(RAO_HEADING_BYTES))
+        .saturating_add(canonical)
 }
 
 /// Whether an answer of `bytes` stays within the answer cap; records an error if not.
 pub(super) fn within_answer_cap(errors: &mut Errors, bytes: u64, limits: &RequestCaps) -> bool {
-    let within = bytes <= limits.max_answer_bytes;
-    if !within {
-        errors.push(
-            &Pointer::root().key("load_cases"),
+    within_answer_cap_at(
+        errors,
+        &Pointer::root().key("load_cases"),
+        (bytes, "results × their size"),
+        "ask for options.results \"summary\", or split the request",
+        limits,
+    )
+}
+
+/// Whether an answer of `bytes` (made of `what`) stays within the answer cap; records an error
+/// at `pointer` with `advice` if not.
+pub(super) fn within_answer_cap_at(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    (bytes, what): (u64, &str),
+    advice: &str,
+    limits: &RequestCaps,
+) -> bool {
+    within_limit(errors, pointer, (bytes, limits.max_answer_bytes), |cap| {
+        format!(
+            "the answer would be up to {bytes} bytes ({what}, counted from the request); at \
+                 most {cap} are allowed: {advice}"
+        )
+    })
+}
+
+/// The spectral-kind cases of a request: each is one evaluation per point on
+/// `/v1/accelerations`.
+pub(super) fn spectral_case_count(load_cases: &[LoadCaseInput]) -> u64 {
+    load_cases
+        .iter()
+        .filter(|case| is_spectral_kind(case))
+        .count() as u64
+}
+
+/// The cells of a climate as the request gives them, before any is built: the sea states
+/// with an occurrence (the preset's 197, or the scatter's non-zero entries) × the main
+/// headings (the preset's 12, or as given, at most 360). A climate with both a preset and a
+/// scatter counts its scatter.
+pub(super) fn climate_cells(climate: &WaveClimateInput) -> u64 {
+    let sea_states = match &climate.scatter {
+        Some(scatter) => scatter
+            .occurrences
+            .iter()
+            .flatten()
+            .filter(|&&occurrence| occurrence != 0.0)
+            .count(),
+        None => iacs::OCCURRENCES
+            .iter()
+            .flatten()
+            .filter(|&&occurrence| occurrence > 0.0)
+            .count(),
+    };
+    (sea_states as u64).saturating_mul(main_heading_count(climate))
+}
+
+/// The main headings of a climate as the request gives them (the preset's 12 by default), at
+/// most 360.
+fn main_heading_count(climate: &WaveClimateInput) -> u64 {
+    let count = match &climate.main_headings {
+        Some(MainHeadingsInput::EquallySpaced(spaced)) => u64::from(spaced.equally_spaced),
+        Some(MainHeadingsInput::List(list)) => list.len() as u64,
+        None => iacs::MAIN_HEADING_COUNT as u64,
+    };
+    count.min(MAX_MAIN_HEADINGS)
+}
+
+/// The cells over the long-term cases of a request.
+pub(super) fn long_term_cells(load_cases: &[LoadCaseInput]) -> u64 {
+    load_cases
+        .iter()
+        .map(|case| match case {
+            LoadCaseInput::Spectral(case) => climate_cells(&case.wave_climate),
+            _ => 0,
+        })
+        .fold(0, u64::saturating_add)
+}
+
+/// Whether `cells` × `responses` stays within the cap on cell responses; records an error at
+/// `pointer` if not, naming the responses as `noun`.
+pub(super) fn within_spectral_cell_cap(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    cells: u64,
+    (responses, noun): (u64, &str),
+    limits: &RequestCaps,
+) -> bool {
+    let cell_responses = cells.saturating_mul(responses);
+    within_limit(
+        errors,
+        pointer,
+        (cell_responses, limits.max_spectral_cell_responses),
+        |cap| {
             format!(
-                "the answer would be up to {bytes} bytes (results × their size, counted from the \
-                 request); at most {} are allowed: ask for options.results \"summary\", or \
-                 split the request",
-                limits.max_answer_bytes
-            ),
-        );
+                "{cells} cells (sea states × main headings) × {responses} responses ({noun}) = \
+                 {cell_responses} cell responses; at most {cap} are allowed"
+            )
+        },
+    )
+}
+
+/// Whether `count` stays within `cap`; records `message(cap)` at `pointer` if not.
+fn within_limit(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    (count, cap): (u64, u64),
+    message: impl FnOnce(u64) -> String,
+) -> bool {
+    let within = count <= cap;
+    if !within {
+        errors.push(pointer, message(cap));
     }
     within
 }
@@ -281,17 +485,16 @@ fn within_cap(
     limits: &RequestCaps,
 ) -> bool {
     let evaluations = items.saturating_mul(per_item);
-    let within = evaluations <= limits.max_evaluations;
-    if !within {
-        errors.push(
-            pointer,
+    within_limit(
+        errors,
+        pointer,
+        (evaluations, limits.max_evaluations),
+        |cap| {
             format!(
-                "{items} {noun} × {per_item} {per_item_noun} = {evaluations} evaluations; at most {} are allowed",
-                limits.max_evaluations
-            ),
-        );
-    }
-    within
+                "{items} {noun} × {per_item} {per_item_noun} = {evaluations} evaluations; at most {cap} are allowed"
+            )
+        },
+    )
 }
 
 /// The box parts of a cargo item (0 for points).
@@ -380,7 +583,7 @@ pub(super) fn field_count(load_cases: &[LoadCaseInput]) -> u64 {
 mod tests {
     use serde_json::json;
 
-    use super::super::testing::{error, run, spectral_kinds, wire};
+    use super::super::testing::{error, rao_table, run, spectral_kinds, wire};
     use super::*;
 
     /// A 10 t box, 2 m each way.
@@ -470,13 +673,13 @@ mod tests {
 
     #[test]
     fn the_spectral_kinds_count_no_field() {
-        // Refused on every endpoint that takes load cases until the spectral calculation is
-        // wired in: beside one instant they add nothing to count, so one item passes a cap of
-        // one evaluation, and even a cap of none with them alone.
+        // Refused on POST /v1/analyses until the spectral calculation is wired in there: beside
+        // one instant they add nothing to count, so one item passes a cap of one evaluation,
+        // and even a cap of none with them alone.
         let spectral = spectral_kinds();
         let cases: Vec<LoadCaseInput> = wire(spectral.clone());
         assert_eq!(field_count(&cases), 0);
-        assert_eq!(acceleration_answer_bytes(1_000, &cases), 0);
+        assert_eq!(spectral_case_count(&cases), 3);
         let mut with_instant = spectral.as_array().unwrap().clone();
         with_instant.push(json!({"type": "instant", "id": "still"}));
         let one_evaluation = RequestCaps {
@@ -494,6 +697,171 @@ mod tests {
             &request(vec![box_cargo("a", None)], spectral),
             &none
         ));
+    }
+
+    #[test]
+    fn spectral_rows_cases_and_raos_bound_an_acceleration_answer() {
+        let cases: Vec<LoadCaseInput> = wire(spectral_kinds());
+        // 1 000 points × 3 spectral cases × 6 500 B + 3 cases × 24 000 B + the preset's 12
+        // main headings × 100 B = 19 500 000 + 72 000 + 1 200.
+        assert_eq!(
+            acceleration_answer_bytes(1_000, &cases, None, false),
+            19_573_200
+        );
+        // The closed form adds its ship_raos, 8 000 B; a table of 3 headings mirrored to at
+        // most 6 adds 8 000 + 6 × 10 000 B, and no canonical table on this endpoint.
+        let closed_form: RaosInput =
+            wire(json!({"source": "closed_form", "roll_damping_ratio": 0.1}));
+        assert_eq!(
+            acceleration_answer_bytes(1_000, &cases, Some(&closed_form), false),
+            19_581_200
+        );
+        let table: RaosInput = wire(rao_table());
+        assert_eq!(
+            acceleration_answer_bytes(1_000, &cases, Some(&table), false),
+            19_641_200
+        );
+        // Without a spectral kind the bound is the fields' alone, RAOs or not.
+        let instant: Vec<LoadCaseInput> = wire(json!([{"type": "instant", "id": "still"}]));
+        assert_eq!(
+            acceleration_answer_bytes(1_000, &instant, Some(&table), false),
+            400_000
+        );
+    }
+
+    #[test]
+    fn the_canonical_table_counts_on_motion_statistics() {
+        // A table of 3 headings × 5 frequencies echoed: at most 6 headings × 5 frequencies ×
+        // 12 numbers + 5 frequencies = 365 numbers × 25 B = 9 125 B, beside 8 000 + 60 000 B
+        // of ship_raos and 32 000 + 12 × 100 B of the rest.
+        let mut body = json!({"ship": {"length_pp_m": 100.0,
+            "raos": rao_table()},
+            "wave_climate": {"preset": "iacs_rec34_north_atlantic"}});
+        let bytes = |body: &serde_json::Value| {
+            motion_statistics_answer_bytes(&wire::<MotionStatisticsRequest>(body.clone()))
+        };
+        assert_eq!(bytes(&body), 101_200);
+        body["options"] = json!({"echo_canonical_raos": true});
+        assert_eq!(bytes(&body), 110_325);
+    }
+
+    #[test]
+    fn a_spectral_row_is_bounded_by_about_twice_its_size() {
+        use crate::api::wire::{
+            ContributionOutput, LongTermStatisticsOutput, PeriodParameterInput,
+            SpectralComponentOutput, SpectralKindOutput, SpectralPointOutput,
+            SpectralSpecificForceOutput, WeightingInput,
+        };
+        // A long-term row with ids of 64 characters, full-precision numbers and the 5
+        // contributions of every component: the largest row of the three kinds.
+        let number = -0.123_456_789_012_345_67;
+        let contribution = ContributionOutput {
+            hs_m: 10.5,
+            period_s: 11.5,
+            period_parameter: PeriodParameterInput::Tz,
+            main_heading_deg: 330.0,
+            share: number,
+        };
+        let component = || SpectralComponentOutput {
+            long_term: Some(LongTermStatisticsOutput {
+                design_value_m_s2: number,
+                exceedance_probability_per_cycle: Some(1e-8),
+                return_period_years: None,
+                equivalent_exceedance_probability_per_cycle: None,
+                weighting: WeightingInput::Cycles,
+                cycles_per_year: 4_567_890.123_456_789,
+                mean_zero_upcrossing_period_s: Some(number),
+                contributions: vec![contribution.clone(); 5],
+                definition: "Q(x) = Σ p_c ν_c exp(−x²/(2 m0_c)) / Σ p_c ν_c over the climate's \
+                             cells (cycle-weighted Rayleigh mixture, docs/spectral-method.md (S22))"
+                    .to_owned(),
+            }),
+            short_term: None,
+            regular_wave: None,
+        };
+        let row = SpectralPointOutput {
+            point_id: "p".repeat(64),
+            load_case_id: "c".repeat(64),
+            kind: SpectralKindOutput::Spectral,
+            specific_force: SpectralSpecificForceOutput {
+                x: component(),
+                y: component(),
+                z: component(),
+            },
+        };
+        let size = serde_json::to_vec(&row).unwrap().len() as f64;
+        let bound = SPECTRAL_POINT_ROW_BYTES as f64;
+        assert!(
+            (1.8 * size..=2.5 * size).contains(&bound),
+            "a row is {size} B; the bound {bound} B should be about twice that"
+        );
+    }
+
+    #[test]
+    fn climate_cells_are_counted_from_the_request() {
+        let cells = |climate: serde_json::Value| climate_cells(&wire(climate));
+        // The IACS table's 197 non-empty sea states × 12 headings (T17).
+        assert_eq!(cells(json!({"preset": "iacs_rec34_north_atlantic"})), 2_364);
+        assert_eq!(
+            cells(json!({"preset": "iacs_rec34_north_atlantic",
+                "main_headings": {"equally_spaced": 4}})),
+            788
+        );
+        // A scatter's non-zero entries × the headings listed; a count of headings beyond one
+        // per degree is counted as 360 (it is refused by the climate's own checks).
+        let scatter = json!({"period_parameter": "tz", "hs_m": [1.0, 2.0],
+            "period_s": [5.0, 7.0, 9.0], "occurrences": [[1.0, 0.0, 2.0], [0.0, 3.0, 4.0]]});
+        assert_eq!(
+            cells(json!({"scatter": scatter, "main_headings": [
+                {"heading_deg": 0.0, "probability": 0.5},
+                {"heading_deg": 180.0, "probability": 0.5}]})),
+            8
+        );
+        assert_eq!(
+            cells(json!({"preset": "iacs_rec34_north_atlantic",
+                "main_headings": {"equally_spaced": 4_000_000_000_u32}})),
+            197 * 360
+        );
+        let cases: Vec<LoadCaseInput> = wire(spectral_kinds());
+        assert_eq!(long_term_cells(&cases), 2_364);
+    }
+
+    #[test]
+    fn the_cell_responses_are_capped() {
+        let caps = RequestCaps {
+            max_spectral_cell_responses: 7_091,
+            ..RequestCaps::default()
+        };
+        let root = Pointer::root();
+        let pointer = root.key("load_cases");
+        let (within, errors) = run(|errors| {
+            within_spectral_cell_cap(
+                errors,
+                &pointer,
+                2_364,
+                (3, "1 points × 3 components"),
+                &caps,
+            )
+        });
+        assert!(!within);
+        assert_eq!(
+            errors,
+            [error(
+                "/load_cases",
+                "2364 cells (sea states × main headings) × 3 responses (1 points × 3 \
+                 components) = 7092 cell responses; at most 7091 are allowed"
+            )]
+        );
+        let (within, errors) = run(|errors| {
+            within_spectral_cell_cap(
+                errors,
+                &pointer,
+                2_364,
+                (3, "1 points × 3 components"),
+                &RequestCaps::default(),
+            )
+        });
+        assert!(within && errors.is_empty());
     }
 
     #[test]

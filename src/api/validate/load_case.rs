@@ -23,19 +23,25 @@ use crate::api::wire::{
 };
 
 use super::ship::{ShipContext, Statistics};
+use super::spectral::is_spectral_kind;
 use super::{coordinates, non_empty, unique_ids, vector};
 
 /// The endpoints that take load cases: each answers the spectral kinds its own way.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Endpoint {
     /// `POST /v1/analyses`, and `POST /v1/limits`, whose assessment is read as a one-case
-    /// analysis (a `css_annex13` case by its wire type, so never a spectral kind).
+    /// analysis (a `css_annex13` case by its wire type, so never a spectral kind): the
+    /// spectral kinds are refused (docs/spectral-method.md part 2).
     Analyses,
-    /// `POST /v1/accelerations`.
+    /// `POST /v1/accelerations`: the spectral kinds give statistics, not fields, and are
+    /// validated apart ([`super::spectral`]).
     Accelerations,
 }
 
-/// The load cases of a request to `endpoint`, each valid, with unique ids and result labels.
+/// The load cases of a request to `endpoint` that give fields, each valid, with unique ids
+/// and result labels (ids and labels over every case). On `POST /v1/accelerations` the
+/// spectral kinds are left out: they have no field, and are validated by
+/// [`super::spectral::spectral_cases`].
 pub(super) fn load_cases(
     errors: &mut Errors,
     pointer: &Pointer,
@@ -49,7 +55,8 @@ pub(super) fn load_cases(
     let converted: Vec<Option<LoadCase>> = cases
         .iter()
         .enumerate()
-        .map(|(index, case)| load_case(errors, &pointer.index(index), case, context, endpoint))
+        .filter(|(_, case)| endpoint == Endpoint::Analyses || !is_spectral_kind(case))
+        .map(|(index, case)| load_case(errors, &pointer.index(index), case, context))
         .collect();
     converted.into_iter().collect()
 }
@@ -117,7 +124,6 @@ fn load_case(
     pointer: &Pointer,
     case: &LoadCaseInput,
     context: &ShipContext,
-    endpoint: Endpoint,
 ) -> Option<LoadCase> {
     let source = match case {
         LoadCaseInput::NobleDenton(nd) => noble_denton_source(errors, pointer, nd, context),
@@ -128,7 +134,7 @@ fn load_case(
             motion_case_source(errors, pointer, motion_case, &context.statistics)
         }
         LoadCaseInput::Spectral(_) | LoadCaseInput::SeaState(_) | LoadCaseInput::RegularWave(_) => {
-            spectral_kind(errors, pointer, endpoint)
+            spectral_kind(errors, pointer)
         }
     }?;
     Some(LoadCase {
@@ -137,25 +143,15 @@ fn load_case(
     })
 }
 
-/// A `spectral`, `sea_state` or `regular_wave` case on `endpoint`: refused at its `type`, in
-/// this one place, until the spectral calculation answers it there (docs/spectral-method.md
-/// §12.3: part 1 on `POST /v1/accelerations`, part 2 on `POST /v1/analyses`).
-fn spectral_kind(
-    errors: &mut Errors,
-    pointer: &Pointer,
-    endpoint: Endpoint,
-) -> Option<LoadCaseSource> {
-    let message = match endpoint {
-        Endpoint::Analyses => {
-            "spectral, sea_state and regular_wave cases are answered by POST /v1/accelerations \
-             and POST /v1/motion-statistics"
-        }
-        Endpoint::Accelerations => {
-            "spectral, sea_state and regular_wave cases are not yet supported by \
-             POST /v1/accelerations"
-        }
-    };
-    errors.reject(&pointer.key("type"), message)
+/// A `spectral`, `sea_state` or `regular_wave` case on `POST /v1/analyses`: refused at its
+/// `type`, in this one place, until the spectral calculation answers it there
+/// (docs/spectral-method.md §12.3, part 2).
+fn spectral_kind(errors: &mut Errors, pointer: &Pointer) -> Option<LoadCaseSource> {
+    errors.reject(
+        &pointer.key("type"),
+        "spectral, sea_state and regular_wave cases are answered by POST /v1/accelerations \
+         and POST /v1/motion-statistics",
+    )
 }
 
 /// A `noble_denton` case: the vessel class's criteria with the case's overrides, about its
@@ -732,30 +728,35 @@ mod tests {
     }
 
     #[test]
-    fn the_spectral_kinds_are_refused_at_their_type_with_the_endpoint_named() {
+    fn the_spectral_kinds_are_refused_on_analyses_and_give_no_field_on_accelerations() {
         let closed_form = json!({"length_pp_m": 120.0, "breadth_m": 22.0, "draught_m": 7.0,
             "block_coefficient": 0.7, "gm_m": 1.5,
             "raos": {"source": "closed_form", "roll_damping_ratio": 0.1}});
         let analyses = "spectral, sea_state and regular_wave cases are answered by \
             POST /v1/accelerations and POST /v1/motion-statistics";
-        let accelerations = "spectral, sea_state and regular_wave cases are not yet supported by \
-            POST /v1/accelerations";
-        for (endpoint, message) in [
-            (Endpoint::Analyses, analyses),
-            (Endpoint::Accelerations, accelerations),
-        ] {
-            let (cases, errors) = validate_on(endpoint, closed_form.clone(), spectral_kinds());
-            assert!(cases.is_none(), "{endpoint:?}");
-            assert_eq!(
-                errors,
-                [
-                    error("/load_cases/0/type", message),
-                    error("/load_cases/1/type", message),
-                    error("/load_cases/2/type", message),
-                ],
-                "{endpoint:?}"
-            );
-        }
+        let (cases, errors) =
+            validate_on(Endpoint::Analyses, closed_form.clone(), spectral_kinds());
+        assert!(cases.is_none());
+        assert_eq!(
+            errors,
+            [
+                error("/load_cases/0/type", analyses),
+                error("/load_cases/1/type", analyses),
+                error("/load_cases/2/type", analyses),
+            ]
+        );
+        // On accelerations they are validated apart: beside an instant, only the instant
+        // gives a load case, and its index among the fields is its own.
+        let mut with_instant = spectral_kinds();
+        with_instant
+            .as_array_mut()
+            .unwrap()
+            .insert(1, json!({"type": "instant", "id": "still"}));
+        let (cases, errors) = validate_on(Endpoint::Accelerations, closed_form, with_instant);
+        assert_eq!(errors, []);
+        let cases = cases.expect("the instant");
+        assert_eq!(cases.len(), 1);
+        assert_eq!(cases[0].id, "still");
     }
 
     #[test]

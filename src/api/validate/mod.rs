@@ -3,7 +3,8 @@
 //!
 //! The entry points, one per request, are here with the helpers every part shares; the parts
 //! are [`caps`] (the work a request asks for, counted before any is done), [`ship`],
-//! [`load_case`] (one function per variant), [`cargo`] and [`securing`].
+//! [`load_case`] (one function per variant), [`spectral`] (the ship's RAOs, wave climates and
+//! the spectral kinds of load case), [`cargo`] and [`securing`].
 
 mod caps;
 mod cargo;
@@ -11,6 +12,7 @@ mod elastic;
 mod load_case;
 mod securing;
 mod ship;
+pub mod spectral;
 
 use std::collections::HashMap;
 
@@ -22,11 +24,12 @@ use seafast_engine::{ShipPoint, ShipVector};
 
 pub use caps::{CONTINUUM_PART_WORK, DEVICE_WORK, RequestCaps};
 pub use elastic::ElasticSecuring;
+pub use spectral::{SpectralCase, ValidClimate, ValidExceedance, ValidRaos};
 
 use super::error::{ApiError, Errors, Pointer};
 use super::wire::{
     AccelerationRequest, AnalysisOptions, AnalysisRequest, Coordinates, LimitsRequest,
-    LoadCaseInput, ResultsDetail, SecuringModelInput, ShipInput,
+    LoadCaseInput, MotionStatisticsRequest, ResultsDetail, SecuringModelInput, ShipInput,
 };
 use caps::{within_answer_cap, within_evaluation_cap};
 use cargo::CargoNeeds;
@@ -84,9 +87,34 @@ pub struct ValidAnalysis {
 pub struct Accelerations {
     /// Point ids and positions, in request order.
     pub points: Vec<(String, ShipPoint)>,
-    /// Load cases and what they need.
+    /// The load cases that give fields (every case but the spectral kinds), and what they
+    /// need.
     pub motions: LoadCaseSet,
+    /// The ship's RAOs when the request has a spectral kind (which requires them); `None`
+    /// otherwise, `ship.raos` or not.
+    pub raos: Option<ValidRaos>,
+    /// The request's spectral-kind cases (`spectral`, `sea_state`, `regular_wave`), in request
+    /// order.
+    pub spectral: Vec<SpectralCase>,
     /// At most this many bytes make the answer, counted from the request.
+    pub answer_bytes: u64,
+}
+
+/// A validated `POST /v1/motion-statistics` request.
+#[derive(Debug)]
+pub struct ValidMotionStatistics {
+    /// The ship's RAOs.
+    pub raos: ValidRaos,
+    /// The wave climate (`/wave_climate`).
+    pub climate: ValidClimate,
+    /// The exceedance level.
+    pub exceedance: ValidExceedance,
+    /// Gravity.
+    pub gravity: Gravity,
+    /// R, the ship's motion reference point the statistics refer to, in m.
+    pub reference: ShipPoint,
+    /// At most this many bytes make the answer, counted from the request (the canonical
+    /// table, when echoed, is most of it).
     pub answer_bytes: u64,
 }
 
@@ -205,6 +233,9 @@ fn elastic_arrangements(
         .collect()
 }
 
+/// The message at `/ship/raos` when a spectral kind needs it.
+const RAOS_REQUIRED: &str = "is required by spectral, sea_state and regular_wave load cases";
+
 /// Validates an acceleration request against `limits`.
 pub fn accelerations(
     request: &AccelerationRequest,
@@ -239,18 +270,162 @@ pub fn accelerations(
             position.map(|position| (point.id.clone(), position))
         })
         .collect();
-    let answer_bytes = caps::acceleration_answer_bytes(request.points.len(), &request.load_cases);
+    let load_cases_pointer = root.key("load_cases");
+    let spectral_cases = caps::spectral_case_count(&request.load_cases);
+    let answer_bytes = caps::acceleration_answer_bytes(
+        request.points.len(),
+        &request.load_cases,
+        request.ship.raos.as_ref(),
+        request.options.echo_canonical_raos,
+    );
+    // Each spectral-kind case is one more evaluation per point.
+    let per_point = (
+        caps::field_count(&request.load_cases).saturating_add(spectral_cases),
+        if spectral_cases == 0 {
+            caps::RESULTS_EACH
+        } else {
+            "results each (fields and spectral cases of the load cases)"
+        },
+    );
+    let point_responses = (request.points.len() as u64).saturating_mul(caps::POINT_RESPONSES);
+    let responses_noun = format!(
+        "{} points × {} specific-force components",
+        request.points.len(),
+        caps::POINT_RESPONSES
+    );
     let within_caps = within_evaluation_cap(
         &mut errors,
         (request.points.len(), "points"),
-        (caps::field_count(&request.load_cases), caps::RESULTS_EACH),
+        per_point,
+        limits,
+    ) && caps::within_spectral_cell_cap(
+        &mut errors,
+        &load_cases_pointer,
+        caps::long_term_cells(&request.load_cases),
+        (point_responses, &responses_noun),
         limits,
     ) && within_answer_cap(&mut errors, answer_bytes, limits);
+    // Its error is recorded with the load cases'.
+    let gravity = Gravity::new(request.options.gravity_m_s2).ok();
+    // Without a spectral kind the RAOs are read for their shape only, so that such a request
+    // keeps its answer (docs/spectral-method.md §1).
+    let raos = match (&request.ship.raos, gravity) {
+        _ if spectral_cases == 0 => None,
+        (None, _) => errors.reject(&root.key("ship").key("raos"), RAOS_REQUIRED),
+        (Some(_), Some(gravity)) => spectral::ship_raos(
+            &mut errors,
+            &request.ship,
+            gravity,
+            request.options.echo_canonical_raos,
+        ),
+        (Some(_), None) => None,
+    };
+    // The climates are built only within the caps: they are the work the caps bound.
+    let spectral = within_caps
+        .then(|| {
+            spectral::spectral_cases(
+                &mut errors,
+                &load_cases_pointer,
+                &request.load_cases,
+                spectral::table_speed_knots(&request.ship),
+                gravity,
+            )
+        })
+        .flatten();
     let valid = (|| {
         Some(Accelerations {
             points: points.into_iter().collect::<Option<Vec<_>>>()?,
             motions: motions?,
+            raos,
+            spectral: spectral?,
             answer_bytes: within_caps.then_some(answer_bytes)?,
+        })
+    })();
+    errors.finish(valid)
+}
+
+/// Validates the body of `POST /v1/motion-statistics` against `limits`: the ship with its
+/// RAOs, the climate (within the cap on cell responses, counted before it is built) and the
+/// exceedance level.
+pub fn motion_statistics(
+    request: &MotionStatisticsRequest,
+    limits: &RequestCaps,
+) -> Result<ValidMotionStatistics, ApiError> {
+    let mut errors = Errors::default();
+    let root = Pointer::root();
+    let ship_pointer = root.key("ship");
+    let context = ship::context(&mut errors, &ship_pointer, &request.ship, &[]);
+    let gravity = errors.check(
+        &root.key("options").key("gravity_m_s2"),
+        Gravity::new(request.options.gravity_m_s2),
+    );
+    if request.ship.raos.is_none() {
+        errors.push(
+            &ship_pointer.key("raos"),
+            "is required by POST /v1/motion-statistics",
+        );
+    }
+    let raos = gravity.and_then(|gravity| {
+        spectral::ship_raos(
+            &mut errors,
+            &request.ship,
+            gravity,
+            request.options.echo_canonical_raos,
+        )
+    });
+    let climate_pointer = root.key("wave_climate");
+    let answer_bytes = caps::motion_statistics_answer_bytes(request);
+    let within_caps = caps::within_spectral_cell_cap(
+        &mut errors,
+        &climate_pointer,
+        caps::climate_cells(&request.wave_climate),
+        (
+            caps::MOTION_STATISTICS_RESPONSES,
+            "the twelve motion statistics",
+        ),
+        limits,
+    ) && if request.options.echo_canonical_raos {
+        caps::within_answer_cap_at(
+            &mut errors,
+            &root.key("options").key("echo_canonical_raos"),
+            (answer_bytes, "mostly the canonical RAO table echoed"),
+            "leave echo_canonical_raos out, or send a table with fewer points",
+            limits,
+        )
+    } else {
+        caps::within_answer_cap_at(
+            &mut errors,
+            &ship_pointer.key("raos"),
+            (answer_bytes, "mostly the checks of each RAO heading"),
+            "send a table with fewer headings",
+            limits,
+        )
+    };
+    let climate = within_caps
+        .then(|| {
+            spectral::wave_climate(
+                &mut errors,
+                &climate_pointer,
+                &request.wave_climate,
+                spectral::table_speed_knots(&request.ship),
+            )
+        })
+        .flatten();
+    let exceedance = spectral::exceedance(
+        &mut errors,
+        &root,
+        request.exceedance_probability_per_cycle,
+        request.return_period_years,
+        request.weighting,
+    );
+    let valid = (|| {
+        Some(ValidMotionStatistics {
+            raos: raos?,
+            climate: climate?,
+            exceedance: exceedance?,
+            gravity: gravity?,
+            reference: context.motion_reference?,
+            answer_bytes,
         })
     })();
     errors.finish(valid)
@@ -469,6 +644,14 @@ mod testing {
         (pointer.to_owned(), message.to_owned())
     }
 
+    /// The RAO table of `tests/fixtures/rao-table.json`: a starboard half of 3 headings × 5
+    /// frequencies, amplitude and phase, at 5 kn; placeholder values (every amplitude 1, every
+    /// phase 0), so it fails the long-wave check.
+    pub(super) fn rao_table() -> serde_json::Value {
+        serde_json::from_str(include_str!("../../../tests/fixtures/rao-table.json"))
+            .expect("the fixture is JSON")
+    }
+
     /// One case of each spectral kind (`spectral`, `sea_state`, `regular_wave`), as
     /// docs/spectral-method.md §12.2 writes them.
     pub(super) fn spectral_kinds() -> serde_json::Value {
@@ -512,6 +695,93 @@ mod tests {
         assert_eq!(errors, [error("/cargo", "must not be empty")]);
         let (_, errors) = run(|errors| non_empty(errors, &Pointer::root().key("cargo"), &[1]));
         assert!(errors.is_empty());
+    }
+
+    /// A motion-statistics body with the closed form and `climate`.
+    fn motion_statistics_body(climate: serde_json::Value) -> MotionStatisticsRequest {
+        super::testing::wire(serde_json::json!({
+            "ship": {"length_pp_m": 100.0, "breadth_m": 20.0, "draught_m": 6.0,
+                "block_coefficient": 0.7, "gm_m": 2.0,
+                "motion_reference_m": {"x": 50.0, "y": 0.0, "z": 6.0},
+                "raos": {"source": "closed_form", "roll_damping_ratio": 0.1}},
+            "wave_climate": climate}))
+    }
+
+    /// The field errors of a refused request, as (pointer, message).
+    fn refused<T: std::fmt::Debug>(result: Result<T, ApiError>) -> Vec<(String, String)> {
+        match result {
+            Err(ApiError::InvalidRequest(found)) => found
+                .into_iter()
+                .map(|error| (error.pointer, error.message))
+                .collect(),
+            other => panic!("not refused: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn motion_statistics_need_raos_and_give_the_climate_and_level() {
+        let preset = serde_json::json!({"preset": "iacs_rec34_north_atlantic"});
+        let valid = motion_statistics(
+            &motion_statistics_body(preset.clone()),
+            &RequestCaps::default(),
+        )
+        .expect("a valid body");
+        assert_eq!(valid.reference, ShipPoint::new(50.0, 0.0, 6.0));
+        assert_eq!(valid.climate.echo.cell_count, 2_364);
+        assert_eq!(
+            valid.exceedance.echo.exceedance_probability_per_cycle,
+            Some(1e-8)
+        );
+        assert_eq!(valid.gravity, Gravity::STANDARD);
+        let mut body = motion_statistics_body(preset);
+        body.ship.raos = None;
+        body.return_period_years = Some(20.0);
+        body.weighting = crate::api::wire::WeightingInput::Time;
+        assert_eq!(
+            refused(motion_statistics(&body, &RequestCaps::default())),
+            [
+                error("/ship/raos", "is required by POST /v1/motion-statistics"),
+                error(
+                    "/return_period_years",
+                    "needs weighting cycles: a return period counts response cycles (give \
+                     exceedance_probability_per_cycle with weighting time)"
+                ),
+            ]
+        );
+    }
+
+    #[test]
+    fn motion_statistics_are_capped_before_the_climate_is_built() {
+        // 2 364 cells × 12 statistics = 28 368 cell responses; the water depth, a problem of
+        // the climate, is not looked at when the cap refuses it.
+        let body = motion_statistics_body(serde_json::json!({
+            "preset": "iacs_rec34_north_atlantic", "water_depth_m": 30.0}));
+        let caps = RequestCaps {
+            max_spectral_cell_responses: 28_367,
+            ..RequestCaps::default()
+        };
+        assert_eq!(
+            refused(motion_statistics(&body, &caps)),
+            [error(
+                "/wave_climate",
+                "2364 cells (sea states × main headings) × 12 responses (the twelve motion \
+                 statistics) = 28368 cell responses; at most 28367 are allowed"
+            )]
+        );
+        let caps = RequestCaps {
+            max_answer_bytes: 1_000,
+            ..RequestCaps::default()
+        };
+        // 32 000 B of statistics, 12 main headings × 100 B and the closed form's 8 000 B.
+        let errors = refused(motion_statistics(&body, &caps));
+        assert_eq!(errors[0].0, "/ship/raos");
+        assert!(
+            errors[0]
+                .1
+                .starts_with("the answer would be up to 41200 bytes"),
+            "{}",
+            errors[0].1
+        );
     }
 
     #[test]
