@@ -43,10 +43,20 @@ CALLS = [
     ("/v1/analyses", "dnv-rules.json"),
     ("/v1/analyses", "elastic-securing.json"),
     ("/v1/accelerations", "accelerations.json"),
+    ("/v1/accelerations", "spectral-accelerations.json"),
     ("/v1/limits", "limits.json"),
+    ("/v1/motion-statistics", "motion-statistics.json"),
+    ("/v1/motion-statistics", "motion-statistics-table.json"),
 ]
 # Operations the API must have, whatever else the document grows.
-REQUIRED_MODULES = {"create_analysis", "create_accelerations", "create_limits", "get_rule_sets", "get_health"}
+REQUIRED_MODULES = {
+    "create_analysis",
+    "create_accelerations",
+    "create_limits",
+    "create_motion_statistics",
+    "get_rule_sets",
+    "get_health",
+}
 
 failures: list[str] = []
 
