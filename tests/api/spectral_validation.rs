@@ -1116,6 +1116,39 @@ async fn the_cell_responses_and_the_evaluations_are_capped_before_any_work() {
 }
 
 #[tokio::test]
+async fn a_climate_is_bounded_in_cells_and_shapes_whatever_the_caps() {
+    // The memory of a case is its cells' moment matrices (672 B each) and its time the shapes
+    // summed at every heading: a scatter of 15 × 10 classes at 360 main headings (1° steps)
+    // is 150 × 360 = 54 000 cells, more than 50 000; one of 201 period classes is 201 shapes,
+    // more than 200. Both are refused before anything is built, at the climate.
+    let scatter = |heights: usize, periods: usize| {
+        json!({"period_parameter": "tz",
+            "hs_m": (1..=heights).map(|h| h as f64).collect::<Vec<_>>(),
+            "period_s": (1..=periods).map(|t| 3.0 + 0.05 * t as f64).collect::<Vec<_>>(),
+            "occurrences": vec![vec![1.0; periods]; heights]})
+    };
+    let climate = |scatter: Value, headings: u32| {
+        json!({"id": "big", "type": "spectral", "wave_climate": {"scatter": scatter,
+            "spectrum": {"type": "pierson_moskowitz"}, "spreading": {"type": "none"},
+            "spreading_step_deg": 1.0, "main_headings": {"equally_spaced": headings},
+            "speed_knots": 5.0}})
+    };
+    let many_cells = closed_form_with(json!([climate(scatter(15, 10), 360)]));
+    let errors = refused(&many_cells).await;
+    assert_eq!(
+        message_at(&errors, "/load_cases/0/wave_climate"),
+        "54000 cells (sea states × main headings); at most 50000 in one climate"
+    );
+    let many_shapes = closed_form_with(json!([climate(scatter(1, 201), 4)]));
+    let errors = refused(&many_shapes).await;
+    assert_eq!(
+        message_at(&errors, "/load_cases/0/wave_climate/scatter"),
+        "201 spectral shapes (period classes, or sea states with γ \"dnv\"); at most 200 in \
+         one climate"
+    );
+}
+
+#[tokio::test]
 async fn every_problem_is_reported_in_one_answer() {
     // A table read as lead, a climate with a water depth, a sea state with both periods and a
     // regular wave at the wrong speed: all in one problem document.

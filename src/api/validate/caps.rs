@@ -7,8 +7,9 @@ use seafast_engine::spectral::sea::iacs;
 
 use crate::api::error::{Errors, Pointer};
 use crate::api::wire::{
-    AnalysisRequest, CargoInput, GeometryInput, LoadCaseInput, MainHeadingsInput,
-    MotionStatisticsRequest, RaosInput, ResultsDetail, SecuringModelInput, WaveClimateInput,
+    AnalysisRequest, CargoInput, GeometryInput, JonswapGammaInput, LoadCaseInput,
+    MainHeadingsInput, MotionStatisticsRequest, RaosInput, ResultsDetail, SecuringModelInput,
+    SpectrumInput, WaveClimateInput,
 };
 
 use super::load_case::generated_names;
@@ -76,6 +77,12 @@ pub const POINT_RESPONSES: u64 = 3;
 pub const MOTION_STATISTICS_RESPONSES: u64 = 12;
 /// The most main headings a climate can have: one per degree, the smallest step.
 const MAX_MAIN_HEADINGS: u64 = 360;
+/// The most cells (sea states × main headings) of one climate: its moment matrices take 672
+/// bytes a cell (34 MB at the cap), held while the case is computed, whatever the responses.
+pub const MAX_CLIMATE_CELLS: u64 = 50_000;
+/// The most period classes of one scatter: each is a spectral shape (one per class and γ
+/// under the DNV rule), whose moments are summed at every heading and grid frequency.
+pub const MAX_PERIOD_CLASSES: u64 = 200;
 
 /// Caps on the work one request may ask for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -406,6 +413,43 @@ fn main_heading_count(climate: &WaveClimateInput) -> u64 {
         None => iacs::MAIN_HEADING_COUNT as u64,
     };
     count.min(MAX_MAIN_HEADINGS)
+}
+
+/// Whether one climate stays within the size its computation is bounded by: cells and period
+/// classes (the DNV γ rule makes a shape per class and γ, so there its sea states count);
+/// records an error at `pointer` (the `wave_climate`) if not.
+pub(super) fn within_climate_size(
+    errors: &mut Errors,
+    pointer: &Pointer,
+    climate: &WaveClimateInput,
+) -> bool {
+    let cells = climate_cells(climate);
+    let shapes = climate.scatter.as_ref().map_or(0, |scatter| {
+        let dnv_gamma = matches!(
+            &climate.spectrum,
+            Some(SpectrumInput::Jonswap(jonswap)) if matches!(jonswap.gamma, JonswapGammaInput::Rule(_))
+        );
+        if dnv_gamma {
+            scatter.occurrences.iter().flatten().filter(|&&count| count != 0.0).count() as u64
+        } else {
+            scatter.period_s.len() as u64
+        }
+    });
+    let cells_fit = within_limit(errors, pointer, (cells, MAX_CLIMATE_CELLS), |cap| {
+        format!("{cells} cells (sea states × main headings); at most {cap} in one climate")
+    });
+    cells_fit
+        && within_limit(
+            errors,
+            &pointer.key("scatter"),
+            (shapes, MAX_PERIOD_CLASSES),
+            |cap| {
+                format!(
+                    "{shapes} spectral shapes (period classes, or sea states with γ \"dnv\"); \
+                     at most {cap} in one climate"
+                )
+            },
+        )
 }
 
 /// The cells over the long-term cases of a request.

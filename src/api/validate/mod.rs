@@ -304,7 +304,19 @@ pub fn accelerations(
         caps::long_term_cells(&request.load_cases),
         (point_responses, &responses_noun),
         limits,
-    ) && within_answer_cap(&mut errors, answer_bytes, limits);
+    ) && within_answer_cap(&mut errors, answer_bytes, limits)
+        && request
+            .load_cases
+            .iter()
+            .enumerate()
+            .all(|(index, case)| match case {
+                LoadCaseInput::Spectral(case) => caps::within_climate_size(
+                    &mut errors,
+                    &load_cases_pointer.index(index).key("wave_climate"),
+                    &case.wave_climate,
+                ),
+                _ => true,
+            });
     // Its error is recorded with the load cases'.
     let gravity = Gravity::new(request.options.gravity_m_s2).ok();
     // Without a spectral kind the RAOs are read for their shape only, so that such a request
@@ -375,32 +387,35 @@ pub fn motion_statistics(
     });
     let climate_pointer = root.key("wave_climate");
     let answer_bytes = caps::motion_statistics_answer_bytes(request);
-    let within_caps = caps::within_spectral_cell_cap(
-        &mut errors,
-        &climate_pointer,
-        caps::climate_cells(&request.wave_climate),
-        (
-            caps::MOTION_STATISTICS_RESPONSES,
-            "the twelve motion statistics",
-        ),
-        limits,
-    ) && if request.options.echo_canonical_raos {
-        caps::within_answer_cap_at(
-            &mut errors,
-            &root.key("options").key("echo_canonical_raos"),
-            (answer_bytes, "mostly the canonical RAO table echoed"),
-            "leave echo_canonical_raos out, or send a table with fewer points",
-            limits,
-        )
-    } else {
-        caps::within_answer_cap_at(
-            &mut errors,
-            &ship_pointer.key("raos"),
-            (answer_bytes, "mostly the checks of each RAO heading"),
-            "send a table with fewer headings",
-            limits,
-        )
-    };
+    let within_caps =
+        caps::within_climate_size(&mut errors, &climate_pointer, &request.wave_climate)
+            && caps::within_spectral_cell_cap(
+                &mut errors,
+                &climate_pointer,
+                caps::climate_cells(&request.wave_climate),
+                (
+                    caps::MOTION_STATISTICS_RESPONSES,
+                    "the twelve motion statistics",
+                ),
+                limits,
+            )
+            && if request.options.echo_canonical_raos {
+                caps::within_answer_cap_at(
+                    &mut errors,
+                    &root.key("options").key("echo_canonical_raos"),
+                    (answer_bytes, "mostly the canonical RAO table echoed"),
+                    "leave echo_canonical_raos out, or send a table with fewer points",
+                    limits,
+                )
+            } else {
+                caps::within_answer_cap_at(
+                    &mut errors,
+                    &ship_pointer.key("raos"),
+                    (answer_bytes, "mostly the checks of each RAO heading"),
+                    "send a table with fewer headings",
+                    limits,
+                )
+            };
     let climate = within_caps
         .then(|| {
             spectral::wave_climate(

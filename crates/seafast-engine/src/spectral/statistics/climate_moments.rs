@@ -72,24 +72,28 @@ pub fn climate_cells(
         .iter()
         .map(|shape| encounter.weighted_density(shape))
         .collect();
-    // Only the absolute headings some main heading spreads onto are ever evaluated.
-    let mut per_heading: Vec<Option<Vec<MomentMatrices>>> = vec![None; spreading.heading_count()];
-    let mut spread_per_main: Vec<Vec<MomentMatrices>> = Vec::new();
-    for main in climate.main_headings() {
-        let mut spread = vec![MomentMatrices::default(); densities.len()];
+    // Heading by heading, each heading's matrices go straight into the spread sums of the
+    // main headings that spread onto it, so memory stays at main headings × shapes (at most
+    // the cells) whatever the spreading; a heading no main heading reaches is never evaluated.
+    let mut reached_by: Vec<Vec<(usize, f64)>> = vec![Vec::new(); spreading.heading_count()];
+    for (main_index, main) in climate.main_headings().iter().enumerate() {
         for (heading, weight) in spreading.spread(main.absolute_heading_index) {
-            let shapes = per_heading[heading].get_or_insert_with(|| {
-                let products = encounter.products(raos, spreading.heading_deg(heading));
-                densities
-                    .iter()
-                    .map(|density| products.moments(density))
-                    .collect()
-            });
-            for (sum, shape) in spread.iter_mut().zip(shapes.iter()) {
-                sum.add_scaled(shape, weight);
+            reached_by[heading].push((main_index, weight));
+        }
+    }
+    let mut spread_per_main =
+        vec![vec![MomentMatrices::default(); densities.len()]; climate.main_headings().len()];
+    for (heading, mains) in reached_by.iter().enumerate() {
+        if mains.is_empty() {
+            continue;
+        }
+        let products = encounter.products(raos, spreading.heading_deg(heading));
+        for (shape, density) in densities.iter().enumerate() {
+            let moments = products.moments(density);
+            for &(main, weight) in mains {
+                spread_per_main[main][shape].add_scaled(&moments, weight);
             }
         }
-        spread_per_main.push(spread);
     }
     let cells: Vec<MomentMatrices> = climate
         .cells()
