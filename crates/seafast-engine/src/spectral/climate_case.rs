@@ -89,6 +89,11 @@ mod tests {
 
     /// A climate of the given (Hs, Tz, occurrences) classes, long-crested, at one main heading.
     fn climate(classes: &[(f64, f64, f64)], heading_deg: f64, height_scale: f64) -> WaveClimate {
+        WaveClimate::new(input(classes, heading_deg, height_scale)).unwrap()
+    }
+
+    /// The input of [`climate`].
+    fn input(classes: &[(f64, f64, f64)], heading_deg: f64, height_scale: f64) -> WaveClimateInput {
         let mut heights: Vec<f64> = classes.iter().map(|class| class.0 * height_scale).collect();
         let mut periods: Vec<f64> = classes.iter().map(|class| class.1).collect();
         heights.sort_by(f64::total_cmp);
@@ -104,7 +109,7 @@ mod tests {
             let column = periods.iter().position(|&t| t == period).unwrap();
             occurrences[row][column] += count;
         }
-        WaveClimate::new(WaveClimateInput {
+        WaveClimateInput {
             scatter: ScatterDiagram {
                 period_parameter: PeriodParameter::ZeroUpcrossing,
                 significant_wave_heights_m: heights,
@@ -119,8 +124,7 @@ mod tests {
                 probability: 1.0,
             }]),
             speed_knots: 5.0,
-        })
-        .unwrap()
+        }
     }
 
     #[test]
@@ -164,6 +168,42 @@ mod tests {
             "{}",
             statistics[2].design_value
         );
+    }
+
+    #[test]
+    fn a_mirrored_point_has_the_same_statistics_in_a_symmetric_climate() {
+        // §14 T20 for points: the closed form obeys the mirror rule H_j(360° − β) = σ_j·H_j(β)
+        // (T13b) and the climate's headings 30° and 330° are equally likely, so a point at
+        // y → −y sees f_x and f_z unchanged and f_y mirrored: every long-term value is the
+        // same, and so are the shares of its contributions (the cells swap headings).
+        let classes = [(3.0, 7.0, 4.0), (6.0, 9.0, 2.0), (9.0, 11.0, 1.0)];
+        let climate = WaveClimate::new(WaveClimateInput {
+            main_headings: MainHeadings::Explicit(vec![
+                MainHeadingInput {
+                    heading_deg: 30.0,
+                    probability: 0.5,
+                },
+                MainHeadingInput {
+                    heading_deg: 330.0,
+                    probability: 0.5,
+                },
+            ]),
+            ..input(&classes, 30.0, 1.0)
+        })
+        .unwrap();
+        let case = ClimateCase::new(climate, &paper_ship(), Gravity::STANDARD).unwrap();
+        let mut solver = case.solver(Weighting::Cycles, Exceedance::PerCycle(1e-8));
+        let point = crate::ShipVector::new(120.0, -19.5, 35.5);
+        let mirrored = crate::ShipVector::new(120.0, 19.5, 35.5);
+        let forces = |solver: &mut LongTermSolver<'_>, offset| {
+            crate::spectral::response::point::specific_force(offset, Gravity::STANDARD)
+                .map(|component| solver.solve(&component).unwrap().design_value)
+        };
+        let (a, b) = (forces(&mut solver, point), forces(&mut solver, mirrored));
+        for (a, b) in a.iter().zip(&b) {
+            approx::assert_relative_eq!(a, b, max_relative = 1e-9);
+        }
+        assert!(a[1] > 0.5, "a transverse design value of {} m/s²", a[1]);
     }
 
     proptest! {

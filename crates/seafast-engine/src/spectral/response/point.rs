@@ -45,7 +45,7 @@ pub fn specific_force(offset: ShipVector, gravity: Gravity) -> [ResponseCoeffici
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spectral::raos::rao::{Dof, Rao};
+    use crate::spectral::raos::rao::{Dof, Rao, raft};
     use approx::assert_abs_diff_eq;
     use nalgebra::Complex;
 
@@ -61,6 +61,34 @@ mod tests {
 
     fn force(offset: ShipVector, raos: &Rao, encounter: f64) -> [Complex<f64>; 3] {
         specific_force(offset, gravity()).map(|component| component.rao(raos, encounter))
+    }
+
+    #[test]
+    fn a_raft_feels_only_the_vertical_acceleration_of_the_surface() {
+        // §14 T9: the raft RAO (S2) at U = 0, ρ = 0, any β: F = g·(H5, −H4, 0) + ω²·(H1, H2, H3)
+        // with H1 = −i cos β, H5 = +ik cos β, k = ω²/g gives F_x = i·ω² cos β − i·ω² cos β = 0,
+        // likewise F_y = 0, and F_z = ω²: the free surface is an isobar. With the sign of the
+        // roll-gravity term flipped (+g·H4), |f_y| = 2gk|sin β|: at k = 10⁻⁵ (ω² = 9.81·10⁻⁵),
+        // β = 90°, 2·9.81·10⁻⁵ = 1.962·10⁻⁴.
+        for heading in [0.0, 30.0, 90.0, 135.0, 200.0, 300.0] {
+            let omega = 0.7;
+            let rao = raft(omega, heading, gravity());
+            let [x, y, z] = force(ShipVector::zeros(), &rao, omega);
+            assert_abs_diff_eq!(x.norm(), 0.0, epsilon = 1e-15);
+            assert_abs_diff_eq!(y.norm(), 0.0, epsilon = 1e-15);
+            assert_abs_diff_eq!(
+                (z - Complex::new(omega * omega, 0.0)).norm(),
+                0.0,
+                epsilon = 1e-15
+            );
+        }
+        let omega = (9.81e-5_f64).sqrt();
+        let rao = raft(omega, 90.0, gravity());
+        let flipped = ResponseCoefficients {
+            direct: [0.0, 0.0, 0.0, 9.81, 0.0, 0.0],
+            inertial: [0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+        };
+        assert_abs_diff_eq!(flipped.rao(&rao, omega).norm(), 1.962e-4, epsilon = 1e-12);
     }
 
     #[test]
