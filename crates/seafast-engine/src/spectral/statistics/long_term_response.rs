@@ -3,7 +3,7 @@
 //! at a per-cycle probability or a return period, with the cells that contribute most.
 
 use crate::spectral::statistics::long_term::{
-    CellMoments, Contribution, LongTermError, LongTermWorkspace, Weighting,
+    Contribution, LongTermError, LongTermWorkspace, Weighting,
 };
 use crate::spectral::statistics::moments::{CellMomentMatrices, ResponseCoefficients};
 
@@ -36,9 +36,9 @@ pub struct LongTermResponse {
 #[derive(Debug)]
 pub struct LongTermSolver<'a> {
     cells: &'a CellMomentMatrices,
-    probabilities: &'a [f64],
     weighting: Weighting,
     exceedance: Exceedance,
+    /// m0 and m2 of the response being solved, per group of cells.
     zero_order_moments: Vec<f64>,
     second_order_moments: Vec<f64>,
     workspace: LongTermWorkspace,
@@ -54,12 +54,11 @@ impl<'a> LongTermSolver<'a> {
     ) -> Self {
         Self {
             cells,
-            probabilities,
             weighting,
             exceedance,
-            zero_order_moments: vec![0.0; cells.len()],
-            second_order_moments: vec![0.0; cells.len()],
-            workspace: LongTermWorkspace::new(),
+            zero_order_moments: vec![0.0; cells.group_count()],
+            second_order_moments: vec![0.0; cells.group_count()],
+            workspace: LongTermWorkspace::for_cells(probabilities, cells),
         }
     }
 
@@ -68,33 +67,29 @@ impl<'a> LongTermSolver<'a> {
         &mut self,
         response: &ResponseCoefficients,
     ) -> Result<LongTermResponse, LongTermError> {
-        self.cells.spectral_moments(
+        self.cells.group_moments(
             response,
             &mut self.zero_order_moments,
             &mut self.second_order_moments,
         );
-        let cells = CellMoments {
-            probabilities: self.probabilities,
-            zero_order_moments: &self.zero_order_moments,
-            second_order_moments: &self.second_order_moments,
-        };
-        let mut distribution = self.workspace.distribution(cells, self.weighting)?;
-        let (design_value, probability) = match self.exceedance {
-            Exceedance::PerCycle(q) => (distribution.design_value(q)?, q),
+        let mut distribution = self.workspace.grouped_distribution(
+            &self.zero_order_moments,
+            &self.second_order_moments,
+            self.weighting,
+        )?;
+        let probability = match self.exceedance {
+            Exceedance::PerCycle(q) => q,
             Exceedance::ReturnPeriodYears(years) => {
-                let level = distribution.return_period_level(years)?;
-                (
-                    level.level,
-                    level.equivalent_exceedance_probability_per_cycle,
-                )
+                distribution.return_period_exceedance_probability(years)?
             }
         };
+        let design = distribution.design_level(probability)?;
         Ok(LongTermResponse {
-            design_value,
+            design_value: design.level,
             exceedance_probability_per_cycle: probability,
             cycles_per_year: distribution.cycles_per_year(),
             mean_zero_upcrossing_period_s: distribution.mean_zero_upcrossing_period_s(),
-            contributions: distribution.at_level(design_value).contributions.to_vec(),
+            contributions: design.contributions.to_vec(),
         })
     }
 }

@@ -13,6 +13,8 @@
 //! once per heading and shape instead of once per response and cell, which is what makes
 //! thousands of responses against the 2 364 cells of the IACS climate affordable.
 
+use std::collections::HashMap;
+
 use nalgebra::Complex;
 
 use crate::spectral::raos::rao::Rao;
@@ -119,12 +121,20 @@ pub struct ResponseCoefficients {
     pub inertial: [f64; 6],
 }
 
-/// One term `coefficient × P_order[entry]` of a quadratic form (S28).
+/// One column `P_{2·order}[entry]` of the cells with its coefficients in `m0` and in `m2`
+/// (S28): each column is read once for both moments.
+#[derive(Debug, Clone, Copy, Default)]
+struct ColumnTerm {
+    column: usize,
+    in_zero_order: f64,
+    in_second_order: f64,
+}
+
+/// The columns of a response's quadratic forms, at most one per column of the cells.
 #[derive(Debug, Clone, Copy)]
-struct Term {
-    order: usize,
-    entry: usize,
-    coefficient: f64,
+struct ColumnTerms {
+    terms: [ColumnTerm; ORDERS * PACKED],
+    len: usize,
 }
 
 impl ResponseCoefficients {
@@ -137,80 +147,200 @@ impl ResponseCoefficients {
             .sum()
     }
 
-    /// The non-zero terms of `m0` (`shift` 0) or `m2` (`shift` 1) in packed entries: the
-    /// symmetric products `a⊗a`, `a⊗b + b⊗a`, `b⊗b` against `P_{2·shift}`, `P_{2·shift+2}`,
-    /// `P_{2·shift+4}`, off-diagonal entries counted twice.
-    fn terms(&self, shift: usize) -> Vec<Term> {
+    /// The non-zero terms of `m0` and `m2` by column: the symmetric products `a⊗a`,
+    /// `a⊗b + b⊗a`, `b⊗b` against `P0, P2, P4` for m0 and `P2, P4, P6` for m2, off-diagonal
+    /// entries counted twice.
+    fn column_terms(&self) -> ColumnTerms {
         let (a, b) = (&self.direct, &self.inertial);
-        let mut terms = Vec::new();
+        let mut coefficients = [[0.0; 2]; ORDERS * PACKED];
         for (entry, &(i, j)) in PAIRS.iter().enumerate() {
             let twice = if i == j { 1.0 } else { 2.0 };
             let parts = [a[i] * a[j], a[i] * b[j] + b[i] * a[j], b[i] * b[j]];
             for (power, part) in parts.into_iter().enumerate() {
-                let coefficient = twice * part;
-                if coefficient != 0.0 {
-                    terms.push(Term {
-                        order: shift + power,
-                        entry,
-                        coefficient,
-                    });
-                }
+                coefficients[power * PACKED + entry][0] += twice * part;
+                coefficients[(power + 1) * PACKED + entry][1] += twice * part;
+            }
+        }
+        let mut terms = ColumnTerms {
+            terms: [ColumnTerm::default(); ORDERS * PACKED],
+            len: 0,
+        };
+        for (column, [in_zero_order, in_second_order]) in coefficients.into_iter().enumerate() {
+            if in_zero_order != 0.0 || in_second_order != 0.0 {
+                terms.terms[terms.len] = ColumnTerm {
+                    column,
+                    in_zero_order,
+                    in_second_order,
+                };
+                terms.len += 1;
             }
         }
         terms
     }
 }
 
-/// The moment matrices of every cell of a climate, stored by entry (structure of arrays) so
-/// that one response's moments over all cells are a few long multiply-adds (§13 step 4).
+/// The moment matrices of every cell of a climate (§13 steps 3–4), stored once per group of
+/// cells whose matrices are the same up to a positive factor. A climate's cells are few
+/// spectral shapes and main headings scaled by Hs² (S27: `P_n[c] = Hs_s²·Σ_j w_j·P_n[β_k + θ_j,
+/// σ(s)]`), so the 2 364 cells of the IACS climate are a few hundred groups: one response's
+/// moments are quadratic forms per group, each cell's the group's × its factor, and its
+/// up-crossing rate the group's. The groups' matrices are stored by entry (structure of
+/// arrays), so that the quadratic forms are a few long multiply-adds.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CellMomentMatrices {
-    cells: usize,
-    /// Entry `entry` of `P_{2·order}` for every cell, at `order * PACKED + entry`.
+    /// Entry `entry` of `P_{2·order}` for every group, at `order * PACKED + entry`.
     columns: Vec<Vec<f64>>,
+    /// Each cell's group, in cell order: groups are numbered as they first appear.
+    groups: Vec<usize>,
+    /// Each cell's factor s_c > 0 on its group's matrices (1 for a group's first cell).
+    scales: Vec<f64>,
+}
+
+/// Two matrices are taken as multiples when every entry agrees within this many units of
+/// rounding of its own size: the cells of a climate are products `Hs²·P` rounded once.
+const MULTIPLE_TOLERANCE: f64 = 8.0 * f64::EPSILON;
+
+/// The matrices as 84 numbers, P0 first.
+fn flat(matrices: &MomentMatrices) -> [f64; ORDERS * PACKED] {
+    let mut entries = [0.0; ORDERS * PACKED];
+    for (entry, value) in entries.iter_mut().zip(matrices.packed.iter().flatten()) {
+        *entry = *value;
+    }
+    entries
+}
+
+/// The factor s > 0 with `cell = s·base` to [`MULTIPLE_TOLERANCE`] in every entry, if any;
+/// `reference` is the entry of largest magnitude of both.
+fn multiple_of(cell: &[f64], base: &[f64], reference: usize) -> Option<f64> {
+    let scale = cell[reference] / base[reference];
+    let agrees = (cell.iter().zip(base))
+        .all(|(mine, theirs)| (mine - scale * theirs).abs() <= MULTIPLE_TOLERANCE * mine.abs());
+    (scale > 0.0 && scale.is_finite() && agrees).then_some(scale)
+}
+
+/// What multiples of one matrix share: the position of its first entry of largest magnitude
+/// and every entry over that one, to 10⁻⁹ (rounding leaves these unchanged except at a
+/// quantum's edge, where two multiples merely land in two groups).
+fn group_key(entries: &[f64]) -> (usize, Vec<i64>) {
+    let mut reference = 0;
+    for (index, entry) in entries.iter().enumerate() {
+        if entry.abs() > entries[reference].abs() {
+            reference = index;
+        }
+    }
+    let largest = entries[reference];
+    let scale = if largest != 0.0 { 1.0 / largest } else { 0.0 };
+    let quanta = entries
+        .iter()
+        .map(|entry| (entry * scale * 1e9).round() as i64)
+        .collect();
+    (reference, quanta)
 }
 
 impl CellMomentMatrices {
-    /// From each cell's matrices, in cell order.
+    /// From each cell's matrices, in cell order. A cell whose matrices are a positive
+    /// multiple of an earlier group's first cell's (to rounding) joins that group.
     pub fn new(cells: &[MomentMatrices]) -> Self {
+        let mut bases: Vec<[f64; ORDERS * PACKED]> = Vec::new();
+        let mut by_key: HashMap<(usize, Vec<i64>), Vec<usize>> = HashMap::new();
+        let (mut groups, mut scales) = (Vec::with_capacity(cells.len()), Vec::new());
+        for cell in cells {
+            let entries = flat(cell);
+            let key = group_key(&entries);
+            let reference = key.0;
+            let candidates = by_key.entry(key).or_default();
+            let found = candidates.iter().find_map(|&group| {
+                multiple_of(&entries, &bases[group], reference).map(|scale| (group, scale))
+            });
+            let (group, scale) = found.unwrap_or_else(|| {
+                bases.push(entries);
+                candidates.push(bases.len() - 1);
+                (bases.len() - 1, 1.0)
+            });
+            groups.push(group);
+            scales.push(scale);
+        }
         let columns = (0..ORDERS * PACKED)
-            .map(|column| {
-                let (order, entry) = (column / PACKED, column % PACKED);
-                cells.iter().map(|cell| cell.packed[order][entry]).collect()
-            })
+            .map(|column| bases.iter().map(|base| base[column]).collect())
             .collect();
         Self {
-            cells: cells.len(),
             columns,
+            groups,
+            scales,
         }
     }
 
     /// The number of cells.
     pub fn len(&self) -> usize {
-        self.cells
+        self.groups.len()
     }
 
     /// Whether there is no cell.
     pub fn is_empty(&self) -> bool {
-        self.cells == 0
+        self.groups.is_empty()
+    }
+
+    /// The number of groups of cells whose matrices are multiples of each other.
+    pub fn group_count(&self) -> usize {
+        self.columns.first().map_or(0, Vec::len)
+    }
+
+    /// Each cell's group (below [`Self::group_count`]), in cell order.
+    pub fn groups(&self) -> &[usize] {
+        &self.groups
+    }
+
+    /// Each cell's factor s_c > 0 on its group's matrices: its moments are s_c × the group's.
+    pub fn scales(&self) -> &[f64] {
+        &self.scales
+    }
+
+    /// `m0` and `m2` of `response` for every group (S28), written into `m0` and `m2` (each of
+    /// length [`Self::group_count`]): in the response's unit squared, and × (rad/s)². Each
+    /// column of the groups is read once for both moments.
+    pub fn group_moments(&self, response: &ResponseCoefficients, m0: &mut [f64], m2: &mut [f64]) {
+        let terms = response.column_terms();
+        m0.fill(0.0);
+        m2.fill(0.0);
+        for term in &terms.terms[..terms.len] {
+            let column = &self.columns[term.column];
+            let (zero, second) = (term.in_zero_order, term.in_second_order);
+            for ((value0, value2), entry) in m0.iter_mut().zip(m2.iter_mut()).zip(column) {
+                *value0 += zero * entry;
+                *value2 += second * entry;
+            }
+        }
     }
 
     /// `m0` and `m2` of `response` in every cell (S28), written into `m0` and `m2` (each of
-    /// length [`Self::len`]): in the response's unit squared, and × (rad/s)².
+    /// length [`Self::len`]; shorter ones take the first cells): in the response's unit
+    /// squared, and × (rad/s)².
     pub fn spectral_moments(
         &self,
         response: &ResponseCoefficients,
         m0: &mut [f64],
         m2: &mut [f64],
     ) {
-        for (shift, out) in [(0, m0), (1, m2)] {
-            out.fill(0.0);
-            for term in response.terms(shift) {
-                let column = &self.columns[term.order * PACKED + term.entry];
-                for (value, entry) in out.iter_mut().zip(column) {
-                    *value += term.coefficient * entry;
-                }
+        let (cells, groups) = (self.len(), self.group_count());
+        if m0.len() < cells || m2.len() < cells {
+            let (mut group_m0, mut group_m2) = (vec![0.0; groups], vec![0.0; groups]);
+            self.group_moments(response, &mut group_m0, &mut group_m2);
+            let per_cell = self.groups.iter().zip(&self.scales);
+            for ((value0, value2), (&group, &scale)) in
+                m0.iter_mut().zip(m2.iter_mut()).zip(per_cell)
+            {
+                (*value0, *value2) = (scale * group_m0[group], scale * group_m2[group]);
             }
+            return;
+        }
+        // The groups' moments first, in the first places: a group first appears at a cell
+        // no earlier than its number, so filling the cells from the last one reads each
+        // group's place before any cell overwrites it.
+        self.group_moments(response, &mut m0[..groups], &mut m2[..groups]);
+        for cell in (0..cells).rev() {
+            let (group, scale) = (self.groups[cell], self.scales[cell]);
+            m0[cell] = scale * m0[group];
+            m2[cell] = scale * m2[group];
         }
     }
 }
