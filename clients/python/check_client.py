@@ -219,10 +219,23 @@ def check_call(client: object, ops: dict, dotted: dict[str, str], path: str, exa
         fail(f"{label}: {response_name} does not give the server's JSON back, at {diff}")
         return
 
-    # One summary item (analyses) or result (limits) per cargo item; some results (accelerations).
-    field = "summary" if path == "/v1/analyses" else "results"
-    want = None if path == "/v1/accelerations" else len(body["cargo"])
-    got = len(getattr(parsed, field))
+    # One summary item (analyses) or result (limits) per cargo item; some rows (accelerations:
+    # fields and spectral statistics); the twelve values (motion statistics).
+    def listed(name: str) -> list:
+        value = getattr(parsed, name, None)
+        return value if isinstance(value, list) else []
+
+    if path == "/v1/motion-statistics":
+        field, want = "motion statistics", 12
+        statistics = parsed.motion_statistics.to_dict()
+        got = len(statistics["amplitudes"]) + len(statistics["accelerations"])
+    elif path == "/v1/accelerations":
+        field, want = "rows", None
+        got = len(listed("results")) + len(listed("spectral"))
+    else:
+        field = "summary" if path == "/v1/analyses" else "results"
+        want = len(body["cargo"])
+        got = len(listed(field))
     if got == 0 or (want is not None and got != want):
         fail(f"{label}: {got} {field} for {want if want is not None else 'some'} expected")
         return
