@@ -52,23 +52,8 @@ pub fn run(body: &[u8], calculation: &Calculation<'_>) -> Result<AccelerationRes
         warnings: Vec::new(),
     };
     if let Some(raos) = &valid.raos {
-        // Each spectral case's place among the request's load cases, for a refusal's pointer.
-        let pointers = valid
-            .spectral
-            .iter()
-            .map(|case| {
-                let id = case_id(case);
-                let index = request
-                    .load_cases
-                    .iter()
-                    .position(|input| input.id() == id)
-                    .unwrap_or_default();
-                format!("/load_cases/{index}")
-            })
-            .collect();
         let spectral = Spectral {
             raos,
-            pointers,
             points: &valid.points,
             reference: valid.motions.motion_reference,
             gravity: valid.motions.gravity,
@@ -82,8 +67,6 @@ pub fn run(body: &[u8], calculation: &Calculation<'_>) -> Result<AccelerationRes
 /// The spectral-kind cases of one request against its points.
 struct Spectral<'a> {
     raos: &'a ValidRaos,
-    /// `/load_cases/N` of each spectral case.
-    pointers: Vec<String>,
     points: &'a [(String, ShipPoint)],
     reference: ShipPoint,
     gravity: Gravity,
@@ -95,26 +78,26 @@ impl Spectral<'_> {
     /// point-major rows.
     fn answer(
         &self,
-        cases: &[SpectralCase],
+        cases: &[(usize, SpectralCase)],
         response: &mut AccelerationResponse,
     ) -> Result<(), ApiError> {
         let mut warnings: Vec<SpectralWarningOutput> = self.raos.warnings.clone();
         let mut echo = self.raos.echo.clone();
-        let mut per_case: Vec<Vec<SpectralSpecificForceOutput>> = Vec::with_capacity(cases.len());
-        let mut kinds = Vec::with_capacity(cases.len());
-        for (position, case) in cases.iter().enumerate() {
-            let (kind, output, rows) = self.case(position, case, &mut echo, &mut warnings)?;
-            kinds.push((case_id(case), kind));
+        let mut per_case = Vec::with_capacity(cases.len());
+        for (index, case) in cases {
+            let pointer = format!("/load_cases/{index}");
+            let (output, rows) = self.case(&pointer, case, &mut echo, &mut warnings)?;
             response.spectral_cases.push(output);
-            per_case.push(rows);
+            per_case.push(rows.into_iter());
         }
-        for (point, (point_id, _)) in self.points.iter().enumerate() {
-            for ((load_case_id, kind), rows) in kinds.iter().zip(&per_case) {
+        for (point_id, _) in self.points {
+            for (case, rows) in response.spectral_cases.iter().zip(&mut per_case) {
+                let specific_force = rows.next().ok_or(ApiError::Internal)?;
                 response.spectral.push(SpectralPointOutput {
                     point_id: point_id.clone(),
-                    load_case_id: load_case_id.clone(),
-                    kind: *kind,
-                    specific_force: rows[point].clone(),
+                    load_case_id: case.load_case_id.clone().unwrap_or_default(),
+                    kind: case.kind,
+                    specific_force,
                 });
             }
         }
@@ -123,23 +106,16 @@ impl Spectral<'_> {
         Ok(())
     }
 
-    /// One case: its kind, its resolved echo and the statistics at every point.
+    /// One case (at `pointer` among the request's load cases): its resolved echo and the
+    /// statistics at every point.
     fn case(
         &self,
-        position: usize,
+        pointer: &str,
         case: &SpectralCase,
         echo: &mut super::wire::ShipRaosOutput,
         warnings: &mut Vec<SpectralWarningOutput>,
-    ) -> Result<
-        (
-            SpectralKindOutput,
-            SpectralCaseOutput,
-            Vec<SpectralSpecificForceOutput>,
-        ),
-        ApiError,
-    > {
+    ) -> Result<(SpectralCaseOutput, Vec<SpectralSpecificForceOutput>), ApiError> {
         let raos = &self.raos.raos;
-        let pointer = &self.pointers[position];
         match case {
             SpectralCase::LongTerm {
                 id,
@@ -149,15 +125,7 @@ impl Spectral<'_> {
             } => {
                 let long_term = ClimateCase::new(climate.climate.clone(), raos, self.gravity)
                     .map_err(|error| spectral::case_refused(pointer, &error))?;
-                *echo = spectral::raos_for_case(
-                    &ValidRaos {
-                        raos: raos.clone(),
-                        echo: echo.clone(),
-                        warnings: Vec::new(),
-                    },
-                    long_term.grid(),
-                    warnings,
-                );
+                spectral::cover(echo, raos, long_term.grid(), warnings);
                 let mut output = spectral::long_term_case(
                     Some(id.clone()),
                     climate,
@@ -192,7 +160,7 @@ impl Spectral<'_> {
                         z: z.map_err(spectral::internal)?,
                     })
                 })?;
-                Ok((SpectralKindOutput::Spectral, output, rows))
+                Ok((output, rows))
             }
             SpectralCase::SeaState {
                 id,
@@ -202,15 +170,7 @@ impl Spectral<'_> {
             } => {
                 let short_term = SeaStateCase::new(exposure.clone(), raos, self.gravity)
                     .map_err(|error| spectral::case_refused(pointer, &error))?;
-                *echo = spectral::raos_for_case(
-                    &ValidRaos {
-                        raos: raos.clone(),
-                        echo: echo.clone(),
-                        warnings: Vec::new(),
-                    },
-                    short_term.grid(),
-                    warnings,
-                );
+                spectral::cover(echo, raos, short_term.grid(), warnings);
                 let duration_h = exposure.duration_s / 3600.0;
                 let rows = self.each_point(|offset| {
                     let [x, y, z] = specific_force(offset, self.gravity).map(|component| {
@@ -242,7 +202,7 @@ impl Spectral<'_> {
                     motion_statistics: None,
                     motion_statistics_details: None,
                 };
-                Ok((SpectralKindOutput::SeaState, output, rows))
+                Ok((output, rows))
             }
             SpectralCase::RegularWave {
                 id,
@@ -286,7 +246,7 @@ impl Spectral<'_> {
                     motion_statistics: None,
                     motion_statistics_details: None,
                 };
-                Ok((SpectralKindOutput::RegularWave, output, rows))
+                Ok((output, rows))
             }
         }
     }
@@ -307,15 +267,6 @@ impl Spectral<'_> {
             rows.push(statistics(point - self.reference)?);
         }
         Ok(rows)
-    }
-}
-
-/// A spectral-kind case's id.
-fn case_id(case: &SpectralCase) -> String {
-    match case {
-        SpectralCase::LongTerm { id, .. }
-        | SpectralCase::SeaState { id, .. }
-        | SpectralCase::RegularWave { id, .. } => id.clone(),
     }
 }
 

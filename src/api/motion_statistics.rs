@@ -30,7 +30,8 @@ pub fn run(
     )
     .map_err(|error| spectral::case_refused("/wave_climate", &error))?;
     let mut warnings = valid.raos.warnings.clone();
-    let ship_raos = spectral::raos_for_case(&valid.raos, case.grid(), &mut warnings);
+    let mut ship_raos = valid.raos.echo.clone();
+    spectral::cover(&mut ship_raos, &valid.raos.raos, case.grid(), &mut warnings);
     let (motion_statistics, details) = spectral::motion_statistics(&case, &valid.exceedance)?;
     spectral::large_roll(motion_statistics.amplitudes.roll_deg, &mut warnings);
     Ok(MotionStatisticsResponse {

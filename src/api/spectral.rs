@@ -4,7 +4,6 @@
 
 use seafast_engine::spectral::case_grid::{CaseError, CaseGrid, MAX_ENERGY_OUTSIDE_TABLE};
 use seafast_engine::spectral::climate_case::ClimateCase;
-use seafast_engine::spectral::raos::conventions::OutsideRange;
 use seafast_engine::spectral::raos::rao::{Dof, ShipRaos};
 use seafast_engine::spectral::response::motions::MotionQuantity;
 use seafast_engine::spectral::sea::climate::{PeriodParameter, WaveClimate};
@@ -14,13 +13,13 @@ use seafast_engine::spectral::statistics::long_term_response::{Exceedance, LongT
 use seafast_engine::spectral::statistics::short_term::ShortTermStatistics;
 
 use super::error::{ApiError, FieldError};
-use super::validate::spectral::{ValidClimate, ValidExceedance, ValidRaos};
+use super::validate::spectral::{ValidClimate, ValidExceedance};
 use super::wire::{
     ContributionOutput, FrequencyGridOutput, LongTermStatisticsOutput, MotionAccelerationsOutput,
     MotionAmplitudesOutput, MotionQuantityUnitOutput, MotionStatisticsDetail,
-    MotionStatisticsDetailsOutput, MotionStatisticsOutput, OutsideRangeInput, PeriodParameterInput,
-    RaoCoverageOutput, SeaStateOutput, ShipRaosOutput, ShortTermStatisticsOutput,
-    SpectralCaseOutput, SpectralKindOutput, SpectralWarningCodeOutput, SpectralWarningOutput,
+    MotionStatisticsDetailsOutput, MotionStatisticsOutput, PeriodParameterInput, RaoCoverageOutput,
+    SeaStateOutput, ShipRaosOutput, ShortTermStatisticsOutput, SpectralCaseOutput,
+    SpectralKindOutput, SpectralWarningCodeOutput, SpectralWarningOutput,
 };
 
 /// How Q is defined, written beside every long-term value.
@@ -78,7 +77,6 @@ pub fn long_term(
 
 /// The short-term statistics of a specific-force component over `duration_h`, in m/s².
 pub fn short_term(statistics: &ShortTermStatistics, duration_h: f64) -> ShortTermStatisticsOutput {
-    let m0 = statistics.standard_deviation().powi(2);
     let period = statistics.zero_upcrossing_period_s();
     ShortTermStatisticsOutput {
         standard_deviation_m_s2: statistics.standard_deviation(),
@@ -88,9 +86,8 @@ pub fn short_term(statistics: &ShortTermStatistics, duration_h: f64) -> ShortTer
         cycles_in_duration: statistics.cycles_in_duration(),
         most_probable_maximum_m_s2: statistics.most_probable_maximum(),
         expected_maximum_m_s2: statistics.expected_maximum(),
-        m0_m2_s4: m0,
-        // m2 = m0·(2π/Tz)², 0 without cycles.
-        m2_m2_s6: period.map_or(0.0, |tz| m0 * (2.0 * std::f64::consts::PI / tz).powi(2)),
+        m0_m2_s4: statistics.zero_order_moment(),
+        m2_m2_s6: statistics.second_order_moment(),
     }
 }
 
@@ -105,46 +102,43 @@ pub fn frequency_grid(grid: &CaseGrid) -> FrequencyGridOutput {
     }
 }
 
-/// The RAOs' echo for one case's grid: the table's coverage filled in, and the
-/// `energy_outside_table` warning above 0.1 % (§2.3 step 7).
-pub fn raos_for_case(
-    raos: &ValidRaos,
+/// Fills the table's coverage for one more case's grid into `echo` (the largest over the
+/// request's cases so far), and warns `energy_outside_table` above 0.1 % (§2.3 step 7).
+pub fn cover(
+    echo: &mut ShipRaosOutput,
+    raos: &ShipRaos,
     grid: &CaseGrid,
     warnings: &mut Vec<SpectralWarningOutput>,
-) -> ShipRaosOutput {
-    let mut echo = raos.echo.clone();
-    if let (ShipRaos::Table(table), Some(fraction)) = (&raos.raos, grid.energy_outside_table) {
-        let band = table.band();
-        if fraction > MAX_ENERGY_OUTSIDE_TABLE {
-            warnings.push(SpectralWarningOutput {
-                code: SpectralWarningCodeOutput::EnergyOutsideTable,
-                message: format!(
-                    "{:.3} % of a sea state's energy lies outside the table's frequencies \
-                     {:.3}–{:.3} rad/s, where the RAOs are taken as declared by outside_range",
-                    fraction * 100.0,
-                    band.lowest_rad_s,
-                    band.highest_rad_s
-                ),
-                pointer: "/ship/raos/frequencies".to_owned(),
-            });
-        }
-        // The largest over every case of the request.
-        let previous = echo
-            .coverage
-            .as_ref()
-            .map_or(0.0, |coverage| coverage.max_energy_outside_fraction);
-        echo.coverage = Some(RaoCoverageOutput {
-            min_frequency_rad_s: band.lowest_rad_s,
-            max_frequency_rad_s: band.highest_rad_s,
-            max_energy_outside_fraction: fraction.max(previous),
-            outside_range: match table.outside_range() {
-                OutsideRange::Zero => OutsideRangeInput::Zero,
-                OutsideRange::Raft => OutsideRangeInput::Raft,
-                OutsideRange::Reject => OutsideRangeInput::Reject,
-            },
+) {
+    let (ShipRaos::Table(table), Some(fraction), Some(conventions)) =
+        (raos, grid.energy_outside_table, &echo.conventions)
+    else {
+        return;
+    };
+    let band = table.band();
+    if fraction > MAX_ENERGY_OUTSIDE_TABLE {
+        warnings.push(SpectralWarningOutput {
+            code: SpectralWarningCodeOutput::EnergyOutsideTable,
+            message: format!(
+                "{:.3} % of a sea state's energy lies outside the table's frequencies \
+                 {:.3}–{:.3} rad/s, where the RAOs are taken as declared by outside_range",
+                fraction * 100.0,
+                band.lowest_rad_s,
+                band.highest_rad_s
+            ),
+            pointer: "/ship/raos/frequencies".to_owned(),
         });
     }
-    echo
+    let previous = echo
+        .coverage
+        .as_ref()
+        .map_or(0.0, |coverage| coverage.max_energy_outside_fraction);
+    echo.coverage = Some(RaoCoverageOutput {
+        min_frequency_rad_s: band.lowest_rad_s,
+        max_frequency_rad_s: band.highest_rad_s,
+        max_energy_outside_fraction: fraction.max(previous),
+        outside_range: conventions.outside_range,
+    });
 }
 
 /// A sea state's echo with m0, Tz and Tp of the spectrum as discretised on the case's grid

@@ -94,8 +94,8 @@ pub struct Accelerations {
     /// otherwise, `ship.raos` or not.
     pub raos: Option<ValidRaos>,
     /// The request's spectral-kind cases (`spectral`, `sea_state`, `regular_wave`), in request
-    /// order.
-    pub spectral: Vec<SpectralCase>,
+    /// order, each with its index among the request's load cases.
+    pub spectral: Vec<(usize, SpectralCase)>,
     /// At most this many bytes make the answer, counted from the request.
     pub answer_bytes: u64,
 }

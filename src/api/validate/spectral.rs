@@ -1498,14 +1498,14 @@ pub(super) fn spectral_cases(
     cases: &[LoadCaseInput],
     table_speed_knots: Option<f64>,
     gravity: Option<Gravity>,
-) -> Option<Vec<SpectralCase>> {
-    let validated: Vec<Option<SpectralCase>> = cases
+) -> Option<Vec<(usize, SpectralCase)>> {
+    let validated: Vec<Option<(usize, SpectralCase)>> = cases
         .iter()
         .enumerate()
         .filter(|(_, case)| is_spectral_kind(case))
         .map(|(index, case)| {
             let pointer = pointer.index(index);
-            match case {
+            let case = match case {
                 LoadCaseInput::Spectral(case) => {
                     long_term_case(errors, &pointer, case, table_speed_knots)
                 }
@@ -1516,7 +1516,8 @@ pub(super) fn spectral_cases(
                     regular_wave_case(errors, &pointer, case, table_speed_knots, gravity)
                 }
                 _ => None,
-            }
+            };
+            case.map(|case| (index, case))
         })
         .collect();
     validated.into_iter().collect()
