@@ -80,3 +80,26 @@ pub fn paper_ship_raos() -> crate::spectral::raos::rao::ShipRaos {
         .expect("the paper's ship is within the closed form's ranges");
     crate::spectral::raos::rao::ShipRaos::ClosedForm(raos)
 }
+
+/// The CSS Annex 13 loads' inputs of docs/elastic-securing.md §9.2 TV1(f): the example `css`
+/// case for a 20 t item with its centre of gravity at `center_of_gravity` (m): external forces
+/// F_x = 20·1.80873 + 4 + 4, F_y = 20·4.05405 + 8 + 8, F_z = 20·4.74012 kN (wind and sloshing
+/// 4 kN along, 8 kN across), W = 196.2 kN, f_z = 1, every force at G.
+pub fn tv1f_css_load_inputs(
+    center_of_gravity: ShipPoint,
+) -> crate::securing::elastic::CssLoadInputs {
+    crate::securing::elastic::CssLoadInputs {
+        external_forces: crate::ShipVector::new(
+            20.0 * 1.80873 + 8.0,
+            20.0 * 4.05405 + 16.0,
+            20.0 * 4.74012,
+        ),
+        weight_kn: 196.2,
+        wind_kn: (4.0, 8.0),
+        sloshing_kn: (4.0, 8.0),
+        vertical_factor: 1.0,
+        center_of_gravity,
+        wind_centroid: None,
+        sloshing_centroid: None,
+    }
+}

@@ -651,9 +651,9 @@ mod tests {
     use seafast_engine::cargo::distribution::{MassDistribution, UniformBox};
     use seafast_engine::quantities::{Dimension, FrictionCoefficient, Gravity, Mass};
     use seafast_engine::securing::elastic::{
-        Allowable, CssLoadInputs, DevicePreset, DeviceStiffness, ElasticDeviceInput, ElasticLoad,
-        ElasticOptions, HorizontalWay, StopperCapacity, StopperDirection, StopperInput,
-        SupportInput, SupportLayout, css_loads,
+        Allowable, DevicePreset, DeviceStiffness, ElasticDeviceInput, ElasticLoad, ElasticOptions,
+        HorizontalWay, StopperCapacity, StopperDirection, StopperInput, SupportInput,
+        SupportLayout, css_loads,
     };
     use seafast_engine::{ShipPoint, ShipVector};
 
@@ -1068,20 +1068,9 @@ mod tests {
     /// (0, 0, 2): F_y = 20·4.05405 + 8 + 8 = 97.081 kN, F_x = 20·1.80873 + 4 + 4 = 44.1746 kN,
     /// F_z = 20·4.74012 = 94.8024 kN, W = 196.2 kN, f_z = 1, centroids at G (M = 0).
     fn tv1f_loads() -> [(SolutionName, ElasticLoad); 4] {
-        css_loads(&CssLoadInputs {
-            external_forces: ShipVector::new(
-                20.0 * 1.80873 + 8.0,
-                20.0 * 4.05405 + 16.0,
-                20.0 * 4.74012,
-            ),
-            weight_kn: 196.2,
-            wind_kn: (4.0, 8.0),
-            sloshing_kn: (4.0, 8.0),
-            vertical_factor: 1.0,
-            center_of_gravity: ShipPoint::new(0.0, 0.0, 2.0),
-            wind_centroid: None,
-            sloshing_centroid: None,
-        })
+        css_loads(&seafast_engine::fixtures::tv1f_css_load_inputs(
+            ShipPoint::new(0.0, 0.0, 2.0),
+        ))
     }
 
     #[test]

@@ -118,20 +118,7 @@ mod tests {
         // F_x = 20·1.80873 + 4 + 4 = 44.1746 kN, F_z = 20·4.74012 = 94.8024 kN, W = 196.2 kN,
         // f_z = 1: port F = (0, 97.081, −196.2), forward F = (44.1746, 0, −196.2 + 94.8024)
         // = (44.1746, 0, −101.3976); centroids at G: M = 0.
-        let inputs = CssLoadInputs {
-            external_forces: ShipVector::new(
-                20.0 * 1.80873 + 8.0,
-                20.0 * 4.05405 + 16.0,
-                20.0 * 4.74012,
-            ),
-            weight_kn: 196.2,
-            wind_kn: (4.0, 8.0),
-            sloshing_kn: (4.0, 8.0),
-            vertical_factor: 1.0,
-            center_of_gravity: ShipPoint::new(10.0, 0.0, 3.0),
-            wind_centroid: None,
-            sloshing_centroid: None,
-        };
+        let inputs = crate::fixtures::tv1f_css_load_inputs(ShipPoint::new(10.0, 0.0, 3.0));
         let loads = css_loads(&inputs);
         let names: Vec<&str> = loads.iter().map(|(name, _)| name.name()).collect();
         assert_eq!(names, ["port", "starboard", "forward", "aft"]);
