@@ -4,7 +4,7 @@
 
 use seafast_engine::spectral::case_grid::{CaseError, CaseGrid, MAX_ENERGY_OUTSIDE_TABLE};
 use seafast_engine::spectral::climate_case::ClimateCase;
-use seafast_engine::spectral::raos::rao::{Dof, ShipRaos};
+use seafast_engine::spectral::raos::rao::ShipRaos;
 use seafast_engine::spectral::response::motions::MotionQuantity;
 use seafast_engine::spectral::sea::climate::{PeriodParameter, WaveClimate};
 use seafast_engine::spectral::sea_state_case::SeaStateCase;
@@ -194,12 +194,9 @@ pub fn motion_statistics(
     let responses = case
         .motion_statistics(exceedance.weighting, exceedance.exceedance)
         .map_err(internal)?;
-    let detail = |quantity: MotionQuantity| {
-        let index = MotionQuantity::ALL
-            .iter()
-            .position(|candidate| *candidate == quantity)
-            .expect("every quantity is among the twelve");
-        let response = &responses[index];
+    // One detail per quantity, in the order of MotionQuantity::ALL (displacements, then
+    // accelerations, each surge … yaw), which is the order of `responses`.
+    let detail = |(quantity, response): (&MotionQuantity, &LongTermResponse)| {
         let (value, unit) = match quantity {
             MotionQuantity::Displacement(dof) if dof.is_rotation() => (
                 response.design_value.to_degrees(),
@@ -229,20 +226,21 @@ pub fn motion_statistics(
             contributions: contributions(case.climate(), &response.contributions),
         }
     };
-    use MotionQuantity::{Acceleration, Displacement};
+    let mut twelve = MotionQuantity::ALL.iter().zip(&responses).map(detail);
+    let mut next = || twelve.next().ok_or(ApiError::Internal);
     let details = MotionStatisticsDetailsOutput {
-        surge_m: detail(Displacement(Dof::Surge)),
-        sway_m: detail(Displacement(Dof::Sway)),
-        heave_m: detail(Displacement(Dof::Heave)),
-        roll_deg: detail(Displacement(Dof::Roll)),
-        pitch_deg: detail(Displacement(Dof::Pitch)),
-        yaw_deg: detail(Displacement(Dof::Yaw)),
-        surge_m_s2: detail(Acceleration(Dof::Surge)),
-        sway_m_s2: detail(Acceleration(Dof::Sway)),
-        heave_m_s2: detail(Acceleration(Dof::Heave)),
-        roll_rad_s2: detail(Acceleration(Dof::Roll)),
-        pitch_rad_s2: detail(Acceleration(Dof::Pitch)),
-        yaw_rad_s2: detail(Acceleration(Dof::Yaw)),
+        surge_m: next()?,
+        sway_m: next()?,
+        heave_m: next()?,
+        roll_deg: next()?,
+        pitch_deg: next()?,
+        yaw_deg: next()?,
+        surge_m_s2: next()?,
+        sway_m_s2: next()?,
+        heave_m_s2: next()?,
+        roll_rad_s2: next()?,
+        pitch_rad_s2: next()?,
+        yaw_rad_s2: next()?,
     };
     let statistics = MotionStatisticsOutput {
         amplitudes: MotionAmplitudesOutput {
