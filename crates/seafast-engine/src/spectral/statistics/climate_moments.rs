@@ -3,7 +3,8 @@
 //!
 //! 1. The RAOs on the grid, once per absolute heading;
 //! 2. `P_n[b, σ]` (S27) per absolute heading b and spectral shape σ, at Hs = 1 m;
-//! 3. `P_n[c] = Hs_s²·Σ_j w_j·P_n[β_k + θ_j, σ(s)]` per cell c = (sea state s, main heading k).
+//! 3. `P_n[c] = Hs_s²·Σ_j w_j·P_n[β_k + θ_j, σ(s)]` per cell c = (sea state s, main heading k),
+//!    kept as the (k, σ) sum and the factor Hs_s².
 //!
 //! Everything here depends only on the RAOs, the grid, the climate, the speed and g, not on
 //! the responses asked for, so one pass serves every response of a request.
@@ -95,20 +96,22 @@ pub fn climate_cells(
             }
         }
     }
-    let cells: Vec<MomentMatrices> = climate
+    // A cell is its (main heading, shape)'s spread sea scaled by Hs² (§13 step 3): the
+    // groups of multiples the long-term solve works on.
+    let shapes = densities.len();
+    let (groups, scales) = climate
         .cells()
         .iter()
         .map(|cell| {
-            let mut matrices = MomentMatrices::default();
             let height = cell.significant_wave_height_m;
-            matrices.add_scaled(
-                &spread_per_main[cell.main_heading][cell.shape_index],
+            (
+                cell.main_heading * shapes + cell.shape_index,
                 height * height,
-            );
-            matrices
+            )
         })
-        .collect();
-    CellMomentMatrices::new(&cells)
+        .unzip();
+    let group_matrices: Vec<MomentMatrices> = spread_per_main.into_iter().flatten().collect();
+    CellMomentMatrices::grouped(&group_matrices, groups, scales)
 }
 
 /// The moment matrices of one sea state around the main heading `heading_deg` (any value),

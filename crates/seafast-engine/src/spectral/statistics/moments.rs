@@ -13,8 +13,6 @@
 //! once per heading and shape instead of once per response and cell, which is what makes
 //! thousands of responses against the 2 364 cells of the IACS climate affordable.
 
-use std::collections::HashMap;
-
 use nalgebra::Complex;
 
 use crate::spectral::raos::rao::Rao;
@@ -192,76 +190,45 @@ pub struct CellMomentMatrices {
     columns: Vec<Vec<f64>>,
     /// Each cell's group, in cell order: groups are numbered as they first appear.
     groups: Vec<usize>,
-    /// Each cell's factor s_c > 0 on its group's matrices (1 for a group's first cell).
+    /// Each cell's factor s_c > 0 on its group's matrices (Hs² for a climate's cells).
     scales: Vec<f64>,
 }
 
-/// Two matrices are taken as multiples when every entry agrees within this many units of
-/// rounding of its own size: the cells of a climate are products `Hs²·P` rounded once.
-const MULTIPLE_TOLERANCE: f64 = 8.0 * f64::EPSILON;
-
-/// The matrices as 84 numbers, P0 first.
-fn flat(matrices: &MomentMatrices) -> [f64; ORDERS * PACKED] {
-    let mut entries = [0.0; ORDERS * PACKED];
-    for (entry, value) in entries.iter_mut().zip(matrices.packed.iter().flatten()) {
-        *entry = *value;
-    }
-    entries
-}
-
-/// The factor s > 0 with `cell = s·base` to [`MULTIPLE_TOLERANCE`] in every entry, if any;
-/// `reference` is the entry of largest magnitude of both.
-fn multiple_of(cell: &[f64], base: &[f64], reference: usize) -> Option<f64> {
-    let scale = cell[reference] / base[reference];
-    let agrees = (cell.iter().zip(base))
-        .all(|(mine, theirs)| (mine - scale * theirs).abs() <= MULTIPLE_TOLERANCE * mine.abs());
-    (scale > 0.0 && scale.is_finite() && agrees).then_some(scale)
-}
-
-/// What multiples of one matrix share: the position of its first entry of largest magnitude
-/// and every entry over that one, to 10⁻⁹ (rounding leaves these unchanged except at a
-/// quantum's edge, where two multiples merely land in two groups).
-fn group_key(entries: &[f64]) -> (usize, Vec<i64>) {
-    let mut reference = 0;
-    for (index, entry) in entries.iter().enumerate() {
-        if entry.abs() > entries[reference].abs() {
-            reference = index;
-        }
-    }
-    let largest = entries[reference];
-    let scale = if largest != 0.0 { 1.0 / largest } else { 0.0 };
-    let quanta = entries
-        .iter()
-        .map(|entry| (entry * scale * 1e9).round() as i64)
-        .collect();
-    (reference, quanta)
-}
-
 impl CellMomentMatrices {
-    /// From each cell's matrices, in cell order. A cell whose matrices are a positive
-    /// multiple of an earlier group's first cell's (to rounding) joins that group.
+    /// Cells each with matrices of its own, in cell order.
     pub fn new(cells: &[MomentMatrices]) -> Self {
-        let mut bases: Vec<[f64; ORDERS * PACKED]> = Vec::new();
-        let mut by_key: HashMap<(usize, Vec<i64>), Vec<usize>> = HashMap::new();
-        let (mut groups, mut scales) = (Vec::with_capacity(cells.len()), Vec::new());
-        for cell in cells {
-            let entries = flat(cell);
-            let key = group_key(&entries);
-            let reference = key.0;
-            let candidates = by_key.entry(key).or_default();
-            let found = candidates.iter().find_map(|&group| {
-                multiple_of(&entries, &bases[group], reference).map(|scale| (group, scale))
-            });
-            let (group, scale) = found.unwrap_or_else(|| {
-                bases.push(entries);
-                candidates.push(bases.len() - 1);
-                (bases.len() - 1, 1.0)
-            });
-            groups.push(group);
-            scales.push(scale);
-        }
+        let count = cells.len();
+        Self::grouped(cells, (0..count).collect(), vec![1.0; count])
+    }
+
+    /// Cells that are multiples of a few groups' matrices: cell c's are
+    /// `scales[c] × group_matrices[groups[c]]`, with every `groups[c]` below
+    /// `group_matrices.len()` and every scale positive. The groups are renumbered in the order
+    /// their first cell appears; a group no cell uses is left out.
+    pub(crate) fn grouped(
+        group_matrices: &[MomentMatrices],
+        groups: Vec<usize>,
+        scales: Vec<f64>,
+    ) -> Self {
+        let mut number = vec![None; group_matrices.len()];
+        let mut order = Vec::new();
+        let groups = groups
+            .into_iter()
+            .map(|group| {
+                *number[group].get_or_insert_with(|| {
+                    order.push(group);
+                    order.len() - 1
+                })
+            })
+            .collect();
         let columns = (0..ORDERS * PACKED)
-            .map(|column| bases.iter().map(|base| base[column]).collect())
+            .map(|column| {
+                let (power, entry) = (column / PACKED, column % PACKED);
+                order
+                    .iter()
+                    .map(|&group| group_matrices[group].packed[power][entry])
+                    .collect()
+            })
             .collect();
         Self {
             columns,
@@ -313,34 +280,19 @@ impl CellMomentMatrices {
     }
 
     /// `m0` and `m2` of `response` in every cell (S28), written into `m0` and `m2` (each of
-    /// length [`Self::len`]; shorter ones take the first cells): in the response's unit
-    /// squared, and × (rad/s)².
+    /// length [`Self::len`]): in the response's unit squared, and × (rad/s)².
     pub fn spectral_moments(
         &self,
         response: &ResponseCoefficients,
         m0: &mut [f64],
         m2: &mut [f64],
     ) {
-        let (cells, groups) = (self.len(), self.group_count());
-        if m0.len() < cells || m2.len() < cells {
-            let (mut group_m0, mut group_m2) = (vec![0.0; groups], vec![0.0; groups]);
-            self.group_moments(response, &mut group_m0, &mut group_m2);
-            let per_cell = self.groups.iter().zip(&self.scales);
-            for ((value0, value2), (&group, &scale)) in
-                m0.iter_mut().zip(m2.iter_mut()).zip(per_cell)
-            {
-                (*value0, *value2) = (scale * group_m0[group], scale * group_m2[group]);
-            }
-            return;
-        }
-        // The groups' moments first, in the first places: a group first appears at a cell
-        // no earlier than its number, so filling the cells from the last one reads each
-        // group's place before any cell overwrites it.
-        self.group_moments(response, &mut m0[..groups], &mut m2[..groups]);
-        for cell in (0..cells).rev() {
-            let (group, scale) = (self.groups[cell], self.scales[cell]);
-            m0[cell] = scale * m0[group];
-            m2[cell] = scale * m2[group];
+        let groups = self.group_count();
+        let (mut group_m0, mut group_m2) = (vec![0.0; groups], vec![0.0; groups]);
+        self.group_moments(response, &mut group_m0, &mut group_m2);
+        let per_cell = self.groups.iter().zip(&self.scales);
+        for ((value0, value2), (&group, &scale)) in m0.iter_mut().zip(m2.iter_mut()).zip(per_cell) {
+            (*value0, *value2) = (scale * group_m0[group], scale * group_m2[group]);
         }
     }
 }
@@ -413,6 +365,30 @@ mod tests {
         cells.spectral_moments(&acceleration, &mut m0, &mut m2);
         assert_eq!(m0[0], 3.125);
         assert_eq!(m2[0], 3.03125);
+    }
+
+    #[test]
+    fn grouped_cells_have_their_groups_moments_times_their_factors() {
+        // Two groups A (heave 1 at ω_e 0.5, w·S 2) and B (the same at ω_e 1.0); cells B×4,
+        // A×1, B×9: as cells of their own, heave m0 is 4·2, 1·2, 9·2 = 8, 2, 18 and m2 is
+        // 4·2·1, 1·2·0.25, 9·2·1 = 8, 0.5, 18. B appears first, so it is renumbered group 0.
+        let mut rao = Rao::ZERO;
+        rao[Dof::Heave] = Complex::new(1.0, 0.0);
+        let group = |omega_e: f64| HeadingProducts::new(&[rao], &[omega_e]).moments(&[2.0]);
+        let grouped = CellMomentMatrices::grouped(
+            &[group(0.5), group(1.0)],
+            vec![1, 0, 1],
+            vec![4.0, 1.0, 9.0],
+        );
+        assert_eq!(grouped.groups(), [0, 1, 0]);
+        let heave = ResponseCoefficients {
+            direct: [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+            inertial: [0.0; 6],
+        };
+        let (mut m0, mut m2) = ([0.0; 3], [0.0; 3]);
+        grouped.spectral_moments(&heave, &mut m0, &mut m2);
+        assert_eq!(m0, [8.0, 2.0, 18.0]);
+        assert_eq!(m2, [8.0, 0.5, 18.0]);
     }
 
     proptest! {
