@@ -16,8 +16,7 @@ use seafast_engine::quantities::{
     Coordinate, Dimension, Gravity, InvalidQuantity, non_negative, positive,
 };
 use seafast_engine::spectral::raos::checks::{
-    CrossCheckReport, LongWaveCheck, LongWaveOutcome, MirrorCheck, MirrorOutcome,
-    ROTATION_RATIO_BAND, TRANSLATION_RATIO_BAND,
+    CrossCheckReport, LongWaveCheck, LongWaveOutcome, MirrorCheck, MirrorOutcome, ratio_band,
 };
 use seafast_engine::spectral::raos::closed_form::{
     ClosedFormField, ClosedFormParticulars, ClosedFormRaos, DEFAULT_ROLL_RADIUS_PER_BREADTH,
@@ -31,7 +30,8 @@ use seafast_engine::spectral::raos::conventions::{
 };
 use seafast_engine::spectral::raos::rao::{Dof, ShipRaos};
 use seafast_engine::spectral::raos::table::{
-    CanonicalTable, MAX_SPEED_KNOTS, SupplierTable, TableError, TableField, TabulatedDof,
+    CanonicalTable, MAX_SPEED_KNOTS, MIRROR_TOLERANCE, SupplierTable, TableError, TableField,
+    TabulatedDof,
 };
 use seafast_engine::spectral::regular_wave::RegularWave;
 use seafast_engine::spectral::sea::climate::{
@@ -897,7 +897,7 @@ fn mirror_failure(check: &MirrorCheck) -> String {
     format!(
         "fails the mirror check (docs/spectral-method.md §2.4) between headings {}° and {}° \
          (canonical) at frequency {} rad/s: |H({}°) − σ·H({}°)| is {:.3} of the largest \
-         |H| (σ = {}, at most 0.05). Was a half table mirrored without the sign change of \
+         |H| (σ = {}, at most {MIRROR_TOLERANCE}). Was a half table mirrored without the sign change of \
          sway, roll and yaw?",
         check.heading_deg,
         check.mirror_heading_deg,
@@ -910,14 +910,6 @@ fn mirror_failure(check: &MirrorCheck) -> String {
 }
 
 /// The band of |r| a DOF passes the long-wave check in.
-fn ratio_band(dof: Dof) -> (f64, f64) {
-    if dof.is_rotation() {
-        ROTATION_RATIO_BAND
-    } else {
-        TRANSLATION_RATIO_BAND
-    }
-}
-
 fn degree_of_freedom(dof: Dof) -> DegreeOfFreedomOutput {
     same_variants!(dof, Dof => DegreeOfFreedomOutput { Surge, Sway, Heave, Roll, Pitch, Yaw })
 }

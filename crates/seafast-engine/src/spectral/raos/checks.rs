@@ -36,6 +36,16 @@ pub const SIGNIFICANT_RAFT_COMPONENT: f64 = 0.5;
 pub const TRANSLATION_RATIO_BAND: (f64, f64) = (0.5, 1.5);
 /// The band of |r| a rotation passes in.
 pub const ROTATION_RATIO_BAND: (f64, f64) = (0.2, 5.0);
+
+/// The band |r| must lie in for `dof`: [`ROTATION_RATIO_BAND`] for roll, pitch and yaw,
+/// [`TRANSLATION_RATIO_BAND`] for surge, sway and heave.
+pub fn ratio_band(dof: Dof) -> (f64, f64) {
+    if dof.is_rotation() {
+        ROTATION_RATIO_BAND
+    } else {
+        TRANSLATION_RATIO_BAND
+    }
+}
 /// Slack on the 0.5 of "|cos β| ≥ 0.5", so that 60° and 120° (cos = ±0.5 to rounding) are
 /// treated alike.
 const SIGNIFICANCE_SLACK: f64 = 1.0e-9;
@@ -164,11 +174,7 @@ pub fn long_wave_check(table: &CanonicalTable, length_pp: Dimension) -> LongWave
         let expected = raft(lowest, heading_deg, gravity);
         for dof in significant_raft_dofs(heading_deg) {
             let ratio = value[dof] / expected[dof];
-            let (low, high) = if dof.is_rotation() {
-                ROTATION_RATIO_BAND
-            } else {
-                TRANSLATION_RATIO_BAND
-            };
+            let (low, high) = ratio_band(dof);
             checks.push(LongWaveCheck {
                 dof,
                 heading_deg,
