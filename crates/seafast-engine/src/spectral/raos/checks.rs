@@ -23,7 +23,7 @@ use crate::quantities::Dimension;
 use crate::spectral::raos::conventions::HeadingsProvided;
 use crate::spectral::raos::rao::{Dof, Rao, raft};
 use crate::spectral::raos::table::{
-    CanonicalTable, MIRROR_TOLERANCE, largest_deviation, largest_magnitudes,
+    CanonicalTable, MIRROR_TOLERANCE, SAME_HEADING_DEG, largest_deviation, largest_magnitudes,
 };
 use crate::spectral::sea::encounter::{heading_cos_sin, wave_number};
 
@@ -49,8 +49,6 @@ pub fn ratio_band(dof: Dof) -> (f64, f64) {
 /// Slack on the 0.5 of "|cos β| ≥ 0.5", so that 60° and 120° (cos = ±0.5 to rounding) are
 /// treated alike.
 const SIGNIFICANCE_SLACK: f64 = 1.0e-9;
-/// Two canonical headings closer than this (deg) are mirrors of each other.
-const SAME_HEADING_DEG: f64 = 1.0e-6;
 
 /// One long-wave comparison: a DOF at a table heading at ω₁.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -54,8 +54,9 @@ pub const MAX_ABS_HEADING_DEG: f64 = 720.0;
 pub const MAX_FREQUENCY_RAD_S: f64 = 100.0;
 /// Sanity limit of a tabulated amplitude, real or imaginary part, in the table's units.
 pub const MAX_TABULATED_MAGNITUDE: f64 = 1.0e6;
-/// Two canonical headings closer than this (deg) are the same heading (0° and 360°).
-const SAME_HEADING_DEG: f64 = 1.0e-6;
+/// Two canonical headings closer than this (deg) are the same heading (0° and 360°; a
+/// heading and the mirror found for it).
+pub(crate) const SAME_HEADING_DEG: f64 = 1.0e-6;
 /// Canonical headings are rounded to 1/this of a degree, so that a heading in rad echoes as
 /// 30° rather than 29.999999999999996° and its mirror is found.
 const HEADING_STEPS_PER_DEG: f64 = 1.0e9;
