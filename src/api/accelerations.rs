@@ -9,6 +9,7 @@ use seafast_engine::quantities::Gravity;
 use seafast_engine::spectral::climate_case::ClimateCase;
 use seafast_engine::spectral::response::point::specific_force;
 use seafast_engine::spectral::sea_state_case::SeaStateCase;
+use seafast_engine::spectral::statistics::moments::ResponseCoefficients;
 
 use super::body::{AnswerEncoding, JsonBody, JsonResponse};
 use super::error::{ApiError, BodyProblems};
@@ -140,24 +141,16 @@ impl Spectral<'_> {
                     output.motion_statistics_details = Some(details);
                 }
                 let mut solver = long_term.solver(exceedance.weighting, exceedance.exceedance);
-                let rows = self.each_point(|offset| {
-                    let [x, y, z] = specific_force(offset, self.gravity).map(|component| {
-                        solver
-                            .solve(&component)
-                            .map(|statistic| SpectralComponentOutput {
-                                long_term: Some(spectral::long_term(
-                                    &statistic,
-                                    long_term.climate(),
-                                    exceedance,
-                                )),
-                                short_term: None,
-                                regular_wave: None,
-                            })
-                    });
-                    Ok(SpectralSpecificForceOutput {
-                        x: x.map_err(spectral::internal)?,
-                        y: y.map_err(spectral::internal)?,
-                        z: z.map_err(spectral::internal)?,
+                let rows = self.each_component(|component| {
+                    let statistic = solver.solve(component).map_err(spectral::internal)?;
+                    Ok(SpectralComponentOutput {
+                        long_term: Some(spectral::long_term(
+                            &statistic,
+                            long_term.climate(),
+                            exceedance,
+                        )),
+                        short_term: None,
+                        regular_wave: None,
                     })
                 })?;
                 Ok((output, rows))
@@ -171,22 +164,14 @@ impl Spectral<'_> {
                 let short_term = SeaStateCase::new(exposure.clone(), raos, self.gravity)
                     .map_err(|error| spectral::case_refused(pointer, &error))?;
                 spectral::cover(echo, raos, short_term.grid(), warnings);
-                let duration_h = exposure.duration_s / 3600.0;
-                let rows = self.each_point(|offset| {
-                    let [x, y, z] = specific_force(offset, self.gravity).map(|component| {
-                        short_term
-                            .statistics(&component)
-                            .map(|statistic| SpectralComponentOutput {
-                                long_term: None,
-                                short_term: Some(spectral::short_term(&statistic, duration_h)),
-                                regular_wave: None,
-                            })
-                            .map_err(|_| ApiError::Internal)
-                    });
-                    Ok(SpectralSpecificForceOutput {
-                        x: x?,
-                        y: y?,
-                        z: z?,
+                let rows = self.each_component(|component| {
+                    let statistic = short_term
+                        .statistics(component)
+                        .map_err(|_| ApiError::Internal)?;
+                    Ok(SpectralComponentOutput {
+                        long_term: None,
+                        short_term: Some(spectral::short_term(&statistic, sea_state.duration_h)),
+                        regular_wave: None,
                     })
                 })?;
                 let output = SpectralCaseOutput {
@@ -210,19 +195,16 @@ impl Spectral<'_> {
                 speed_knots,
             } => {
                 let at_wave = wave.raos(raos);
-                let rows = self.each_point(|offset| {
-                    let [x, y, z] = specific_force(offset, self.gravity).map(|component| {
-                        let value = wave.response(&at_wave, &component);
-                        SpectralComponentOutput {
-                            long_term: None,
-                            short_term: None,
-                            regular_wave: Some(RegularWaveResponseOutput {
-                                amplitude_m_s2: value.norm(),
-                                phase_deg: value.arg().to_degrees(),
-                            }),
-                        }
-                    });
-                    Ok(SpectralSpecificForceOutput { x, y, z })
+                let rows = self.each_component(|component| {
+                    let value = wave.response(&at_wave, component);
+                    Ok(SpectralComponentOutput {
+                        long_term: None,
+                        short_term: None,
+                        regular_wave: Some(RegularWaveResponseOutput {
+                            amplitude_m_s2: value.norm(),
+                            phase_deg: value.arg().to_degrees(),
+                        }),
+                    })
                 })?;
                 let output = SpectralCaseOutput {
                     load_case_id: Some(id.clone()),
@@ -251,20 +233,23 @@ impl Spectral<'_> {
         }
     }
 
-    /// `statistics` at every point (its offset from R), stopping when the calculation is told
-    /// to.
-    fn each_point(
+    /// `statistics` of the dynamic specific force's components f_x, f_y, f_z (S18) at every
+    /// point, stopping when the calculation is told to.
+    fn each_component(
         &self,
-        mut statistics: impl FnMut(
-            seafast_engine::ShipVector,
-        ) -> Result<SpectralSpecificForceOutput, ApiError>,
+        mut statistics: impl FnMut(&ResponseCoefficients) -> Result<SpectralComponentOutput, ApiError>,
     ) -> Result<Vec<SpectralSpecificForceOutput>, ApiError> {
         let mut rows = Vec::with_capacity(self.points.len());
         for (_, point) in self.points {
             if (self.stop_requested)() {
                 return Err(ApiError::Stopped);
             }
-            rows.push(statistics(point - self.reference)?);
+            let [x, y, z] = specific_force(point - self.reference, self.gravity);
+            rows.push(SpectralSpecificForceOutput {
+                x: statistics(&x)?,
+                y: statistics(&y)?,
+                z: statistics(&z)?,
+            });
         }
         Ok(rows)
     }
